@@ -1,0 +1,44 @@
+# strata_add_plugin(<target> SOURCES ... [LINK ...])
+# Builds a Strata plugin: a MODULE library exporting only the Strata entry points.
+function(strata_add_plugin target)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  if(TARGET strata::strata)
+    target_link_libraries(${target} PRIVATE strata::strata ${ARG_LINK})
+  else()
+    target_link_libraries(${target} PRIVATE strata ${ARG_LINK})
+  endif()
+  set_target_properties(${target} PROPERTIES
+    PREFIX ""
+    OUTPUT_NAME "strata_plugin_${target}"
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    INSTALL_RPATH "$ORIGIN/../..")
+  if(DEFINED STRATA_BUILD_PLUGIN_DIR)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${STRATA_BUILD_PLUGIN_DIR}")
+  endif()
+  if(TARGET strata_plugins)
+    add_dependencies(strata_plugins ${target})
+  endif()
+  if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize" AND NOT STRATA_SANITIZE)
+    target_link_options(${target} PRIVATE "LINKER:--no-undefined")
+  endif()
+endfunction()
+
+# strata_add_test(<target> SOURCES ... [LINK ...] [LABELS ...])
+# A GoogleTest program run by ctest with the build tree's plugins and the corpus (if present).
+function(strata_add_test target)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK;LABELS" ${ARGN})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE strata GTest::gtest GTest::gtest_main Threads::Threads ${ARG_LINK})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${target}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
+    ENVIRONMENT "${STRATA_TEST_CORPUS_ENV}STRATA_PLUGIN_PATH=${STRATA_BUILD_PLUGIN_DIR};STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRATA_BINARY_DIR=${PROJECT_BINARY_DIR};STRATA_CLI=$<TARGET_FILE:strata_cli>")
+  if(TARGET strata_plugins)
+    add_dependencies(${target} strata_plugins)
+  endif()
+endfunction()

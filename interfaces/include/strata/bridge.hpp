@@ -1,0 +1,69 @@
+#pragma once
+/// @file
+/// Bridge plugins: carry commands in and status, results and poses out (e.g. over DDS).
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "strata/body.hpp"
+#include "strata/export.hpp"
+#include "strata/plugin.hpp"
+
+namespace strata {
+
+enum class CommandStatus : int {
+  kReceived = 0,
+  kGrounded = 1,
+  kRejected = 2,
+  kPlanning = 3,
+  kExecuting = 4,
+  kSucceeded = 5,
+  kFailed = 6,
+  kPreempted = 7,
+};
+
+STRATA_EXPORT std::string to_string(CommandStatus status);
+
+/// A command from a client. `text` is natural language, or a formal goal when `is_goal`.
+struct CommandRequest {
+  std::string id;      ///< client-chosen; generated when the client gave none
+  std::string text;
+  bool is_goal = false;  ///< text is "L2 blockInRegion block0 roomIsBlue"
+  std::string client;  ///< who sent it, for logs
+};
+
+struct CommandAlternative {
+  std::string level;
+  std::string lifted;
+  double probability = 0.0;
+};
+
+struct CommandResult {
+  std::string id;
+  std::string text;
+  CommandStatus status = CommandStatus::kReceived;
+  std::string message;
+  std::string level;
+  std::string lifted;
+  std::string grounded;
+  double probability = 0.0;
+  std::vector<CommandAlternative> alternatives;
+  double ground_ms = 0.0;
+  double plan_ms = 0.0;
+  double execute_ms = 0.0;
+  int steps = 0;
+};
+
+class STRATA_EXPORT Bridge : public Plugin {
+ public:
+  ~Bridge() override;
+  /// Waits up to `timeout` for commands and appends them to `incoming`.
+  virtual void poll(std::vector<CommandRequest>* incoming, std::chrono::milliseconds timeout) = 0;
+  virtual void publish_status(const std::string& id, CommandStatus status,
+                              const std::string& message) = 0;
+  virtual void publish_result(const CommandResult& result) = 0;
+  virtual void publish_pose(const BodySample& sample) = 0;
+};
+
+}  // namespace strata

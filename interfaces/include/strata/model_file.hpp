@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Versioned, checksummed model files written atomically, and a small binary payload codec.
+///
+/// Layout: magic "STRATAMF", u32 container version, plugin name, u32 model format version,
+/// u64 payload size, payload, u64 FNV-1a checksum of everything before it.
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "strata/export.hpp"
+
+namespace strata {
+
+class STRATA_EXPORT ModelFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes to a temporary file beside `file`, fsyncs, then renames: a crash leaves the old file.
+STRATA_EXPORT void write_model_file(const std::filesystem::path& file, const std::string& plugin_name,
+                                    std::uint32_t format_version, const std::string& payload);
+
+/// Reads and checks a model file: magic, checksum, truncation, plugin name, format version.
+/// Throws ModelFileError naming the file and what was wrong.
+STRATA_EXPORT std::string read_model_file(const std::filesystem::path& file,
+                                          const std::string& expected_plugin,
+                                          std::uint32_t expected_format_version);
+
+/// Appends little-endian values to a byte string.
+class STRATA_EXPORT BinaryWriter {
+ public:
+  void u32(std::uint32_t value);
+  void u64(std::uint64_t value);
+  void f64(double value);
+  void str(const std::string& value);
+  void f32s(const std::vector<float>& values);
+  void f64s(const std::vector<double>& values);
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+/// Reads what BinaryWriter wrote; throws ModelFileError on truncation.
+class STRATA_EXPORT BinaryReader {
+ public:
+  explicit BinaryReader(const std::string& bytes) : bytes_(bytes) {}
+  std::uint32_t u32();
+  std::uint64_t u64();
+  double f64();
+  std::string str();
+  std::vector<float> f32s();
+  std::vector<double> f64s();
+  bool at_end() const { return offset_ == bytes_.size(); }
+
+ private:
+  void need(std::size_t count) const;
+  const std::string& bytes_;
+  std::size_t offset_ = 0;
+};
+
+}  // namespace strata

@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// Plugin parameter schemas and validated values.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "strata/export.hpp"
+
+namespace strata {
+
+enum class ParameterType : int { kBool = 0, kInt = 1, kDouble = 2, kString = 3 };
+
+STRATA_EXPORT std::string to_string(ParameterType type);
+
+using ParameterValue = std::variant<bool, std::int64_t, double, std::string>;
+
+/// One declared parameter. Defaults are typed values; `choices` restricts strings.
+struct ParameterSpec {
+  std::string name;
+  ParameterType type = ParameterType::kString;
+  std::string description;
+  std::optional<ParameterValue> default_value;  ///< none = required
+  std::optional<double> minimum;                ///< kInt / kDouble
+  std::optional<double> maximum;
+  std::vector<std::string> choices;  ///< kString; empty = any
+};
+
+using ParameterSchema = std::vector<ParameterSpec>;
+
+/// Raised when a parameter is missing, of the wrong type or out of range.
+class STRATA_EXPORT ParameterError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Validated parameter values: every schema entry present (defaults filled in).
+class STRATA_EXPORT ParameterValues {
+ public:
+  ParameterValues() = default;
+  /// Validates `given` against `schema`: unknown keys, wrong types, out-of-range values and
+  /// missing required keys throw ParameterError naming the key, the value and what was expected.
+  static ParameterValues validate(const ParameterSchema& schema,
+                                  const std::map<std::string, ParameterValue>& given);
+  /// Parses a textual value (from YAML or the command line) as the spec's type.
+  static ParameterValue parse_text(const ParameterSpec& spec, const std::string& text);
+
+  bool has(const std::string& name) const;
+  bool get_bool(const std::string& name) const;
+  std::int64_t get_int(const std::string& name) const;
+  double get_double(const std::string& name) const;
+  const std::string& get_string(const std::string& name) const;
+  const std::map<std::string, ParameterValue>& all() const { return values_; }
+  void set(const std::string& name, ParameterValue value) { values_[name] = std::move(value); }
+
+ private:
+  std::map<std::string, ParameterValue> values_;
+};
+
+STRATA_EXPORT std::string to_string(const ParameterValue& value);
+
+}  // namespace strata

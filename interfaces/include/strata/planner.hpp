@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// Planner plugins: plan a grounded goal through a task hierarchy.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "strata/export.hpp"
+#include "strata/goal.hpp"
+#include "strata/hierarchy.hpp"
+#include "strata/mdp.hpp"
+#include "strata/plugin.hpp"
+
+namespace strata {
+
+/// A grounded goal to reach from a start state.
+struct PlanningProblem {
+  const TaskHierarchy* hierarchy = nullptr;
+  Goal goal;  ///< grounded (room ids), at its level
+  WorldState start;
+  std::function<bool()> cancelled;  ///< optional; polled, a true result stops planning
+};
+
+struct PlanStep {
+  PrimitiveAction action = PrimitiveAction::kNorth;
+  WorldState expected;  ///< the state the model predicts after the action
+};
+
+struct PlanStats {
+  double plan_ms = 0.0;
+  std::int64_t bellman_updates = 0;
+  std::int64_t rollouts = 0;
+  int subtasks = 0;  ///< AMDP: subtask MDPs solved
+};
+
+/// A primitive plan from the start state, and what happened while making it.
+struct Plan {
+  bool solved = false;
+  std::string failure;  ///< why not, when !solved
+  std::vector<PlanStep> steps;
+  std::vector<std::string> trace;  ///< human-readable subtask trace (AMDP)
+  PlanStats stats;
+};
+
+/// Limits for one flat solve; 0 means the solver's configured default.
+struct SolveLimits {
+  std::int64_t max_bellman_updates = 0;
+  int max_depth = 0;
+  int max_rollouts = 0;
+};
+
+/// A solved MDP: greedy action choice and the bounds at any state it saw.
+class STRATA_EXPORT MdpPolicy {
+ public:
+  virtual ~MdpPolicy();
+  /// The greedy action in `state`, or -1 when the state has no applicable action.
+  virtual int action(StateKey state) const = 0;
+  virtual double lower(StateKey state) const = 0;
+  virtual double upper(StateKey state) const = 0;
+  virtual std::int64_t bellman_updates() const = 0;
+  virtual std::int64_t rollouts() const = 0;
+};
+
+/// A flat planner that solves any Mdp (BRTDP does).
+class STRATA_EXPORT MdpSolver {
+ public:
+  virtual ~MdpSolver();
+  virtual std::unique_ptr<MdpPolicy> solve(const Mdp& mdp, const SolveLimits& limits) = 0;
+};
+
+class STRATA_EXPORT Planner : public Plugin {
+ public:
+  ~Planner() override;
+  /// Plans the whole task from the start state. Never throws for an unsolvable goal: returns
+  /// a Plan with solved == false and the reason.
+  virtual Plan plan(const PlanningProblem& problem) = 0;
+  /// The flat-solver face of this planner, or nullptr if it has none.
+  virtual MdpSolver* mdp_solver();
+};
+
+}  // namespace strata

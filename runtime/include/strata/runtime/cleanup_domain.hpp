@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// The Cleanup World OO-MDP and its 3-level hierarchy (L0 cells, L1 rooms+doors, L2 rooms),
+/// built from any rectangle-room map and a body's action set.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "strata/action.hpp"
+#include "strata/export.hpp"
+#include "strata/goal.hpp"
+#include "strata/hierarchy.hpp"
+#include "strata/world.hpp"
+
+namespace strata {
+
+/// A region of the L1 abstraction: a room (index into map.rooms) or a door (into map.doors).
+struct Region {
+  enum class Kind { kRoom, kDoor } kind = Kind::kRoom;
+  int index = -1;
+  bool operator==(const Region&) const = default;
+};
+
+class STRATA_EXPORT CleanupHierarchy : public TaskHierarchy {
+ public:
+  /// Throws std::invalid_argument naming the problem if the map is inconsistent (objects
+  /// outside the grid or in walls, overlapping blocks, a door on no room boundary, ...).
+  CleanupHierarchy(WorldMap map, ActionSet action_set);
+  ~CleanupHierarchy() override;
+
+  const WorldMap& map() const override;
+  ActionSet action_set() const override;
+  std::unique_ptr<LevelMdp> make_mdp(Level level, const Goal& goal, const WorldState& start,
+                                     Heuristic heuristic) const override;
+  Goal subtask_goal(const LevelMdp& mdp, StateKey state, int action) const override;
+  bool holds(const Goal& goal, const WorldState& state) const override;
+  WorldState step(const WorldState& state, PrimitiveAction action) const override;
+
+  /// L0 wall test (the spec's rule: boundary of the reference room and in no door).
+  bool is_wall(int x, int y) const;
+  /// The room strictly containing the cell, else the door containing it (L1 region).
+  std::optional<Region> region_of(int x, int y) const;
+  /// The L2 region (room) of a cell: its L1 region if a room, else nullopt (in a door).
+  std::optional<int> room_of(int x, int y) const;
+  /// Doors connected to a room and rooms connected to a door (touching rectangles).
+  const std::vector<int>& doors_of_room(int room) const;
+  const std::vector<int>& rooms_of_door(int door) const;
+  /// Name of a region ("room2", "door0").
+  std::string region_name(const Region& region) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace strata
