@@ -28,7 +28,7 @@ endfunction()
 # strata_add_test(<target> SOURCES ... [LINK ...] [LABELS ...])
 # A GoogleTest program run by ctest with the build tree's plugins and the corpus (if present).
 function(strata_add_test target)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK;LABELS;PLUGINS" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE strata GTest::gtest GTest::gtest_main Threads::Threads ${ARG_LINK})
   if(NOT ARG_TIMEOUT)
@@ -38,7 +38,8 @@ function(strata_add_test target)
     DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
     ENVIRONMENT "${STRATA_TEST_CORPUS_ENV}STRATA_PLUGIN_PATH=${STRATA_BUILD_PLUGIN_DIR};STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRATA_BINARY_DIR=${PROJECT_BINARY_DIR};STRATA_CLI=$<TARGET_FILE:strata_cli>")
-  if(TARGET strata_plugins)
-    add_dependencies(${target} strata_plugins)
-  endif()
+  # Build only the plugins (and the CLI) this test uses, so one broken plugin does not stop others.
+  foreach(plugin ${ARG_PLUGINS})
+    add_dependencies(${target} ${plugin})
+  endforeach()
 endfunction()

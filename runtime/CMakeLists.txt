@@ -6,7 +6,7 @@ add_library(strata::strata ALIAS strata)
 target_include_directories(strata PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(strata PUBLIC strata_sdk PRIVATE yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(strata PUBLIC strata_sdk Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json
   Threads::Threads ${CMAKE_DL_LIBS})
 if(STRATA_WITH_OPENCV)
   target_link_libraries(strata PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
@@ -38,5 +38,4 @@ if(STRATA_WITH_BENCHMARKS)
   find_package(benchmark REQUIRED)
   target_link_libraries(strata_cli PRIVATE benchmark::benchmark)
 endif()
-add_dependencies(strata_cli strata_plugins)
 install(TARGETS strata_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -30,6 +30,11 @@ struct PluginInstanceConfig {
   std::string plugin;  ///< plugin name as the library declares it
   std::map<std::string, ParameterValue> parameters;  ///< validated against the plugin's schema
   int line = 0;  ///< where the instance is defined, for messages
+  /// Grounders only (runtime keys, not passed to the plugin): `model` = the model file
+  /// (relative to the world file), `train_corpus` = corpus folder to train it from when the
+  /// file is missing (empty = the paper's corpus if found, else the project's own corpus/).
+  std::filesystem::path model_file;
+  std::filesystem::path train_corpus;
 };
 
 struct WorldConfig {
