@@ -46,3 +46,14 @@ class Arguments {
 };
 
 }  // namespace strata::cli
+
+namespace strata::cli {
+
+/// `strata bench <name> ...`: each benchmark registers itself like a command.
+std::map<std::string, Command>& bench_registry();
+
+struct BenchRegistration {
+  BenchRegistration(const std::string& name, Command command);
+};
+
+}  // namespace strata::cli

@@ -1,0 +1,50 @@
+// `strata bench <name>`: dispatches to the registered benchmarks (planning, grounding, sim, ...).
+#include <iostream>
+
+#include "cli_command.hpp"
+
+namespace strata::cli {
+
+std::map<std::string, Command>& bench_registry() {
+  static std::map<std::string, Command> benches;
+  return benches;
+}
+
+BenchRegistration::BenchRegistration(const std::string& name, Command command) {
+  bench_registry()[name] = std::move(command);
+}
+
+namespace {
+
+std::string bench_usage() {
+  std::string usage = "usage: strata bench <benchmark> [options]\n\nbenchmarks:\n";
+  for (const auto& [name, command] : bench_registry()) {
+    usage += "  " + name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') + command.summary + "\n";
+  }
+  return usage + "\n`strata bench <benchmark> --help` shows its options.";
+}
+
+int run_bench(const std::vector<std::string>& args) {
+  if (args.empty()) throw UsageError{"which benchmark?"};
+  const auto it = bench_registry().find(args[0]);
+  if (it == bench_registry().end()) throw UsageError{"unknown benchmark '" + args[0] + "'"};
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+    std::cout << it->second.usage << "\n";
+    return 0;
+  }
+  try {
+    return it->second.run(rest);
+  } catch (const UsageError& error) {
+    std::cerr << "strata bench " << args[0] << ": " << error.message << "\n\n" << it->second.usage << "\n";
+    return 2;
+  }
+}
+
+const Registration registration("bench", Command{"timings: planning, grounding, sim, bridge",
+                                                 "usage: strata bench <benchmark> [options]  (strata bench lists them)",
+                                                 run_bench});
+
+}  // namespace
+
+}  // namespace strata::cli
