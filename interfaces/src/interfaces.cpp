@@ -12,10 +12,6 @@
 
 namespace strata {
 
-void PluginDeleter::operator()(Plugin* plugin) const {
-  if (plugin != nullptr && destroy != nullptr) destroy(plugin);
-}
-
 Plugin::~Plugin() = default;
 void Plugin::activate() {}
 void Plugin::deactivate() {}

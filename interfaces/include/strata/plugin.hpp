@@ -35,7 +35,9 @@ class Planner;
 struct PluginDeleter {
   void (*destroy)(Plugin*) = nullptr;
   std::shared_ptr<void> library;  ///< the loaded library; released after destroy
-  void operator()(Plugin* plugin) const;
+  void operator()(Plugin* plugin) const {
+    if (plugin != nullptr && destroy != nullptr) destroy(plugin);
+  }
 };
 
 template <class T>
