@@ -31,6 +31,10 @@ struct SessionOptions {
   bool train_missing_model = true;
   std::filesystem::path corpus_dir;  ///< for training a missing model; empty = the default
   std::function<void(std::int64_t, std::int64_t)> training_progress;
+  /// Parameters set on the body instance over the config's, e.g. {"realtime", true}; keys the
+  /// body's schema does not declare are ignored (so --realtime is harmless on the grid).
+  std::map<std::string, ParameterValue> body_overrides;
+  std::filesystem::path plugin_dir;  ///< extra plugin folder searched first; empty = none
 };
 
 /// The grounder's reading of a command, bound to the world.
@@ -93,8 +97,9 @@ class STRATA_EXPORT Session {
   PluginLoader& loader();
 
   /// Grounds and binds text (no planning, no execution). Never throws for odd text.
+  /// Loads (or trains) the grounder on first use.
   GroundingReport ground(const std::string& text, int k = 5,
-                         std::optional<double> min_confidence = std::nullopt) const;
+                         std::optional<double> min_confidence = std::nullopt);
   /// Parses and binds a formal goal against the current state. Throws GoalSyntaxError/BindError.
   Goal bind(const std::string& goal_text) const;
   /// Ground/bind, plan, execute from the body's current state; replans on drift.

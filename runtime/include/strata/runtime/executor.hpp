@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// Plan at the goal's level, execute primitives on the body, observe, replan on drift, stop at
+/// the goal, on failure (with the reason) or at the step limit.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "strata/body.hpp"
+#include "strata/bridge.hpp"
+#include "strata/export.hpp"
+#include "strata/goal.hpp"
+#include "strata/hierarchy.hpp"
+#include "strata/planner.hpp"
+
+namespace strata {
+
+struct ExecutionOptions {
+  int max_steps = 255;
+  int max_replans = 20;
+  std::function<bool()> cancelled;  ///< polled before every primitive
+  std::function<void(CommandStatus, const std::string&)> on_status;
+};
+
+struct ExecutionReport {
+  bool reached = false;
+  bool preempted = false;
+  std::string failure;
+  double plan_ms = 0.0;
+  double execute_ms = 0.0;
+  int steps = 0;
+  int replans = 0;
+  std::vector<PlanStep> executed;   ///< action and observed state
+  std::vector<WorldState> states;   ///< start, then one per step
+  std::vector<std::string> trace;   ///< the first plan's trace, then replan notes
+};
+
+/// Runs a grounded goal to completion on the body from its current state.
+STRATA_EXPORT ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, Body& body,
+                                           const Goal& grounded_goal, const ExecutionOptions& options);
+
+}  // namespace strata
