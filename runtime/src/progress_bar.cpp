@@ -15,9 +15,13 @@ ProgressBar::ProgressBar(std::string label, bool enabled)
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_ - std::chrono::seconds(1)) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+ProgressBar::~ProgressBar() {
+  finish();
+}
 
-bool ProgressBar::stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
+bool ProgressBar::stderr_is_terminal() {
+  return isatty(STDERR_FILENO) == 1;
+}
 
 std::function<void(std::int64_t, std::int64_t)> ProgressBar::callback() {
   return [this](std::int64_t done, std::int64_t total) { update(done, total); };

@@ -17,12 +17,30 @@
 
 namespace strata {
 
+/// One validation item's outcome (kept when EvaluationOptions::keep_predictions is set).
+struct ItemPrediction {
+  Level gold_level = Level::kL0;
+  std::size_t row = 0;  ///< 0-based line in the level's .en/.ml files
+  std::string text;
+  std::string gold_label;
+  Level predicted_level = Level::kL0;
+  std::string predicted_label;  ///< empty when the grounder returned nothing
+  double probability = 0.0;
+  bool level_correct = false;
+  bool reward_correct = false;  ///< exact (level, label) match
+};
+
 struct FoldResult {
   int fold = 0;
   int items = 0;
   double level_accuracy = 0.0;   ///< fraction in [0, 1]
   double reward_accuracy = 0.0;  ///< exact (level, goal) match
   double train_s = 0.0;
+  double ground_s = 0.0;  ///< total time spent in ground() for this fold
+  /// cross-level only: the level trained on and the level evaluated on.
+  int train_level = -1;
+  int eval_level = -1;
+  std::vector<ItemPrediction> predictions;  ///< only with keep_predictions
 };
 
 struct TrialResult {
@@ -45,10 +63,11 @@ struct EvaluationResult {
 
 struct EvaluationOptions {
   int trials = 3;
-  int folds = 10;               ///< run the first `folds` of the 10 (for quick checks)
-  std::uint64_t seed = 1;       ///< trial t trains with seed + t
-  int threads = 0;              ///< folds run in parallel; 0 = hardware concurrency
+  int folds = 10;          ///< run the first `folds` of the 10 (for quick checks)
+  std::uint64_t seed = 1;  ///< trial t trains with seed + t
+  int threads = 0;         ///< folds run in parallel; 0 = hardware concurrency
   std::function<void(std::int64_t done, std::int64_t total)> progress;
+  bool keep_predictions = false;  ///< fill FoldResult::predictions
 };
 
 /// Creates a fresh configured grounder; called once per fold, possibly from several threads.
@@ -62,7 +81,17 @@ STRATA_EXPORT EvaluationResult evaluate_paper_protocol(const Corpus& corpus, con
                                                        const GrounderFactory& make_grounder,
                                                        const EvaluationOptions& options);
 
-/// Fig. 4 protocol: train on level X, evaluate on level Y (3x3 matrix, `trials` runs each).
+/// A cross-validation order for a corpus without cv_order.json (e.g. the project's own): each
+/// level's rows shuffled with a seeded generator, since corpus files are sorted by task.
+STRATA_EXPORT CvOrder make_shuffled_cv_order(const Corpus& corpus, std::uint64_t seed);
+
+/// Fig. 4 protocol (spec §2.9, the IBM2 variant): L0 condensed (go* rows dropped, 15 room
+/// commands), no level distinction in the candidates (the training level's inventory only),
+/// gold labels mapped to the training level's predicates. Same level: train on the first 90 %
+/// of that level's order, test on the last 10 %; different levels: train on all of X, test on
+/// all of Y. Each trial reshuffles the training list with seed + trial. Uses order.fig4_ibm2
+/// when present, else order.fig5. Result: cross_level[X][Y] = mean reward accuracy over trials;
+/// each trial has 9 "folds" (3 * X + Y).
 STRATA_EXPORT EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order,
                                                     const std::string& grounder_name,
                                                     const GrounderFactory& make_grounder,
