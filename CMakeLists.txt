@@ -80,4 +80,4 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/strataConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/strataConfigVersion.cmake"
               cmake/StrataPlugin.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/strata)
-install(DIRECTORY worlds robots DESTINATION ${CMAKE_INSTALL_DATADIR}/strata)
+install(DIRECTORY worlds robots corpus DESTINATION ${CMAKE_INSTALL_DATADIR}/strata)
