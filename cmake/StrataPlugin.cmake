@@ -15,7 +15,9 @@ function(strata_add_plugin target)
     VISIBILITY_INLINES_HIDDEN ON
     INSTALL_RPATH "$ORIGIN/../..")
   if(DEFINED STRATA_BUILD_PLUGIN_DIR)
+    # In the Strata tree: collect plugins in one build folder and install them with the runtime.
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${STRATA_BUILD_PLUGIN_DIR}")
+    install(TARGETS ${target} LIBRARY DESTINATION ${STRATA_PLUGIN_INSTALL_DIR})
   endif()
   if(TARGET strata_plugins)
     add_dependencies(strata_plugins ${target})

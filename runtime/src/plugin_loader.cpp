@@ -39,6 +39,9 @@ bool is_plugin_file(const fs::path& path) {
 #ifndef STRATA_BUILD_PLUGIN_DIR_DEFINE
 #define STRATA_BUILD_PLUGIN_DIR_DEFINE ""
 #endif
+#ifndef STRATA_BUILD_ROOT_DEFINE
+#define STRATA_BUILD_ROOT_DEFINE ""
+#endif
 
 std::vector<fs::path> PluginLoader::default_search_path() {
   std::vector<fs::path> path;
@@ -49,9 +52,13 @@ std::vector<fs::path> PluginLoader::default_search_path() {
       if (!entry.empty()) path.emplace_back(entry);
     }
   }
-  const fs::path build_dir = STRATA_BUILD_PLUGIN_DIR_DEFINE;
-  if (!build_dir.empty()) path.push_back(build_dir);
   const fs::path exe_dir = executable_dir();
+  // The build tree's plugins serve programs that run from the build tree, not installed copies.
+  const std::string build_root = STRATA_BUILD_ROOT_DEFINE;
+  const fs::path build_dir = STRATA_BUILD_PLUGIN_DIR_DEFINE;
+  if (!build_dir.empty() && !build_root.empty() && exe_dir.string().rfind(build_root, 0) == 0) {
+    path.push_back(build_dir);
+  }
   if (!exe_dir.empty()) path.push_back((exe_dir / ".." / "lib" / "strata" / "plugins").lexically_normal());
   std::vector<fs::path> unique;
   for (const fs::path& entry : path) {
