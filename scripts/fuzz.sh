@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (build-fuzz/) and runs each for N seconds (default 30).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${1:-30}
+build_dir="$root/build-fuzz"
+CC=clang CXX=clang++ STRATA_BUILD_DIR="$build_dir" STRATA_BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" \
+  -DSTRATA_FUZZ=ON -DSTRATA_WITH_TESTS=OFF -DSTRATA_WITH_BENCHMARKS=OFF -DSTRATA_WITH_PHYSICS=OFF -DSTRATA_WITH_DDS=OFF
+status=0
+for target in "$build_dir"/tests/fuzz/fuzz_*; do
+  [ -x "$target" ] || continue
+  name=$(basename "$target")
+  seeds="$root/tests/fuzz/seeds/${name#fuzz_}"
+  work="$build_dir/fuzz_corpus/$name"
+  mkdir -p "$work"
+  echo "== $name for ${seconds}s"
+  if ! "$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \
+      -print_final_stats=1 "$work" $( [ -d "$seeds" ] && echo "$seeds" ) > "$build_dir/$name.log" 2>&1; then
+    tail -50 "$build_dir/$name.log"
+    echo "FAIL: $name found a crash (log: $build_dir/$name.log)"
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|Done" "$build_dir/$name.log" | tail -2
+  fi
+done
+exit $status
