@@ -1,0 +1,164 @@
+#include "strata_brtdp/brtdp_planner.hpp"
+
+#include <chrono>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace strata::brtdp {
+
+namespace {
+
+std::string describe(StopReason reason) {
+  switch (reason) {
+    case StopReason::kConverged: return "converged";
+    case StopReason::kRolloutLimit: return "rollout limit reached";
+    case StopReason::kBellmanLimit: return "Bellman-update budget exhausted";
+    case StopReason::kCancelled: return "cancelled";
+  }
+  return "?";
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+}  // namespace
+
+ParameterSchema BrtdpPlanner::parameter_schema() {
+  return {
+      {"max_diff", ParameterType::kDouble,
+       "stop when U(s0) - L(s0) <= max_diff. The paper uses 0.01, but with +1 goal rewards and "
+       "gamma 0.99 two deterministic plans of lengths n and n+1 differ by 0.01 * 0.99^(n-1) < "
+       "0.01, so 0.01 accepts one-step-longer plans; 1e-4 separates every plan length up to ~450",
+       1e-4, 0.0, 1.0, {}},
+      {"max_depth", ParameterType::kInt, "rollout depth limit (the paper's BASE: 150)",
+       std::int64_t{150}, 1.0, 1e6, {}},
+      {"max_rollouts", ParameterType::kInt, "rollouts per solve", std::int64_t{10'000'000}, 1.0,
+       1e12, {}},
+      {"max_bellman_updates", ParameterType::kInt,
+       "Bellman backups per solve (one backup updates both bounds of one state; checked between "
+       "rollouts); the paper's BASE: 10.24M",
+       std::int64_t{10'240'000}, 1.0, 1e12, {}},
+      {"outcome_selection", ParameterType::kString,
+       "next state of a rollout: sample (from the model, BURLAP's default) or weighted_margin "
+       "(P * bound gap, McMahan's)",
+       std::string("sample"), std::nullopt, std::nullopt, {"sample", "weighted_margin"}},
+      {"seed", ParameterType::kInt, "seed of the outcome sampler (reset at every solve)",
+       std::int64_t{1}, 0.0, 9.2e18, {}},
+      {"lower_init", ParameterType::kDouble, "lower bound of unseen non-terminal states", 0.0,
+       -1e6, 1e6, {}},
+      {"upper_init", ParameterType::kDouble,
+       "upper bound of unseen non-terminal states when heuristic is none", 1.0, -1e6, 1e6, {}},
+      {"heuristic", ParameterType::kString,
+       "manhattan: initialise upper bounds with the domain's heuristic (Mdp::upper_bound); none: "
+       "upper_init everywhere (the paper's BASE)",
+       std::string("none"), std::nullopt, std::nullopt, {"none", "manhattan"}},
+      {"max_plan_steps", ParameterType::kInt, "primitive steps of the extracted plan at most",
+       std::int64_t{255}, 1.0, 1e6, {}},
+  };
+}
+
+void BrtdpPlanner::configure(const PluginContext&, const ParameterValues& parameters) {
+  BrtdpSettings settings;
+  settings.max_diff = parameters.get_double("max_diff");
+  settings.max_depth = static_cast<int>(parameters.get_int("max_depth"));
+  settings.max_rollouts = parameters.get_int("max_rollouts");
+  settings.max_bellman_updates = parameters.get_int("max_bellman_updates");
+  settings.outcome_selection = parameters.get_string("outcome_selection") == "weighted_margin"
+                                   ? OutcomeSelection::kWeightedMargin
+                                   : OutcomeSelection::kSample;
+  settings.seed = static_cast<std::uint64_t>(parameters.get_int("seed"));
+  settings.lower_init = parameters.get_double("lower_init");
+  settings.upper_init = parameters.get_double("upper_init");
+  if (settings.lower_init > settings.upper_init) {
+    throw ParameterError("lower_init (" + std::to_string(settings.lower_init) +
+                         ") must not exceed upper_init (" + std::to_string(settings.upper_init) +
+                         ")");
+  }
+  heuristic_ = parameters.get_string("heuristic") == "manhattan" ? Heuristic::kManhattan
+                                                                  : Heuristic::kNone;
+  settings.use_mdp_upper_bound = heuristic_ == Heuristic::kManhattan;
+  max_plan_steps_ = static_cast<int>(parameters.get_int("max_plan_steps"));
+  solver_ = std::make_unique<BoundedRtdp>(settings);
+}
+
+std::unique_ptr<MdpPolicy> BrtdpPlanner::solve(const Mdp& mdp, const SolveLimits& limits) {
+  if (!solver_) throw std::logic_error("brtdp: solve() before configure()");
+  return solver_->solve(mdp, limits);
+}
+
+Plan BrtdpPlanner::plan(const PlanningProblem& problem) {
+  const auto started = std::chrono::steady_clock::now();
+  Plan plan;
+  try {
+    if (!solver_) throw std::logic_error("brtdp: plan() before configure()");
+    if (problem.hierarchy == nullptr) throw std::invalid_argument("brtdp: no task hierarchy");
+    const TaskHierarchy& hierarchy = *problem.hierarchy;
+    if (hierarchy.holds(problem.goal, problem.start)) {
+      plan.solved = true;
+      plan.stats.plan_ms = elapsed_ms(started);
+      return plan;
+    }
+    const std::unique_ptr<LevelMdp> mdp =
+        hierarchy.make_mdp(Level::kL0, problem.goal, problem.start, heuristic_);
+    const std::unique_ptr<BrtdpPolicy> policy =
+        solver_->solve(*mdp, SolveLimits{}, problem.cancelled);
+    plan.stats.bellman_updates = policy->bellman_updates();
+    plan.stats.rollouts = policy->rollouts();
+    plan.stats.subtasks = 1;
+    std::ostringstream summary;
+    summary << "L0 brtdp " << to_string(problem.goal) << ": " << describe(policy->stop_reason())
+            << ", " << policy->rollouts() << " rollouts, " << policy->bellman_updates()
+            << " backups, " << policy->states_seen() << " states, V0 in ["
+            << policy->lower(mdp->initial_state()) << ", " << policy->upper(mdp->initial_state())
+            << "]";
+    plan.trace.push_back(summary.str());
+
+    // Follow the greedy lower-bound policy through the model, taking the most likely outcome.
+    StateKey state = mdp->initial_state();
+    std::vector<Outcome> outcomes;
+    std::unordered_set<StateKey> visited{state};
+    while (!mdp->is_terminal(state)) {
+      if (policy->lower(state) <= 0.0) {
+        plan.failure = "brtdp: no path to " + to_string(problem.goal) + " known from " +
+                       mdp->state_name(state) + " (" + describe(policy->stop_reason()) + " after " +
+                       std::to_string(policy->bellman_updates()) + " backups)";
+        break;
+      }
+      if (static_cast<int>(plan.steps.size()) >= max_plan_steps_) {
+        plan.failure = "brtdp: plan exceeds max_plan_steps " + std::to_string(max_plan_steps_);
+        break;
+      }
+      const int action = policy->action(state);
+      if (action < 0) {
+        plan.failure = "brtdp: no applicable action in " + mdp->state_name(state);
+        break;
+      }
+      mdp->outcomes(state, action, &outcomes);
+      const Outcome* likeliest = &outcomes.front();
+      for (const Outcome& outcome : outcomes) {
+        if (outcome.probability > likeliest->probability) likeliest = &outcome;
+      }
+      state = likeliest->next;
+      plan.steps.push_back(PlanStep{mdp->primitive_of(action), mdp->world_state_of(state)});
+      if (!visited.insert(state).second) {
+        plan.failure = "brtdp: the greedy policy loops at " + mdp->state_name(state);
+        break;
+      }
+    }
+    plan.solved = plan.failure.empty();
+  } catch (const std::exception& error) {
+    plan.solved = false;
+    plan.failure = error.what();
+  }
+  plan.stats.plan_ms = elapsed_ms(started);
+  return plan;
+}
+
+}  // namespace strata::brtdp
+
+STRATA_PLUGIN(strata::brtdp::BrtdpPlanner, kPlanner, "brtdp", "1.0.0",
+              "Bounded RTDP (McMahan et al. 2005) over the flat L0 MDP; the paper's BASE planner")
