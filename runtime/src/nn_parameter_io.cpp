@@ -1,0 +1,49 @@
+// Parameters <-> model payload, with name and shape checks on reading.
+#include <string>
+
+#include "strata/nn/parameter_io.hpp"
+
+namespace strata::nn {
+
+void write_parameters(BinaryWriter* writer, const ParameterList<float>& parameters) {
+  writer->u64(parameters.size());
+  for (const Parameter<float>* parameter : parameters) {
+    writer->str(parameter->name);
+    writer->u64(static_cast<std::uint64_t>(parameter->value.rows()));
+    writer->u64(static_cast<std::uint64_t>(parameter->value.cols()));
+    writer->f32s(std::vector<float>(parameter->value.data(),
+                                    parameter->value.data() + parameter->value.size()));
+  }
+}
+
+void read_parameters(BinaryReader* reader, const ParameterList<float>& parameters) {
+  const std::uint64_t count = reader->u64();
+  if (count != parameters.size()) {
+    throw ModelFileError("model has " + std::to_string(count) + " parameter tensors, expected " +
+                         std::to_string(parameters.size()));
+  }
+  for (Parameter<float>* parameter : parameters) {
+    const std::string name = reader->str();
+    const std::uint64_t rows = reader->u64();
+    const std::uint64_t cols = reader->u64();
+    if (name != parameter->name) {
+      throw ModelFileError("model parameter '" + name + "' found where '" + parameter->name +
+                           "' was expected");
+    }
+    if (rows != static_cast<std::uint64_t>(parameter->value.rows()) ||
+        cols != static_cast<std::uint64_t>(parameter->value.cols())) {
+      throw ModelFileError("model parameter '" + name + "' is " + std::to_string(rows) + "x" +
+                           std::to_string(cols) + ", expected " +
+                           std::to_string(parameter->value.rows()) + "x" +
+                           std::to_string(parameter->value.cols()));
+    }
+    const std::vector<float> values = reader->f32s();
+    if (values.size() != rows * cols) {
+      throw ModelFileError("model parameter '" + name + "' has " + std::to_string(values.size()) +
+                           " values, expected " + std::to_string(rows * cols));
+    }
+    std::copy(values.begin(), values.end(), parameter->value.data());
+  }
+}
+
+}  // namespace strata::nn
