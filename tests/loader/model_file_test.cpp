@@ -1,8 +1,14 @@
 // Model files: round trip, and every way a file can be wrong gives a clear error.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "strata/model_file.hpp"
 
@@ -86,6 +92,34 @@ TEST_F(ModelFileTest, FailedWriteLeavesTheOldFileAndNoTemporaries) {
   for (const auto& entry : fs::directory_iterator(directory_)) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
   }
+}
+
+TEST_F(ModelFileTest, KilledMidWriteLeavesTheOldFileReadable) {
+  const fs::path file = directory_ / "model.bin";
+  write_model_file(file, "single_rnn", 1, "the old, good model");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // A big payload so the write is still going when the parent kills us.
+    write_model_file(file, "single_rnn", 1, std::string(std::size_t{1} << 27, 'n'));
+    ::_exit(0);
+  }
+  bool temporary_seen = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!temporary_seen && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& entry : fs::directory_iterator(directory_)) {
+      if (entry.path().filename().string().find(".tmp") != std::string::npos) {
+        temporary_seen = true;
+      }
+    }
+    if (!temporary_seen) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(temporary_seen) << "the writer never started writing";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the writer finished before it could be killed";
+  EXPECT_EQ(read_model_file(file, "single_rnn", 1), "the old, good model");
 }
 
 }  // namespace
