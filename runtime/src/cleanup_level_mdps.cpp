@@ -1,0 +1,267 @@
+// L0, L1 and L2 MDPs of the Cleanup World. Outcomes are deterministic; the hot paths
+// (applicable_actions, outcomes, is_terminal, upper_bound) decode keys onto the stack and do
+// not allocate beyond the caller's vectors.
+#include "cleanup_level_mdps.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace strata::cleanup {
+namespace {
+
+class GridMdp final : public CleanupLevelMdp {
+ public:
+  using CleanupLevelMdp::CleanupLevelMdp;
+
+  void set_primitives(std::vector<PrimitiveAction> primitives) {
+    primitives_ = std::move(primitives);
+  }
+
+  int num_actions() const override { return static_cast<int>(primitives_.size()); }
+
+  void applicable_actions(StateKey key, std::vector<int>* out) const override {
+    out->clear();
+    const GridState state = decode_grid(*data_, key);
+    for (int a = 0; a < static_cast<int>(primitives_.size()); ++a) {
+      if (primitives_[a] == PrimitiveAction::kPull) {
+        // Pull does something only with a block directly in front.
+        const int front = data_->geometry.next(state.agent, state.facing);
+        if (front < 0 || state.block_at(front) < 0) continue;
+      }
+      out->push_back(a);
+    }
+  }
+
+  void outcomes(StateKey key, int action, std::vector<Outcome>* out) const override {
+    out->clear();
+    GridState state = decode_grid(*data_, key);
+    apply_primitive(data_->geometry, primitives_.at(action), &state);
+    const StateKey next = encode(*data_, state);
+    const double reward = holds_on_grid(data_->geometry, resolved_, state) ? 1.0 : 0.0;
+    out->push_back(Outcome{next, 1.0, reward});
+  }
+
+  bool is_terminal(StateKey key) const override {
+    return holds_on_grid(data_->geometry, resolved_, decode_grid(*data_, key));
+  }
+
+  double upper_bound(StateKey key) const override {
+    const GridState state = decode_grid(*data_, key);
+    if (holds_on_grid(data_->geometry, resolved_, state)) return 0.0;
+    if (heuristic_ == Heuristic::kNone) return 1.0;
+    const int steps = steps_lower_bound(data_->geometry, resolved_, state);
+    return std::pow(kDiscount, std::max(0, steps - 1));
+  }
+
+  StateKey key_of(const WorldState& state) const override {
+    return encode(*data_, grid_state_of(*data_, state));
+  }
+  WorldState world_state_of(StateKey key) const override {
+    return cleanup::world_state_of(*data_, decode_grid(*data_, key));
+  }
+  PrimitiveAction primitive_of(int action) const override { return primitives_.at(action); }
+  std::string action_name(int action) const override { return to_string(primitives_.at(action)); }
+  std::string state_name(StateKey key) const override {
+    return to_string(cleanup::world_state_of(*data_, decode_grid(*data_, key)));
+  }
+
+ private:
+  std::vector<PrimitiveAction> primitives_;
+};
+
+class AbstractMdp final : public CleanupLevelMdp {
+ public:
+  using CleanupLevelMdp::CleanupLevelMdp;
+
+  int bits() const { return level_ == Level::kL1 ? data_->region_bits : data_->room_bits; }
+  int num_blocks() const { return static_cast<int>(data_->map.blocks.size()); }
+
+  int num_actions() const override { return num_abstract_actions(*data_, level_); }
+
+  void applicable_actions(StateKey key, std::vector<int>* out) const override {
+    out->clear();
+    const AbstractState state = decode_abstract(bits(), num_blocks(), key);
+    const Geometry& g = data_->geometry;
+    const int rooms = g.num_rooms;
+    const int doors = g.num_doors;
+    if (level_ == Level::kL2) {
+      for (const int r : g.rooms_next_to_room[state.agent]) out->push_back(r);
+      for (int b = 0; b < state.num_blocks; ++b) {
+        if (state.blocks[b] != state.agent) continue;  // the agent must be with the block
+        for (const int r : g.rooms_next_to_room[state.blocks[b]])
+          out->push_back(rooms + b * rooms + r);
+      }
+      return;
+    }
+    if (g.region_is_room(state.agent)) {
+      for (const int d : g.doors_of_room[state.agent]) out->push_back(d);
+    } else {
+      for (const int r : g.rooms_of_door[state.agent - rooms]) out->push_back(doors + r);
+    }
+    const int block_base = doors + rooms;
+    for (int b = 0; b < state.num_blocks; ++b) {
+      const int block_region = state.blocks[b];
+      if (g.region_is_room(block_region)) {
+        if (state.agent != block_region) continue;
+        for (const int d : g.doors_of_room[block_region])
+          out->push_back(block_base + b * doors + d);
+      } else {
+        const int door = block_region - rooms;
+        bool agent_ok = state.agent == block_region;
+        for (const int r : g.rooms_of_door[door]) agent_ok = agent_ok || state.agent == r;
+        if (!agent_ok) continue;
+        for (const int r : g.rooms_of_door[door]) {
+          out->push_back(block_base + state.num_blocks * doors + b * rooms + r);
+        }
+      }
+    }
+  }
+
+  void outcomes(StateKey key, int action, std::vector<Outcome>* out) const override {
+    out->clear();
+    AbstractState state = decode_abstract(bits(), num_blocks(), key);
+    const AbstractAction decoded = decode_abstract_action(*data_, level_, action);
+    const int rooms = data_->geometry.num_rooms;
+    // Region ids at L1 put doors after rooms; at L2 targets are rooms.
+    switch (decoded.kind) {
+      case AbstractAction::Kind::kAgentToDoor: state.agent = rooms + decoded.target; break;
+      case AbstractAction::Kind::kAgentToRoom: state.agent = decoded.target; break;
+      case AbstractAction::Kind::kBlockToDoor:
+        // The agent stays in the room the block came from.
+        state.blocks[decoded.block] = rooms + decoded.target;
+        break;
+      case AbstractAction::Kind::kBlockToRoom:
+        if (level_ == Level::kL1) {
+          state.agent = state.blocks[decoded.block];  // the door the block came from
+        } else {
+          state.agent = decoded.target;
+        }
+        state.blocks[decoded.block] = decoded.target;
+        break;
+    }
+    const double reward = holds_on_abstract(resolved_, state) ? 1.0 : 0.0;
+    out->push_back(Outcome{encode(bits(), state), 1.0, reward});
+  }
+
+  bool is_terminal(StateKey key) const override {
+    return holds_on_abstract(resolved_, decode_abstract(bits(), num_blocks(), key));
+  }
+
+  double upper_bound(StateKey key) const override { return is_terminal(key) ? 0.0 : 1.0; }
+
+  StateKey key_of(const WorldState& world) const override {
+    const GridState grid = grid_state_of(*data_, world);
+    const AbstractState state = level_ == Level::kL1 ? abstract_l1(data_->geometry, grid)
+                                                     : abstract_l2(data_->geometry, grid);
+    return encode(bits(), state);
+  }
+  WorldState world_state_of(StateKey) const override {
+    throw std::logic_error("world_state_of: an " + to_string(level_) +
+                           " state stands for many world states (L0 only)");
+  }
+  PrimitiveAction primitive_of(int action) const override {
+    throw std::logic_error("primitive_of(" + std::to_string(action) + "): " + to_string(level_) +
+                           " actions are abstract (L0 only)");
+  }
+  std::string action_name(int action) const override {
+    return abstract_action_name(*data_, decode_abstract_action(*data_, level_, action));
+  }
+  std::string state_name(StateKey key) const override {
+    const AbstractState state = decode_abstract(bits(), num_blocks(), key);
+    const WorldMap& map = data_->map;
+    const auto region_name = [&](int id) -> std::string {
+      if (level_ == Level::kL2 || data_->geometry.region_is_room(id)) return map.rooms.at(id).name;
+      return map.doors.at(id - data_->geometry.num_rooms).name;
+    };
+    std::string text = map.agent.name + " in " + region_name(state.agent);
+    for (int b = 0; b < state.num_blocks; ++b) {
+      text += "; " + map.blocks[b].name + " in " + region_name(state.blocks[b]);
+    }
+    return text;
+  }
+};
+
+}  // namespace
+
+int num_abstract_actions(const DomainData& data, Level level) {
+  const int rooms = data.geometry.num_rooms;
+  const int doors = data.geometry.num_doors;
+  const int blocks = static_cast<int>(data.map.blocks.size());
+  if (level == Level::kL2) return rooms + blocks * rooms;
+  return doors + rooms + blocks * (doors + rooms);
+}
+
+AbstractAction decode_abstract_action(const DomainData& data, Level level, int action) {
+  const int rooms = data.geometry.num_rooms;
+  const int doors = data.geometry.num_doors;
+  const int blocks = static_cast<int>(data.map.blocks.size());
+  if (action < 0 || action >= num_abstract_actions(data, level)) {
+    throw std::out_of_range("action index " + std::to_string(action) + " is not an " +
+                            to_string(level) + " action (0.." +
+                            std::to_string(num_abstract_actions(data, level) - 1) + ")");
+  }
+  if (level == Level::kL2) {
+    if (action < rooms) return AbstractAction{AbstractAction::Kind::kAgentToRoom, -1, action};
+    const int rest = action - rooms;
+    return AbstractAction{AbstractAction::Kind::kBlockToRoom, rest / rooms, rest % rooms};
+  }
+  if (action < doors) return AbstractAction{AbstractAction::Kind::kAgentToDoor, -1, action};
+  if (action < doors + rooms)
+    return AbstractAction{AbstractAction::Kind::kAgentToRoom, -1, action - doors};
+  int rest = action - doors - rooms;
+  if (rest < blocks * doors) {
+    return AbstractAction{AbstractAction::Kind::kBlockToDoor, rest / doors, rest % doors};
+  }
+  rest -= blocks * doors;
+  return AbstractAction{AbstractAction::Kind::kBlockToRoom, rest / rooms, rest % rooms};
+}
+
+std::string abstract_action_name(const DomainData& data, const AbstractAction& action) {
+  const WorldMap& map = data.map;
+  switch (action.kind) {
+    case AbstractAction::Kind::kAgentToDoor:
+      return "agentToDoor(" + map.doors[action.target].name + ")";
+    case AbstractAction::Kind::kAgentToRoom:
+      return "agentToRoom(" + map.rooms[action.target].name + ")";
+    case AbstractAction::Kind::kBlockToDoor:
+      return "blockToDoor(" + map.blocks[action.block].name + ", " + map.doors[action.target].name +
+             ")";
+    case AbstractAction::Kind::kBlockToRoom:
+      return "blockToRoom(" + map.blocks[action.block].name + ", " + map.rooms[action.target].name +
+             ")";
+  }
+  return "?";
+}
+
+CleanupLevelMdp::CleanupLevelMdp(std::shared_ptr<const DomainData> data, Level level, Goal goal,
+                                 ResolvedGoal resolved, StateKey start, Heuristic heuristic)
+    : data_(std::move(data)),
+      level_(level),
+      goal_(std::move(goal)),
+      resolved_(std::move(resolved)),
+      start_(start),
+      heuristic_(heuristic) {}
+
+std::unique_ptr<LevelMdp> make_level_mdp(std::shared_ptr<const DomainData> data, Level level,
+                                         const Goal& goal, const WorldState& start,
+                                         Heuristic heuristic) {
+  if (static_cast<int>(goal.level) < static_cast<int>(level)) {
+    throw std::invalid_argument("make_mdp: goal '" + to_string(goal) + "' is at " +
+                                to_string(goal.level) + ", below the MDP's level " +
+                                to_string(level));
+  }
+  ResolvedGoal resolved = resolve_goal(*data, goal);
+  const GridState grid = grid_state_of(*data, start);
+  if (level == Level::kL0) {
+    const StateKey key = encode(*data, grid);
+    auto mdp = std::make_unique<GridMdp>(data, level, goal, std::move(resolved), key, heuristic);
+    mdp->set_primitives(primitive_actions(data->action_set));
+    return mdp;
+  }
+  const AbstractState state =
+      level == Level::kL1 ? abstract_l1(data->geometry, grid) : abstract_l2(data->geometry, grid);
+  const StateKey key = encode(level == Level::kL1 ? data->region_bits : data->room_bits, state);
+  return std::make_unique<AbstractMdp>(data, level, goal, std::move(resolved), key, heuristic);
+}
+
+}  // namespace strata::cleanup
