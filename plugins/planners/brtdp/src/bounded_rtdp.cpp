@@ -55,8 +55,12 @@ int BrtdpPolicy::action(StateKey state) const {
   return best_action;
 }
 
-double BrtdpPolicy::lower(StateKey state) const { return bounds_of(state).lower; }
-double BrtdpPolicy::upper(StateKey state) const { return bounds_of(state).upper; }
+double BrtdpPolicy::lower(StateKey state) const {
+  return bounds_of(state).lower;
+}
+double BrtdpPolicy::upper(StateKey state) const {
+  return bounds_of(state).upper;
+}
 
 // ----------------------------------------------------------------------------- BoundedRtdp
 

@@ -1,10 +1,10 @@
+#include "strata_brtdp/bound_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <random>
 #include <unordered_map>
-
-#include "strata_brtdp/bound_table.hpp"
 
 namespace strata::brtdp {
 namespace {
@@ -17,7 +17,8 @@ TEST(BoundTable, AgreesWithStdUnorderedMapOverManyRandomKeysAndGrowths) {
     // Few distinct keys in a narrow range, so that repeated inserts are exercised too.
     const StateKey key = random() % 5000;
     bool inserted = false;
-    const std::size_t slot = table.insert(key, StateBounds{0.0, static_cast<double>(key)}, &inserted);
+    const std::size_t slot =
+        table.insert(key, StateBounds{0.0, static_cast<double>(key)}, &inserted);
     EXPECT_EQ(inserted, reference.count(key) == 0) << "key " << key;
     if (inserted) reference[key] = static_cast<double>(key);
     table.at(slot).lower = reference[key] / 2;

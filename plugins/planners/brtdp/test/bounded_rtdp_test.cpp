@@ -1,5 +1,7 @@
 // Bounded RTDP on small MDPs whose optimal values the test computes independently (closed form
 // or value iteration), deterministic and with slips.
+#include "strata_brtdp/bounded_rtdp.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,8 +10,6 @@
 #include <set>
 #include <string>
 #include <vector>
-
-#include "strata_brtdp/bounded_rtdp.hpp"
 
 namespace strata::brtdp {
 namespace {
@@ -32,9 +32,7 @@ class GridMdp final : public Mdp {
   }
   StateKey initial_state() const override { return start_; }
   int num_actions() const override { return 4; }
-  void applicable_actions(StateKey, std::vector<int>* out) const override {
-    *out = {0, 1, 2, 3};
-  }
+  void applicable_actions(StateKey, std::vector<int>* out) const override { *out = {0, 1, 2, 3}; }
   void outcomes(StateKey state, int action, std::vector<Outcome>* out) const override {
     out->clear();
     for (int direction = 0; direction < 4; ++direction) {
@@ -101,13 +99,8 @@ class GridMdp final : public Mdp {
 };
 
 const std::vector<std::string> kMaze = {
-    "S....#.....",
-    ".###.#.###.",
-    ".#...#...#.",
-    ".#.#####.#.",
-    ".#.......#.",
-    ".####.####.",
-    "......#...G",
+    "S....#.....", ".###.#.###.", ".#...#...#.", ".#.#####.#.",
+    ".#.......#.", ".####.####.", "......#...G",
 };
 
 // V* by value iteration over every free cell, indexed by key.
@@ -122,7 +115,8 @@ std::vector<double> optimal_values(const GridMdp& mdp) {
       for (int action = 0; action < 4; ++action) {
         mdp.outcomes(state, action, &outcomes);
         double value = 0.0;
-        for (const Outcome& o : outcomes) value += o.probability * (o.reward + kGamma * values[o.next]);
+        for (const Outcome& o : outcomes)
+          value += o.probability * (o.reward + kGamma * values[o.next]);
         best = std::max(best, value);
       }
       change = std::max(change, std::abs(best - values[state]));
@@ -145,7 +139,8 @@ double policy_value(const GridMdp& mdp, const MdpPolicy& policy) {
       if (mdp.is_terminal(state)) continue;
       mdp.outcomes(state, actions[state], &outcomes);
       double value = 0.0;
-      for (const Outcome& o : outcomes) value += o.probability * (o.reward + kGamma * values[o.next]);
+      for (const Outcome& o : outcomes)
+        value += o.probability * (o.reward + kGamma * values[o.next]);
       change = std::max(change, std::abs(value - values[state]));
       values[state] = value;
     }

@@ -1,0 +1,36 @@
+#pragma once
+// The "amdp" planner plugin: top-down AMDP planning (Gopalan et al., ICAPS 2017) through the
+// domain's task hierarchy, each subtask solved afresh by a flat MdpSolver (BRTDP by default).
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "strata/planner.hpp"
+
+namespace strata::amdp {
+
+/// Per-level limits of a subtask solve, index = level.
+struct LevelLimits {
+  std::array<SolveLimits, kNumLevels> solve;
+};
+
+class AmdpPlanner final : public Planner {
+ public:
+  static ParameterSchema parameter_schema();
+
+  void configure(const PluginContext& context, const ParameterValues& parameters) override;
+  Plan plan(const PlanningProblem& problem) override;
+
+ private:
+  class Run;
+
+  PluginPtr<Planner> subtask_planner_;
+  MdpSolver* solver_ = nullptr;  // owned by subtask_planner_
+  Heuristic heuristic_ = Heuristic::kManhattan;
+  LevelLimits limits_;
+  int max_steps_ = 255;
+  int max_abstract_actions_ = 64;
+};
+
+}  // namespace strata::amdp

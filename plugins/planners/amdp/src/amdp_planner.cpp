@@ -1,0 +1,271 @@
+#include "strata_amdp/amdp_planner.hpp"
+
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+
+namespace strata::amdp {
+
+namespace {
+
+std::string level_suffix(int level) {
+  return "_l" + std::to_string(level);
+}
+
+}  // namespace
+
+ParameterSchema AmdpPlanner::parameter_schema() {
+  ParameterSchema schema = {
+      {"heuristic",
+       ParameterType::kString,
+       "manhattan: the L0 Manhattan-distance upper bound (the paper's AMDP); none: upper bound 1 "
+       "(the paper's NH)",
+       std::string("manhattan"),
+       std::nullopt,
+       std::nullopt,
+       {"manhattan", "none"}},
+      {"subtask_planner",
+       ParameterType::kString,
+       "planner plugin whose MdpSolver solves each subtask (it gets heuristic, max_diff and seed "
+       "when it is brtdp, its defaults otherwise)",
+       std::string("brtdp"),
+       std::nullopt,
+       std::nullopt,
+       {}},
+      {"max_diff",
+       ParameterType::kDouble,
+       "bound gap at which a subtask solve stops (paper 0.01; 1e-4 keeps deterministic subtask "
+       "plans optimal, see brtdp's max_diff)",
+       1e-4,
+       0.0,
+       1.0,
+       {}},
+      {"seed",
+       ParameterType::kInt,
+       "seed of the subtask solver's outcome sampler",
+       std::int64_t{1},
+       0.0,
+       9.2e18,
+       {}},
+      {"max_steps",
+       ParameterType::kInt,
+       "primitive steps of a plan at most (the paper: 255)",
+       std::int64_t{255},
+       1.0,
+       1e6,
+       {}},
+      {"max_abstract_actions",
+       ParameterType::kInt,
+       "abstract actions one subtask may take before planning gives up",
+       std::int64_t{64},
+       1.0,
+       1e6,
+       {}},
+  };
+  // The paper's settings: rollout depths L0 100, L1 200, L2 50; at most 2000 rollouts at L1;
+  // 80k Bellman backups split 30/65/5 % over L0/L1/L2 (24k/52k/4k). A budget only matters when
+  // a solve has not converged, and then it makes the plan suboptimal or impossible: 24k is too
+  // few for an L0 command planned flat without the heuristic (NH), so L0 defaults to BASE's
+  // 10.24M; subtasks converge long before either.
+  const int depths[kNumLevels] = {100, 200, 50};
+  const std::int64_t rollouts[kNumLevels] = {10'000'000, 2000, 10'000'000};
+  const std::int64_t budgets[kNumLevels] = {10'240'000, 52'000, 4'000};
+  for (int level = 0; level < kNumLevels; ++level) {
+    const std::string name = to_string(static_cast<Level>(level));
+    schema.push_back({"max_depth" + level_suffix(level),
+                      ParameterType::kInt,
+                      name + " rollout depth",
+                      std::int64_t{depths[level]},
+                      1.0,
+                      1e6,
+                      {}});
+    schema.push_back({"max_rollouts" + level_suffix(level),
+                      ParameterType::kInt,
+                      name + " rollouts per subtask solve",
+                      std::int64_t{rollouts[level]},
+                      1.0,
+                      1e12,
+                      {}});
+    schema.push_back({"max_bellman_updates" + level_suffix(level),
+                      ParameterType::kInt,
+                      name + " Bellman backups per subtask solve",
+                      std::int64_t{budgets[level]},
+                      1.0,
+                      1e12,
+                      {}});
+  }
+  return schema;
+}
+
+void AmdpPlanner::configure(const PluginContext& context, const ParameterValues& parameters) {
+  heuristic_ =
+      parameters.get_string("heuristic") == "manhattan" ? Heuristic::kManhattan : Heuristic::kNone;
+  max_steps_ = static_cast<int>(parameters.get_int("max_steps"));
+  max_abstract_actions_ = static_cast<int>(parameters.get_int("max_abstract_actions"));
+  for (int level = 0; level < kNumLevels; ++level) {
+    SolveLimits& limits = limits_.solve[level];
+    limits.max_depth = static_cast<int>(parameters.get_int("max_depth" + level_suffix(level)));
+    limits.max_rollouts =
+        static_cast<int>(parameters.get_int("max_rollouts" + level_suffix(level)));
+    limits.max_bellman_updates = parameters.get_int("max_bellman_updates" + level_suffix(level));
+  }
+  const std::string& subtask_planner = parameters.get_string("subtask_planner");
+  if (!context.make_planner) {
+    throw std::invalid_argument(
+        "amdp: the plugin context cannot create planners, so the "
+        "subtask planner '" +
+        subtask_planner + "' cannot be made");
+  }
+  std::map<std::string, ParameterValue> subtask_parameters;
+  if (subtask_planner == "brtdp") {
+    subtask_parameters["heuristic"] =
+        std::string(heuristic_ == Heuristic::kManhattan ? "manhattan" : "none");
+    subtask_parameters["max_diff"] = parameters.get_double("max_diff");
+    subtask_parameters["seed"] = parameters.get_int("seed");
+  }
+  subtask_planner_ = context.make_planner(subtask_planner, subtask_parameters);
+  solver_ = subtask_planner_ ? subtask_planner_->mdp_solver() : nullptr;
+  if (solver_ == nullptr) {
+    throw std::invalid_argument("amdp: subtask_planner '" + subtask_planner +
+                                "' is not a flat MDP solver (its mdp_solver() is null)");
+  }
+}
+
+// One plan() call: the simulated world state and the plan being built.
+class AmdpPlanner::Run {
+ public:
+  Run(const AmdpPlanner& planner, const PlanningProblem& problem)
+      : planner_(planner),
+        problem_(problem),
+        hierarchy_(*problem.hierarchy),
+        state_(problem.start) {}
+
+  // Reaches `goal` (evaluated at goal.level) by planning at `level`; false = failure set.
+  bool achieve(Level level, const Goal& goal, int depth) {
+    if (hierarchy_.holds(goal, state_)) return true;
+    if (level == Level::kL0) return achieve_with_primitives(goal, depth);
+
+    std::unique_ptr<LevelMdp> mdp;
+    std::unique_ptr<MdpPolicy> policy;
+    for (int taken = 0;; ++taken) {
+      if (hierarchy_.holds(goal, state_)) return true;
+      if (taken >= planner_.max_abstract_actions_) {
+        return fail("planning " + to_string(goal) + " at " + to_string(level) +
+                    ": no progress after " + std::to_string(taken) + " abstract actions");
+      }
+      StateKey key = mdp ? mdp->key_of(state_) : 0;
+      // Plan (again) when the true state left the part of the abstract MDP already solved.
+      if (!mdp || policy->lower(key) <= 0.0) {
+        if (!solve(level, goal, &mdp, &policy)) return false;
+        key = mdp->initial_state();
+        if (policy->lower(key) <= 0.0) {
+          return fail("planning " + to_string(goal) + " at " + to_string(level) +
+                      ": no plan from " + mdp->state_name(key) + " (" +
+                      std::to_string(policy->bellman_updates()) + " backups)");
+        }
+      }
+      const int action = policy->action(key);
+      if (action < 0)
+        return fail("no applicable " + to_string(level) + " action in " + mdp->state_name(key));
+      const Goal subgoal = hierarchy_.subtask_goal(*mdp, key, action);
+      plan_.trace.push_back(std::string(2 * depth, ' ') + to_string(level) + " " +
+                            mdp->action_name(action));
+      if (!achieve(static_cast<Level>(static_cast<int>(level) - 1), subgoal, depth + 1)) {
+        return false;
+      }
+      if (mdp->key_of(state_) == key && !hierarchy_.holds(goal, state_)) {
+        return fail(to_string(level) + " " + mdp->action_name(action) +
+                    " left the abstract "
+                    "state " +
+                    mdp->state_name(key) + " unchanged");
+      }
+    }
+  }
+
+  Plan finish(std::chrono::steady_clock::time_point started) {
+    plan_.solved = plan_.failure.empty();
+    plan_.stats.plan_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
+    return std::move(plan_);
+  }
+
+  bool fail(const std::string& why) {
+    if (plan_.failure.empty()) plan_.failure = "amdp: " + why;
+    return false;
+  }
+
+ private:
+  bool solve(Level level, const Goal& goal, std::unique_ptr<LevelMdp>* mdp,
+             std::unique_ptr<MdpPolicy>* policy) {
+    if (problem_.cancelled && problem_.cancelled()) return fail("cancelled");
+    std::unique_ptr<LevelMdp> fresh_mdp =
+        hierarchy_.make_mdp(level, goal, state_, planner_.heuristic_);
+    std::unique_ptr<MdpPolicy> fresh_policy =
+        planner_.solver_->solve(*fresh_mdp, planner_.limits_.solve[static_cast<int>(level)]);
+    plan_.stats.bellman_updates += fresh_policy->bellman_updates();
+    plan_.stats.rollouts += fresh_policy->rollouts();
+    ++plan_.stats.subtasks;
+    // The old policy may point at the old MDP: replace the policy first.
+    *policy = std::move(fresh_policy);
+    *mdp = std::move(fresh_mdp);
+    return true;
+  }
+
+  bool achieve_with_primitives(const Goal& goal, int depth) {
+    std::unique_ptr<LevelMdp> mdp;
+    std::unique_ptr<MdpPolicy> policy;
+    if (!solve(Level::kL0, goal, &mdp, &policy)) return false;
+    StateKey key = mdp->initial_state();
+    const std::size_t first_step = plan_.steps.size();
+    while (!mdp->is_terminal(key)) {
+      if (static_cast<int>(plan_.steps.size()) >= planner_.max_steps_) {
+        return fail("step limit " + std::to_string(planner_.max_steps_) +
+                    " reached in L0 subtask " + to_string(goal));
+      }
+      if (policy->lower(key) <= 0.0) {
+        return fail(to_string(goal) + " over L0: no path found from " + mdp->state_name(key) +
+                    " (" + std::to_string(policy->bellman_updates()) + " backups)");
+      }
+      const int action = policy->action(key);
+      if (action < 0) return fail("no applicable L0 action in " + mdp->state_name(key));
+      const PrimitiveAction primitive = mdp->primitive_of(action);
+      state_ = hierarchy_.step(state_, primitive);
+      plan_.steps.push_back(PlanStep{primitive, state_});
+      key = mdp->key_of(state_);
+    }
+    plan_.trace.push_back(std::string(2 * depth, ' ') + "L0 " + label_of(goal) + ": " +
+                          std::to_string(plan_.steps.size() - first_step) + " primitives");
+    return true;
+  }
+
+  const AmdpPlanner& planner_;
+  const PlanningProblem& problem_;
+  const TaskHierarchy& hierarchy_;
+  WorldState state_;
+  Plan plan_;
+};
+
+Plan AmdpPlanner::plan(const PlanningProblem& problem) {
+  const auto started = std::chrono::steady_clock::now();
+  if (problem.hierarchy == nullptr || solver_ == nullptr) {
+    Plan plan;
+    plan.failure = problem.hierarchy == nullptr ? "amdp: no task hierarchy"
+                                                : "amdp: plan() before configure()";
+    return plan;
+  }
+  Run run(*this, problem);
+  try {
+    run.achieve(problem.goal.level, problem.goal, 0);
+  } catch (const std::exception& error) {
+    run.fail(error.what());
+  }
+  return run.finish(started);
+}
+
+}  // namespace strata::amdp
+
+STRATA_PLUGIN(strata::amdp::AmdpPlanner, kPlanner, "amdp", "1.0.0",
+              "top-down AMDP through the task hierarchy; subtasks solved by a flat planner "
+              "(BRTDP by default) with or without the L0 Manhattan heuristic (AMDP / NH)")

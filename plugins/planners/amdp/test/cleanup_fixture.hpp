@@ -1,0 +1,58 @@
+#pragma once
+// Shared by the planner tests on the Cleanup World: the shipped worlds, the planners they
+// configure (through the real plugin loader), the 22 attested goals and a BFS for optimal lengths.
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "strata/planner.hpp"
+#include "strata/runtime/binder.hpp"
+#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/runtime/plugin_loader.hpp"
+#include "strata/runtime/world_config.hpp"
+
+namespace strata::planner_test {
+
+/// The (level, lifted label) pairs attested in the paper's corpus (grounders-and-data.md §1.2):
+/// the domain's vocabulary, not corpus text.
+std::vector<std::pair<Level, std::string>> attested_goals();
+
+/// worlds/<name> in the source tree.
+std::filesystem::path world_file(const std::string& name);
+
+/// A world config, its hierarchy and planners created by ID from it.
+class PlanningWorld {
+ public:
+  explicit PlanningWorld(const std::string& world_name);
+  const WorldConfig& config() const { return config_; }
+  const CleanupHierarchy& hierarchy() const { return *hierarchy_; }
+  WorldState start() const { return initial_state(config_.map); }
+  /// Creates the planner of a world-config ID (amdp, nh, base).
+  PluginPtr<Planner> planner(const std::string& id);
+  /// Any plugin by name with explicit parameters.
+  PluginPtr<Planner> planner_plugin(const std::string& plugin,
+                                    const std::map<std::string, ParameterValue>& parameters);
+  Goal bind(Level level, const std::string& label) const;
+  PluginLoader& loader() { return loader_; }
+
+ private:
+  PluginContext context();
+
+  PluginLoader loader_;
+  WorldConfig config_;
+  std::unique_ptr<CleanupHierarchy> hierarchy_;
+};
+
+/// Fewest primitives that make `goal` hold from `start` (breadth-first over L0); -1 if none.
+int shortest_plan_length(const TaskHierarchy& hierarchy, const Goal& goal, const WorldState& start);
+
+/// Empty if replaying `plan` from `start` with the exact dynamics matches every expected state
+/// and ends in a goal state; else what went wrong.
+std::string check_plan(const TaskHierarchy& hierarchy, const Goal& goal, const WorldState& start,
+                       const Plan& plan);
+
+}  // namespace strata::planner_test
