@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// A client of the DDS bridge (used by `strata send`, `strata watch`, the bridge benchmark and
+/// the tests): sends commands and receives results, statuses and poses.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "strata/body.hpp"
+#include "strata/bridge.hpp"
+#include "strata_dds/participant.hpp"
+
+namespace strata::dds {
+
+/// One thing a client heard.
+struct ClientEvent {
+  enum class Kind { kStatus, kResult, kPose };
+  Kind kind = Kind::kStatus;
+  std::string id;  ///< command id (status and result)
+  CommandStatus status = CommandStatus::kReceived;
+  std::string message;   ///< status message
+  CommandResult result;  ///< kResult
+  BodyPose pose;         ///< kPose
+  double stamp_s = 0.0;  ///< the sender's wall-clock time
+};
+
+struct ClientOptions {
+  NetworkOptions network;
+  std::string name = "strata-client";  ///< sent with each request, for the server's logs
+  bool listen_to_poses = false;
+  /// Resend a request when nothing about it was heard for this long (the server answers a
+  /// resend with what it last said, so resending is harmless).
+  std::chrono::milliseconds resend_after{500};
+};
+
+/// The answer to one request.
+struct CallOutcome {
+  bool answered = false;  ///< a (final, if asked) result arrived before the timeout
+  CommandResult result;
+  int resends = 0;
+};
+
+class BridgeClient {
+ public:
+  /// Throws DdsError / std::invalid_argument when the participant cannot be made.
+  explicit BridgeClient(ClientOptions options);
+  ~BridgeClient();
+  BridgeClient(const BridgeClient&) = delete;
+  BridgeClient& operator=(const BridgeClient&) = delete;
+
+  /// Waits until a server's request reader and its result and status writers are matched.
+  bool wait_for_server(std::chrono::milliseconds timeout);
+  /// A fresh id: "<name>-<pid>-<random>-<n>".
+  std::string next_id();
+  /// Publishes on rt/strata/request.
+  void send(const CommandRequest& request);
+  /// Publishes plain text on rt/strata/command, as `ros2 topic pub` would.
+  void send_text(const std::string& text);
+  /// Waits up to `timeout` for events and returns those that arrived (maybe none).
+  std::vector<ClientEvent> receive(std::chrono::milliseconds timeout);
+  /// Sends `request` (it needs an id) and waits for its result: the first one, or with
+  /// `until_final` the one with a final status. Every event about it goes to `on_event`.
+  CallOutcome call(const CommandRequest& request, bool until_final,
+                   std::chrono::milliseconds timeout,
+                   const std::function<void(const ClientEvent&)>& on_event = {});
+
+  int domain_id() const { return participant_->domain_id(); }
+
+ private:
+  void take_results(std::vector<ClientEvent>* events);
+  void take_statuses(std::vector<ClientEvent>* events);
+  void take_poses(std::vector<ClientEvent>* events);
+
+  ClientOptions options_;
+  std::unique_ptr<Participant> participant_;
+  dds_entity_t request_writer_ = 0;
+  dds_entity_t command_writer_ = 0;
+  dds_entity_t result_reader_ = 0;
+  dds_entity_t status_reader_ = 0;
+  dds_entity_t pose_reader_ = 0;
+  dds_entity_t waitset_ = 0;
+  std::string id_prefix_;
+  std::uint64_t next_id_ = 1;
+};
+
+}  // namespace strata::dds

@@ -1,0 +1,78 @@
+#pragma once
+/// @file
+/// The "dds" bridge plugin: commands in over Cyclone DDS (ROS 2 std_msgs/String on
+/// rt/strata/command, or strata_msgs/CommandRequest with a client-chosen id on
+/// rt/strata/request), results, statuses and poses out.
+
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "strata/bridge.hpp"
+#include "strata_dds/participant.hpp"
+
+namespace strata::dds {
+
+class DdsBridge final : public Bridge {
+ public:
+  DdsBridge();
+  ~DdsBridge() override;
+
+  static ParameterSchema parameter_schema();
+
+  void configure(const PluginContext& context, const ParameterValues& parameters) override;
+  void cleanup() override;
+
+  void poll(std::vector<CommandRequest>* incoming, std::chrono::milliseconds timeout) override;
+  void publish_status(const std::string& id, CommandStatus status,
+                      const std::string& message) override;
+  void publish_result(const CommandResult& result) override;
+  void publish_pose(const BodySample& sample) override;
+
+ private:
+  /// What was last said about a request id, so a client's resend gets it again.
+  struct Answered {
+    CommandStatus status = CommandStatus::kReceived;
+    std::string status_message;
+    std::unique_ptr<CommandResult> result;
+  };
+
+  void take_commands(std::vector<CommandRequest>* incoming);
+  void take_requests(std::vector<CommandRequest>* incoming);
+  /// Checks, dedupes and acknowledges one request; appends it when it is new and well formed.
+  void admit(CommandRequest request, std::vector<CommandRequest>* incoming);
+  /// For a request id already answered: publishes the last status and result again.
+  bool repeat_answer(const std::string& id);
+  void reject(const CommandRequest& request, const std::string& message);
+  void write_status(const std::string& id, CommandStatus status, const std::string& message);
+  void write_result(const CommandResult& result);
+  Answered& remember(const std::string& id);
+  std::string generated_id();
+
+  std::unique_ptr<Participant> participant_;
+  dds_entity_t command_reader_ = 0;
+  dds_entity_t request_reader_ = 0;
+  dds_entity_t result_writer_ = 0;
+  dds_entity_t status_writer_ = 0;
+  dds_entity_t pose_writer_ = 0;
+  dds_entity_t cmd_vel_writer_ = 0;  ///< 0 unless publish_cmd_vel
+  dds_entity_t waitset_ = 0;
+
+  std::size_t max_command_bytes_ = 4096;
+  std::size_t remembered_ids_ = 4096;
+  double pose_period_s_ = 0.0;
+  std::string frame_id_ = "map";
+  std::string id_prefix_;
+  std::uint64_t next_id_ = 1;
+
+  std::mutex mutex_;  ///< guards answered_, answer_order_ and last_pose_time_
+  std::unordered_map<std::string, Answered> answered_;
+  std::deque<std::string> answer_order_;
+  std::chrono::steady_clock::time_point last_pose_time_{};
+};
+
+}  // namespace strata::dds

@@ -1,0 +1,218 @@
+#include "strata_dds/bridge_client.hpp"
+
+#include <unistd.h>
+
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "strata_dds/messages.hpp"
+
+namespace strata::dds {
+
+namespace {
+
+constexpr std::size_t kTakeBatch = 64;
+
+double seconds_of(const builtin_interfaces_msg_dds__Time_& stamp) {
+  return static_cast<double>(stamp.sec) + 1e-9 * static_cast<double>(stamp.nanosec);
+}
+
+}  // namespace
+
+BridgeClient::BridgeClient(ClientOptions options) : options_(std::move(options)) {
+  participant_ = std::make_unique<Participant>(options_.network);
+  const dds_entity_t pp = participant_->handle();
+  // Keep-all readers: a client must not lose the answer it waits for behind other clients'.
+  const auto answers_qos = reliable_keep_all_qos(DDS_LENGTH_UNLIMITED);
+  const auto writer_qos = reliable_keep_all_qos(DDS_LENGTH_UNLIMITED);
+  const auto ros_qos = ros_default_qos();
+  request_writer_ = check_dds(
+      dds_create_writer(
+          pp, participant_->topic(strata_msgs_msg_dds__CommandRequest__desc, kRequestTopic),
+          writer_qos->get(), nullptr),
+      "creating the writer of " + std::string(kRequestTopic));
+  command_writer_ = check_dds(
+      dds_create_writer(pp, participant_->topic(std_msgs_msg_dds__String__desc, kCommandTopic),
+                        ros_qos->get(), nullptr),
+      "creating the writer of " + std::string(kCommandTopic));
+  result_reader_ =
+      check_dds(dds_create_reader(
+                    pp, participant_->topic(strata_msgs_msg_dds__CommandResult__desc, kResultTopic),
+                    answers_qos->get(), nullptr),
+                "creating the reader of " + std::string(kResultTopic));
+  status_reader_ =
+      check_dds(dds_create_reader(
+                    pp, participant_->topic(strata_msgs_msg_dds__CommandStatus__desc, kStatusTopic),
+                    answers_qos->get(), nullptr),
+                "creating the reader of " + std::string(kStatusTopic));
+  waitset_ = check_dds(dds_create_waitset(pp), "creating a DDS waitset");
+  std::vector<dds_entity_t> readers{result_reader_, status_reader_};
+  if (options_.listen_to_poses) {
+    const auto pose_qos = sensor_data_qos();
+    pose_reader_ =
+        check_dds(dds_create_reader(
+                      pp, participant_->topic(geometry_msgs_msg_dds__PoseStamped__desc, kPoseTopic),
+                      pose_qos->get(), nullptr),
+                  "creating the reader of " + std::string(kPoseTopic));
+    readers.push_back(pose_reader_);
+  }
+  for (const dds_entity_t reader : readers) {
+    const dds_entity_t condition =
+        check_dds(dds_create_readcondition(reader, DDS_ANY_STATE), "creating a read condition");
+    check_dds(dds_waitset_attach(waitset_, condition, reader), "attaching to the DDS waitset");
+  }
+  std::random_device entropy;
+  std::ostringstream prefix;
+  prefix << options_.name << "-" << ::getpid() << "-" << std::hex << (entropy() & 0xffff) << "-";
+  id_prefix_ = prefix.str();
+}
+
+BridgeClient::~BridgeClient() = default;
+
+bool BridgeClient::wait_for_server(const std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    dds_publication_matched_status_t requests{};
+    dds_subscription_matched_status_t results{};
+    dds_subscription_matched_status_t statuses{};
+    dds_get_publication_matched_status(request_writer_, &requests);
+    dds_get_subscription_matched_status(result_reader_, &results);
+    dds_get_subscription_matched_status(status_reader_, &statuses);
+    if (requests.current_count > 0 && results.current_count > 0 && statuses.current_count > 0) {
+      return true;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+std::string BridgeClient::next_id() {
+  return id_prefix_ + std::to_string(next_id_++);
+}
+
+void BridgeClient::send(const CommandRequest& request) {
+  const std::string client = request.client.empty() ? options_.name : request.client;
+  strata_msgs_msg_dds__CommandRequest_ sample{};
+  sample.id = const_cast<char*>(request.id.c_str());
+  sample.text = const_cast<char*>(request.text.c_str());
+  sample.is_goal = request.is_goal;
+  sample.client = const_cast<char*>(client.c_str());
+  check_dds(dds_write(request_writer_, &sample), "publishing on " + std::string(kRequestTopic));
+}
+
+void BridgeClient::send_text(const std::string& text) {
+  std_msgs_msg_dds__String_ sample{};
+  sample.data = const_cast<char*>(text.c_str());
+  check_dds(dds_write(command_writer_, &sample), "publishing on " + std::string(kCommandTopic));
+}
+
+std::vector<ClientEvent> BridgeClient::receive(const std::chrono::milliseconds timeout) {
+  std::vector<ClientEvent> events;
+  take_statuses(&events);
+  take_results(&events);
+  if (pose_reader_ != 0) take_poses(&events);
+  if (!events.empty()) return events;
+  dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(std::max<std::int64_t>(0, timeout.count())));
+  take_statuses(&events);
+  take_results(&events);
+  if (pose_reader_ != 0) take_poses(&events);
+  return events;
+}
+
+void BridgeClient::take_results(std::vector<ClientEvent>* events) {
+  void* samples[kTakeBatch] = {};
+  dds_sample_info_t infos[kTakeBatch];
+  for (;;) {
+    const dds_return_t count = dds_take(result_reader_, samples, infos, kTakeBatch, kTakeBatch);
+    if (count <= 0) return;
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto* sample = static_cast<const strata_msgs_msg_dds__CommandResult_*>(samples[i]);
+      ClientEvent event;
+      event.kind = ClientEvent::Kind::kResult;
+      event.result = result_from_sample(*sample);
+      event.id = event.result.id;
+      event.status = event.result.status;
+      event.message = event.result.message;
+      event.stamp_s = seconds_of(sample->stamp);
+      events->push_back(std::move(event));
+    }
+    dds_return_loan(result_reader_, samples, count);
+  }
+}
+
+void BridgeClient::take_statuses(std::vector<ClientEvent>* events) {
+  void* samples[kTakeBatch] = {};
+  dds_sample_info_t infos[kTakeBatch];
+  for (;;) {
+    const dds_return_t count = dds_take(status_reader_, samples, infos, kTakeBatch, kTakeBatch);
+    if (count <= 0) return;
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto* sample = static_cast<const strata_msgs_msg_dds__CommandStatus_*>(samples[i]);
+      ClientEvent event;
+      event.kind = ClientEvent::Kind::kStatus;
+      event.id = sample->id == nullptr ? "" : sample->id;
+      event.status = status_from_code(sample->status).value_or(CommandStatus::kFailed);
+      event.message = sample->message == nullptr ? "" : sample->message;
+      event.stamp_s = seconds_of(sample->stamp);
+      events->push_back(std::move(event));
+    }
+    dds_return_loan(status_reader_, samples, count);
+  }
+}
+
+void BridgeClient::take_poses(std::vector<ClientEvent>* events) {
+  void* samples[kTakeBatch] = {};
+  dds_sample_info_t infos[kTakeBatch];
+  for (;;) {
+    const dds_return_t count = dds_take(pose_reader_, samples, infos, kTakeBatch, kTakeBatch);
+    if (count <= 0) return;
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto* sample = static_cast<const geometry_msgs_msg_dds__PoseStamped_*>(samples[i]);
+      ClientEvent event;
+      event.kind = ClientEvent::Kind::kPose;
+      event.pose = pose_from_sample(*sample);
+      event.stamp_s = seconds_of(sample->header.stamp);
+      events->push_back(std::move(event));
+    }
+    dds_return_loan(pose_reader_, samples, count);
+  }
+}
+
+CallOutcome BridgeClient::call(const CommandRequest& request, const bool until_final,
+                               const std::chrono::milliseconds timeout,
+                               const std::function<void(const ClientEvent&)>& on_event) {
+  CallOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + timeout;
+  auto last_heard = start;
+  send(request);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto now = std::chrono::steady_clock::now();
+    const auto wait =
+        std::min(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now),
+                 options_.resend_after);
+    for (const ClientEvent& event : receive(std::max(wait, std::chrono::milliseconds(1)))) {
+      if (event.kind == ClientEvent::Kind::kPose || event.id != request.id) continue;
+      last_heard = std::chrono::steady_clock::now();
+      if (on_event) on_event(event);
+      if (event.kind == ClientEvent::Kind::kResult &&
+          (!until_final || is_terminal(event.result.status))) {
+        outcome.answered = true;
+        outcome.result = event.result;
+        return outcome;
+      }
+    }
+    if (std::chrono::steady_clock::now() - last_heard >= options_.resend_after) {
+      send(request);
+      ++outcome.resends;
+      last_heard = std::chrono::steady_clock::now();
+    }
+  }
+  return outcome;
+}
+
+}  // namespace strata::dds

@@ -1,0 +1,311 @@
+#include "strata/runtime/command_server.hpp"
+
+#include <cctype>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "strata/goal.hpp"
+#include "strata/level.hpp"
+#include "strata/runtime/session.hpp"
+
+namespace strata {
+
+namespace {
+
+double milliseconds_since(const std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+/// A grounded command waiting for the worker.
+struct QueuedCommand {
+  CommandRequest request;
+  std::string goal_text;  ///< what Session::run binds at execution time
+  CommandResult answer;   ///< the grounding answer, completed with the run's figures
+};
+
+struct CommandServer::Impl {
+  Impl(Session& session_in, Bridge& bridge_in, CommandServerOptions options_in)
+      : session(session_in), bridge(bridge_in), options(std::move(options_in)) {}
+
+  void handle(CommandRequest request);
+  void stop_running(const CommandRequest& request);
+  /// Fills `answer` from grounding or binding; false (with answer.message) when rejected.
+  bool ground(const CommandRequest& request, CommandResult* answer, std::string* goal_text);
+  void reject(CommandResult answer, const std::string& message);
+  void work();
+  void execute(QueuedCommand command);
+  void log(const std::string& line) const {
+    if (options.log) options.log(line);
+  }
+
+  Session& session;
+  Bridge& bridge;
+  const CommandServerOptions options;
+
+  mutable std::mutex mutex;  ///< guards queue, stopping, running_id, counters
+  std::condition_variable wake;
+  std::deque<QueuedCommand> queue;
+  bool stopping = false;
+  std::string running_id;
+  std::atomic<bool> preempt_running{false};
+  CommandServerCounters counters;
+  std::thread worker;
+};
+
+bool CommandServer::is_stop_text(const std::string& text) {
+  std::string word;
+  for (const char c : text) {
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else if (!std::isspace(static_cast<unsigned char>(c)) &&
+               !std::ispunct(static_cast<unsigned char>(c))) {
+      return false;
+    }
+  }
+  return word == "stop" || word == "cancel";
+}
+
+CommandServer::CommandServer(Session& session, Bridge& bridge, CommandServerOptions options)
+    : impl_(std::make_unique<Impl>(session, bridge, std::move(options))) {
+  impl_->worker = std::thread([impl = impl_.get()] { impl->work(); });
+}
+
+CommandServer::~CommandServer() {
+  std::deque<QueuedCommand> dropped;
+  {
+    const std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stopping = true;
+    impl_->preempt_running = true;
+    dropped.swap(impl_->queue);
+  }
+  impl_->wake.notify_all();
+  impl_->worker.join();
+  for (QueuedCommand& command : dropped) {
+    command.answer.status = CommandStatus::kPreempted;
+    command.answer.message = "the server stopped before this command ran";
+    impl_->bridge.publish_status(command.request.id, CommandStatus::kPreempted,
+                                 command.answer.message);
+    impl_->bridge.publish_result(command.answer);
+  }
+}
+
+void CommandServer::serve_once() {
+  std::vector<CommandRequest> incoming;
+  impl_->bridge.poll(&incoming, impl_->options.poll_timeout);
+  for (CommandRequest& request : incoming) impl_->handle(std::move(request));
+}
+
+void CommandServer::serve(const std::atomic<bool>& stop) {
+  while (!stop.load()) serve_once();
+}
+
+CommandServerCounters CommandServer::counters() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->counters;
+}
+
+void CommandServer::Impl::handle(CommandRequest request) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++counters.received;
+  }
+  if (!request.is_goal && is_stop_text(request.text)) {
+    stop_running(request);
+    return;
+  }
+  CommandResult answer;
+  std::string goal_text;
+  const bool understood = ground(request, &answer, &goal_text);
+  answer.status = CommandStatus::kGrounded;
+  if (!understood) {
+    const std::string message = answer.message;
+    reject(std::move(answer), message);
+    return;
+  }
+  if (options.ground_only) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++counters.grounded;
+    }
+    bridge.publish_status(request.id, CommandStatus::kGrounded, answer.grounded);
+    bridge.publish_result(answer);
+    return;
+  }
+  std::size_t waiting = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    waiting = queue.size();
+  }
+  // Only this thread adds to the queue, so the room seen here is still there below.
+  if (waiting >= options.queue_depth) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++counters.queue_full;
+    }
+    reject(std::move(answer), "queue full (" + std::to_string(waiting) +
+                                  " commands waiting; the limit is queue_depth " +
+                                  std::to_string(options.queue_depth) + ")");
+    return;
+  }
+  bridge.publish_status(request.id, CommandStatus::kGrounded, answer.grounded);
+  bridge.publish_result(answer);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++counters.grounded;
+    queue.push_back(QueuedCommand{std::move(request), std::move(goal_text), std::move(answer)});
+  }
+  wake.notify_one();
+}
+
+void CommandServer::Impl::stop_running(const CommandRequest& request) {
+  std::string message;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (running_id.empty()) {
+      message = "nothing is running";
+    } else {
+      preempt_running = true;
+      message = "preempting " + running_id;
+    }
+  }
+  log(request.id + ": " + request.text + " -> " + message);
+  CommandResult result;
+  result.id = request.id;
+  result.text = request.text;
+  result.status = CommandStatus::kSucceeded;
+  result.message = message;
+  bridge.publish_status(request.id, CommandStatus::kSucceeded, message);
+  bridge.publish_result(result);
+}
+
+bool CommandServer::Impl::ground(const CommandRequest& request, CommandResult* answer,
+                                 std::string* goal_text) {
+  answer->id = request.id;
+  answer->text = request.text;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (request.is_goal) {
+      const Goal lifted = parse_goal(request.text);
+      const Goal grounded = session.bind(request.text);
+      answer->ground_ms = milliseconds_since(start);
+      answer->level = to_string(lifted.level);
+      answer->lifted = label_of(lifted);
+      answer->grounded = to_string(grounded);
+      answer->probability = 1.0;
+      *goal_text = request.text;
+      return true;
+    }
+    const GroundingReport report = session.ground(request.text, 5);
+    answer->ground_ms = report.ground_ms > 0.0 ? report.ground_ms : milliseconds_since(start);
+    if (!report.hypotheses.empty()) {
+      answer->level = to_string(report.lifted.level);
+      answer->lifted = label_of(report.lifted);
+      answer->grounded = report.accepted ? to_string(report.grounded) : "";
+      answer->probability = report.probability;
+    }
+    for (std::size_t i = 1; i < report.hypotheses.size(); ++i) {
+      const GroundingHypothesis& hypothesis = report.hypotheses[i];
+      answer->alternatives.push_back(
+          {to_string(hypothesis.level), hypothesis.label, hypothesis.probability});
+    }
+    if (!report.accepted) {
+      answer->message = report.message.empty() ? "not understood" : report.message;
+      return false;
+    }
+    *goal_text = to_string(report.lifted);
+    return true;
+  } catch (const std::exception& error) {
+    answer->ground_ms = milliseconds_since(start);
+    answer->message = error.what();
+    return false;
+  }
+}
+
+void CommandServer::Impl::reject(CommandResult answer, const std::string& message) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++counters.rejected;
+  }
+  log(answer.id + ": rejected: " + message);
+  answer.status = CommandStatus::kRejected;
+  answer.message = message;
+  bridge.publish_status(answer.id, CommandStatus::kRejected, message);
+  bridge.publish_result(answer);
+}
+
+void CommandServer::Impl::work() {
+  for (;;) {
+    QueuedCommand command;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      wake.wait(lock, [&] { return stopping || !queue.empty(); });
+      if (stopping) return;
+      command = std::move(queue.front());
+      queue.pop_front();
+      running_id = command.request.id;
+      preempt_running = false;
+    }
+    execute(std::move(command));
+    const std::lock_guard<std::mutex> lock(mutex);
+    running_id.clear();
+  }
+}
+
+void CommandServer::Impl::execute(QueuedCommand command) {
+  const std::string id = command.request.id;
+  CommandStatus last_status = CommandStatus::kPlanning;
+  bridge.publish_status(id, CommandStatus::kPlanning, command.goal_text);
+  RunRequest run;
+  run.goal = command.goal_text;
+  run.cancelled = [this] { return preempt_running.load(); };
+  // The session may report its own phases; pass planning/executing on, once per change.
+  run.on_status = [&](const CommandStatus status, const std::string& message) {
+    if ((status == CommandStatus::kPlanning || status == CommandStatus::kExecuting) &&
+        status != last_status) {
+      last_status = status;
+      bridge.publish_status(id, status, message);
+    }
+  };
+  run.on_sample = [this](const BodySample& sample) { bridge.publish_pose(sample); };
+  CommandResult result = std::move(command.answer);
+  try {
+    const RunReport report = session.run(run);
+    result.plan_ms = report.plan_ms;
+    result.execute_ms = report.execute_ms;
+    result.steps = report.steps;
+    if (report.reached) {
+      result.status = CommandStatus::kSucceeded;
+      result.message = "reached " + to_string(report.grounded);
+    } else if (report.preempted) {
+      result.status = CommandStatus::kPreempted;
+      result.message = "preempted";
+    } else {
+      result.status = CommandStatus::kFailed;
+      result.message = report.failure.empty() ? "goal not reached" : report.failure;
+    }
+    BodySample final_sample;
+    final_sample.pose = report.final_pose;
+    bridge.publish_pose(final_sample);
+  } catch (const std::exception& error) {
+    result.status = CommandStatus::kFailed;
+    result.message = error.what();
+  }
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (result.status == CommandStatus::kSucceeded) ++counters.succeeded;
+    if (result.status == CommandStatus::kFailed) ++counters.failed;
+    if (result.status == CommandStatus::kPreempted) ++counters.preempted;
+  }
+  log(id + ": " + to_string(result.status) + ": " + result.message);
+  bridge.publish_status(id, result.status, result.message);
+  bridge.publish_result(result);
+}
+
+}  // namespace strata
