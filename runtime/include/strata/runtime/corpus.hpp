@@ -27,7 +27,7 @@ struct CorpusLevel {
 };
 
 /// A corpus: L0, L1 and L2 (any level may be empty in a user corpus).
-struct Corpus {
+struct STRATA_EXPORT Corpus {
   std::filesystem::path directory;
   std::array<CorpusLevel, kNumLevels> levels;
 

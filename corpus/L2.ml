@@ -1,0 +1,63 @@
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsRed
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+agentInRegion agent0 roomIsGreen
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsBlue
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
+agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen
