@@ -141,7 +141,7 @@ Goal lift_goal(const Goal& grounded, const WorldMap& map) {
     for (const RoomSpec& room : map.rooms)
       same_colour += lower(room.colour) == lower(named->colour);
     if (same_colour != 1) continue;  // not expressible by attribute; keep the name
-    std::string colour = lower(named->colour);
+    std::string colour = named->colour;
     colour[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(colour[0])));
     atom.region = kAttributePrefix + colour;
   }
