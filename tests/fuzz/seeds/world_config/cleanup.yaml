@@ -1,0 +1,25 @@
+# The Cleanup World of the paper (Arumugam et al., RSS 2017): 9x9 cells, three rooms, two doors.
+name: cleanup
+grid: {width: 9, height: 9, cell_size_m: 0.3048}
+rooms:            # top, left, bottom, right inclusive; boundary = walls; list order = room0, room1, ...
+  - {name: room0, colour: red,   top: 4, left: 0, bottom: 0, right: 8}
+  - {name: room1, colour: green, top: 8, left: 0, bottom: 4, right: 4}
+  - {name: room2, colour: blue,  top: 8, left: 4, bottom: 4, right: 8}
+doors:
+  - {name: door0, top: 4, left: 6, bottom: 4, right: 6}
+  - {name: door1, top: 4, left: 2, bottom: 4, right: 2}
+blocks:
+  - {name: block0, shape: chair, colour: red, x: 2, y: 2}
+agent: {name: agent0, x: 6, y: 6, facing: south}
+planners:
+  amdp: {plugin: amdp, heuristic: manhattan}
+  nh:   {plugin: amdp, heuristic: none}
+  base: {plugin: brtdp}
+grounders:
+  single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
+bodies:
+  grid: {plugin: grid}
+bridges:
+  dds: {plugin: dds}
+defaults: {planner: amdp, grounder: single_rnn, body: grid, bridge: dds}
+run: {max_steps: 255, max_replans: 20, min_confidence: 0.0}
