@@ -24,6 +24,7 @@ std::string xml_escaped(const std::string& text) {
 }
 
 std::string file_uri(const std::filesystem::path& file) {
+  if (file.empty()) return "";
   return "file:" + xml_escaped(std::filesystem::absolute(file).lexically_normal().string());
 }
 

@@ -1,1 +1,13 @@
-# tests added below
+# Bridge tests: real DDS between real processes (`strata serve`, `strata send`, a pure C client).
+add_library(strata_dds_test_support STATIC child_process.cpp)
+target_include_directories(strata_dds_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(strata_dds_test_support PRIVATE
+  STRATA_DDS_TEST_CLI="$<TARGET_FILE:strata_cli>"
+  STRATA_DDS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STRATA_DDS_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+strata_add_test(dds_bridge_unit_test SOURCES bridge_unit_test.cpp LINK strata_dds_client TIMEOUT 60
+  LABELS dds)
+strata_add_test(dds_bridge_process_test SOURCES bridge_process_test.cpp
+  LINK strata_dds_client strata_dds_test_support
+  PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 300 LABELS dds)

@@ -1,0 +1,255 @@
+// The bridge between real processes on loopback: `strata serve` in one, clients in others
+// (the `strata send` program, or this test through the client library).
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "child_process.hpp"
+#include "strata_dds/bridge_client.hpp"
+#include "strata_dds/messages.hpp"
+
+namespace strata::dds::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr const char* kReachGoal = "L2 blockInRegion block0 roomIsGreen";
+/// Already true at the start of bridge_slow.yaml (the agent starts in the blue room).
+constexpr const char* kTrivialGoal = "L2 agentInRegion agent0 roomIsBlue";
+
+class BridgeProcessTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (strata_cli().empty()) GTEST_SKIP() << "STRATA_CLI is not set (run through ctest)";
+  }
+
+  /// Starts `strata serve WORLD` on `domain` and waits for it to listen.
+  void serve(const std::string& world, const int domain, std::vector<std::string> extra = {}) {
+    std::vector<std::string> argv{strata_cli(), "serve", test_world(world), "--domain",
+                                  std::to_string(domain)};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    server_ = std::make_unique<ChildProcess>(argv);
+    ASSERT_TRUE(server_->wait_for_stdout("ready", 60s)) << server_->stderr_text();
+  }
+
+  std::unique_ptr<BridgeClient> client(const int domain,
+                                       std::int64_t max_sample_bytes = 2 * 1024 * 1024) {
+    ClientOptions options;
+    options.network.domain_id = domain;
+    options.network.max_sample_bytes = max_sample_bytes;
+    options.name = "gtest";
+    auto made = std::make_unique<BridgeClient>(options);
+    EXPECT_TRUE(made->wait_for_server(20s)) << "no server on domain " << domain;
+    return made;
+  }
+
+  CallOutcome call(BridgeClient& bridge, const std::string& text, const bool is_goal,
+                   const bool until_final, const std::chrono::milliseconds timeout = 20s) {
+    CommandRequest request{bridge.next_id(), text, is_goal, ""};
+    return bridge.call(request, until_final, timeout);
+  }
+
+  std::unique_ptr<ChildProcess> server_;
+};
+
+TEST_F(BridgeProcessTest, StrataSendRunsAGoalToSuccessAndReportsEveryStatus) {
+  serve("bridge_goals.yaml", 141);
+  ChildProcess send(
+      {strata_cli(), "send", kReachGoal, "--goal", "--wait", "--json", "--domain", "141"});
+  const std::optional<int> exit_status = send.wait_for_exit(60s);
+  ASSERT_TRUE(exit_status.has_value()) << "strata send did not finish";
+  EXPECT_EQ(*exit_status, 0) << send.stdout_text() << send.stderr_text();
+  const std::string out = send.stdout_text();
+  for (const char* status : {"\"received\"", "\"grounded\"", "\"planning\"", "\"succeeded\""}) {
+    EXPECT_NE(out.find(status), std::string::npos) << "no " << status << " in\n" << out;
+  }
+  EXPECT_LT(out.find("\"received\""), out.find("\"grounded\""));
+  EXPECT_LT(out.find("\"grounded\""), out.find("\"succeeded\""));
+  EXPECT_NE(out.find("\"grounded\":\"L2 blockInRegion block0 room1\""), std::string::npos) << out;
+  EXPECT_TRUE(server_->running());
+}
+
+TEST_F(BridgeProcessTest, StrataSendExitStatusSaysRejectedAndNoServer) {
+  serve("bridge_goals.yaml", 142);
+  ChildProcess rejected({strata_cli(), "send", "L7 flyTo moon", "--goal", "--domain", "142"});
+  EXPECT_EQ(rejected.wait_for_exit(60s).value_or(-1), 1)
+      << rejected.stdout_text() << rejected.stderr_text();
+  EXPECT_NE(rejected.stdout_text().find("rejected"), std::string::npos);
+  ChildProcess nobody({strata_cli(), "send", "go north", "--domain", "143", "--discovery", "1"});
+  EXPECT_EQ(nobody.wait_for_exit(60s).value_or(-1), 3) << nobody.stderr_text();
+  EXPECT_NE(nobody.stderr_text().find("no Strata server found on DDS domain 143"),
+            std::string::npos);
+}
+
+TEST_F(BridgeProcessTest, RosStringCommandIsAnsweredWithAServerChosenId) {
+  serve("bridge_goals.yaml", 144);
+  auto bridge = client(144);
+  bridge->send_text("go north");
+  std::optional<CommandResult> result;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!result && std::chrono::steady_clock::now() < deadline) {
+    for (const ClientEvent& event : bridge->receive(200ms)) {
+      if (event.kind == ClientEvent::Kind::kResult && event.result.text == "go north")
+        result = event.result;
+    }
+  }
+  ASSERT_TRUE(result.has_value()) << "no result for a std_msgs/String command";
+  EXPECT_EQ(result->id.rfind("srv", 0), 0u) << result->id;
+  // This world has no grounder: natural language is refused with the reason, not dropped.
+  EXPECT_EQ(result->status, CommandStatus::kRejected);
+  EXPECT_NE(result->message.find("no grounder"), std::string::npos) << result->message;
+}
+
+TEST_F(BridgeProcessTest, MalformedAndOversizedPayloadsAreRejectedAndTheServerCarriesOn) {
+  serve("bridge_goals.yaml", 145);
+  auto bridge = client(145, 8 * 1024 * 1024);
+  const std::string megabyte(1 << 20, 'a');
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"", "empty"},
+      {"   \t ", "empty"},
+      {"go \xff\xfe north", "UTF-8"},
+      {"go \xc0\xaf north", "UTF-8"},      // overlong '/'
+      {"go \xed\xa0\x80 north", "UTF-8"},  // a UTF-16 surrogate
+      {"go\x01north", "control character"},
+      {megabyte, "bytes long"},
+  };
+  for (const auto& [text, expected] : cases) {
+    for (const bool is_goal : {false, true}) {
+      const CallOutcome outcome = call(*bridge, text, is_goal, false);
+      ASSERT_TRUE(outcome.answered) << "no answer for a malformed command (" << expected << ")";
+      EXPECT_EQ(outcome.result.status, CommandStatus::kRejected);
+      EXPECT_NE(outcome.result.message.find(expected), std::string::npos) << outcome.result.message;
+    }
+  }
+  // The same through the plain ROS 2 String topic (no id to match: look for the rejection).
+  bridge->send_text(megabyte);
+  bool rejected_plain = false;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!rejected_plain && std::chrono::steady_clock::now() < deadline) {
+    for (const ClientEvent& event : bridge->receive(200ms)) {
+      rejected_plain |= event.kind == ClientEvent::Kind::kResult &&
+                        event.result.status == CommandStatus::kRejected &&
+                        event.result.message.find("1048576 bytes") != std::string::npos;
+    }
+  }
+  EXPECT_TRUE(rejected_plain);
+  // A bad request id is refused too (and answered under a server id).
+  CommandRequest bad_id{std::string(300, 'x'), kReachGoal, true, ""};
+  bridge->send(bad_id);
+  // Larger than the server's max_sample_bytes: Cyclone drops it before Strata sees it.
+  CommandRequest huge{bridge->next_id(), std::string(3 << 20, 'b'), false, ""};
+  bridge->send(huge);
+  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(server_->running()) << server_->stderr_text();
+  const CallOutcome after = call(*bridge, kReachGoal, true, true);
+  ASSERT_TRUE(after.answered);
+  EXPECT_EQ(after.result.status, CommandStatus::kSucceeded) << after.result.message;
+}
+
+TEST_F(BridgeProcessTest, FullQueueRejectsWithAStatusAndEveryCommandIsAnswered) {
+  serve("bridge_slow.yaml", 146);  // queue_depth 2, a planner that runs until preempted
+  auto bridge = client(146);
+  std::vector<std::string> ids;
+  for (int i = 0; i < 6; ++i) {
+    CommandRequest request{bridge->next_id(), kReachGoal, true, ""};
+    ids.push_back(request.id);
+    bridge->send(request);
+  }
+  std::map<std::string, CommandResult> first_results;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (first_results.size() < ids.size() && std::chrono::steady_clock::now() < deadline) {
+    for (const ClientEvent& event : bridge->receive(200ms)) {
+      if (event.kind == ClientEvent::Kind::kResult) first_results.emplace(event.id, event.result);
+    }
+  }
+  ASSERT_EQ(first_results.size(), ids.size()) << "some commands got no answer";
+  int grounded = 0;
+  int full = 0;
+  for (const std::string& id : ids) {
+    const CommandResult& result = first_results.at(id);
+    if (result.status == CommandStatus::kGrounded) ++grounded;
+    if (result.status == CommandStatus::kRejected) {
+      ++full;
+      EXPECT_NE(result.message.find("queue full"), std::string::npos) << result.message;
+    }
+  }
+  // One running plus two waiting (or two waiting if the worker had not taken the first yet).
+  EXPECT_GE(grounded, 2);
+  EXPECT_LE(grounded, 3);
+  EXPECT_EQ(grounded + full, 6);
+}
+
+TEST_F(BridgeProcessTest, StopPreemptsTheRunningCommandOnly) {
+  serve("bridge_slow.yaml", 147);
+  auto bridge = client(147);
+  CommandRequest slow{bridge->next_id(), kReachGoal, true, ""};
+  CommandRequest queued{bridge->next_id(), kTrivialGoal, true, ""};
+  bridge->send(slow);
+  bool planning = false;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!planning && std::chrono::steady_clock::now() < deadline) {
+    for (const ClientEvent& event : bridge->receive(100ms)) {
+      planning |= event.id == slow.id && event.status == CommandStatus::kPlanning;
+    }
+  }
+  ASSERT_TRUE(planning);
+  bridge->send(queued);
+  std::this_thread::sleep_for(200ms);
+  const CallOutcome stop = call(*bridge, "Stop!", false, true);
+  ASSERT_TRUE(stop.answered);
+  EXPECT_EQ(stop.result.message, "preempting " + slow.id);
+  // The slow command ends preempted; the queued one is not cleared and then runs.
+  std::map<std::string, CommandStatus> finals;
+  const auto end = std::chrono::steady_clock::now() + 30s;
+  while (finals.size() < 2 && std::chrono::steady_clock::now() < end) {
+    for (const ClientEvent& event : bridge->receive(200ms)) {
+      if (event.kind == ClientEvent::Kind::kResult && is_terminal(event.result.status)) {
+        finals[event.id] = event.result.status;
+      }
+    }
+  }
+  ASSERT_EQ(finals.count(slow.id), 1u);
+  EXPECT_EQ(finals.at(slow.id), CommandStatus::kPreempted);
+  ASSERT_EQ(finals.count(queued.id), 1u);
+  EXPECT_EQ(finals.at(queued.id), CommandStatus::kSucceeded);
+}
+
+TEST_F(BridgeProcessTest, AClientKilledMidCommandDoesNotDisturbOthers) {
+  serve("bridge_slow.yaml", 148);
+  ChildProcess doomed({strata_cli(), "send", kReachGoal, "--goal", "--wait", "--domain", "148"});
+  ASSERT_TRUE(doomed.wait_for_stdout("planning", 30s))
+      << doomed.stdout_text() << doomed.stderr_text();
+  doomed.kill_now();
+  auto bridge = client(148);
+  const CallOutcome stop = call(*bridge, "cancel", false, true);
+  ASSERT_TRUE(stop.answered);
+  EXPECT_EQ(stop.result.message.rfind("preempting strata-send-", 0), 0u) << stop.result.message;
+  const auto start = std::chrono::steady_clock::now();
+  const CallOutcome next = call(*bridge, kTrivialGoal, true, true);
+  ASSERT_TRUE(next.answered);
+  EXPECT_EQ(next.result.status, CommandStatus::kSucceeded) << next.result.message;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+  EXPECT_TRUE(server_->running());
+}
+
+TEST_F(BridgeProcessTest, ResentRequestIsAnsweredAgainNotRunTwice) {
+  serve("bridge_goals.yaml", 149);
+  auto bridge = client(149);
+  const CommandRequest request{bridge->next_id(), kReachGoal, true, ""};
+  const CallOutcome first = bridge->call(request, true, 30s);
+  ASSERT_TRUE(first.answered);
+  ASSERT_EQ(first.result.status, CommandStatus::kSucceeded);
+  // The same id again: the server repeats the final answer instead of executing again.
+  const CallOutcome again = bridge->call(request, true, 30s);
+  ASSERT_TRUE(again.answered);
+  EXPECT_EQ(again.result.status, CommandStatus::kSucceeded);
+  EXPECT_EQ(again.result.steps, first.result.steps);
+  // A new goal runs from where the first left the robot: the block is already in the green room.
+  const CallOutcome fresh = call(*bridge, kReachGoal, true, true);
+  ASSERT_TRUE(fresh.answered);
+  EXPECT_EQ(fresh.result.status, CommandStatus::kSucceeded);
+  EXPECT_EQ(fresh.result.steps, 0);
+}
+
+}  // namespace
+}  // namespace strata::dds::test
