@@ -36,10 +36,21 @@ function(strata_add_test target)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${target}
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
-    ENVIRONMENT "${STRATA_TEST_CORPUS_ENV}STRATA_PLUGIN_PATH=${STRATA_BUILD_PLUGIN_DIR};STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRATA_BINARY_DIR=${PROJECT_BINARY_DIR};STRATA_CLI=$<TARGET_FILE:strata_cli>")
+  # The test environment goes through `env` as the test launcher: gtest_discover_tests would
+  # split a list-valued ENVIRONMENT property.
+  set(launcher /usr/bin/env)
+  if(STRATA_TEST_CORPUS_ENV)
+    string(REPLACE ";" "" corpus_env "${STRATA_TEST_CORPUS_ENV}")
+    list(APPEND launcher "${corpus_env}")
+  endif()
+  list(APPEND launcher "STRATA_PLUGIN_PATH=${STRATA_BUILD_PLUGIN_DIR}" "STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+       "STRATA_BINARY_DIR=${PROJECT_BINARY_DIR}" "STRATA_CLI=${CMAKE_BINARY_DIR}/bin/strata")
+  set_target_properties(${target} PROPERTIES CROSSCOMPILING_EMULATOR "${launcher}")
+  set(test_properties TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_LABELS)
+    list(APPEND test_properties LABELS "${ARG_LABELS}")
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ${test_properties})
   # Build only the plugins (and the CLI) this test uses, so one broken plugin does not stop others.
   foreach(plugin ${ARG_PLUGINS})
     add_dependencies(${target} ${plugin})

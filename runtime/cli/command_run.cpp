@@ -14,6 +14,8 @@
 namespace strata::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr const char* kUsage =
     "usage: strata run WORLD [--goal GOAL | --command TEXT] [options]\n"
     "  Interprets a goal or a command in the world and executes it on the world's body.\n"
@@ -102,7 +104,7 @@ void print_human(const RunReport& report, const std::string& text, double wall_s
       return;
     }
   }
-  if (report.lifted.atoms.empty()) {
+  if (report.grounded.atoms.empty()) {
     std::cout << "error     " << report.failure << "\n";
     return;
   }
@@ -153,6 +155,7 @@ int run_world(const std::vector<std::string>& args) {
   const bool json = arguments.has("--json");
   bool all_reached = true;
   std::vector<WorldState> all_states;
+  std::string last_input;
   const auto run_one = [&](RunRequest request, const std::string& text) {
     request.planner_id = arguments.value("--planner");
     request.min_confidence = min_confidence;
@@ -165,6 +168,7 @@ int run_world(const std::vector<std::string>& args) {
       print_human(report, text, wall_s);
     }
     all_reached = all_reached && report.reached;
+    last_input = text;
     if (all_states.empty()) all_states = report.states;
     else if (report.states.size() > 1) all_states.insert(all_states.end(), report.states.begin() + 1, report.states.end());
   };
@@ -193,7 +197,7 @@ int run_world(const std::vector<std::string>& args) {
   session->body().stop_recording();
   if (arguments.has("--png")) {
     RenderOptions render;
-    render.title = arguments.positionals()[0];
+    render.title = fs::path(arguments.positionals()[0]).filename().string() + ": " + last_input;
     const std::vector<BodyPose> trajectory = session->body().trajectory();
     render_run_png(arguments.value("--png"), session->hierarchy(), all_states,
                    session->body().action_set() == ActionSet::kCardinal ? std::vector<BodyPose>{} : trajectory, render);

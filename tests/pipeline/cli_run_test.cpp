@@ -1,0 +1,104 @@
+// The `strata` program as a user runs it: output, JSON keys, exit status, pictures.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out;
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = std::string(std::getenv("STRATA_CLI")) + " " + arguments + " 2>/dev/null";
+  Result result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string world(const std::string& name) {
+  return (fs::path(std::getenv("STRATA_SOURCE_DIR")) / "worlds" / name).string();
+}
+
+TEST(CliRun, GoalRunPrintsJsonWithTheContractKeys) {
+  const Result result = run("run " + world("cleanup.yaml") + " --goal 'L2 blockInRegion block0 roomIsBlue' --json");
+  ASSERT_EQ(result.status, 0) << result.out;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["goal"]["level"], "L2");
+  EXPECT_EQ(json["goal"]["lifted"], "blockInRegion block0 roomIsBlue");
+  EXPECT_EQ(json["goal"]["grounded"], "blockInRegion block0 room2");
+  EXPECT_EQ(json["planner"], "amdp");
+  EXPECT_TRUE(json["reached"].get<bool>());
+  EXPECT_GT(json["steps"].get<int>(), 0);
+  EXPECT_GE(json["plan_ms"].get<double>(), 0.0);
+}
+
+TEST(CliRun, HumanOutputSaysWhatHappened) {
+  const Result result = run("run " + world("cleanup.yaml") + " --goal 'L1 blockInRegion block0 room1' --planner base");
+  ASSERT_EQ(result.status, 0) << result.out;
+  EXPECT_NE(result.out.find("L1 blockInRegion block0 room1"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("reached   yes"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("base"), std::string::npos) << result.out;
+}
+
+TEST(CliRun, RecolouredWorldBindsToTheOtherRoom) {
+  const Result paper = run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsGreen' --json");
+  const Result recoloured =
+      run("run " + world("cleanup_recoloured.yaml") + " --goal 'L2 agentInRegion agent0 roomIsGreen' --json");
+  ASSERT_EQ(paper.status, 0) << paper.out;
+  ASSERT_EQ(recoloured.status, 0) << recoloured.out;
+  EXPECT_NE(nlohmann::json::parse(paper.out)["goal"]["grounded"], nlohmann::json::parse(recoloured.out)["goal"]["grounded"]);
+}
+
+TEST(CliRun, BadInputExitsNonZeroWithAMessage) {
+  EXPECT_EQ(run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple'").status, 1);
+  EXPECT_EQ(run("run /nonexistent/world.yaml --goal 'L0 goNorth'").status, 1);
+  EXPECT_EQ(run("run " + world("cleanup.yaml") + " --goal 'L0 goNorth' --planner nosuch").status, 1);
+  EXPECT_EQ(run("run " + world("cleanup.yaml") + " --frobnicate").status, 2);
+  EXPECT_EQ(run("run").status, 2);
+  const Result unknown = run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple'");
+  EXPECT_NE(unknown.out.find("roomIsPurple"), std::string::npos) << unknown.out;
+  EXPECT_NE(unknown.out.find("room1 green"), std::string::npos) << unknown.out;
+}
+
+TEST(CliRun, PngShowsTheRun) {
+  const fs::path png = fs::temp_directory_path() / ("strata_cli_run_" + std::to_string(::getpid()) + ".png");
+  const Result result = run("run " + world("cleanup.yaml") + " --goal 'L2 blockInRegion block0 roomIsBlue' --png " + png.string());
+  ASSERT_EQ(result.status, 0) << result.out;
+  ASSERT_TRUE(fs::exists(png));
+  std::ifstream in(png, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_GT(fs::file_size(png), 5000u);
+  fs::remove(png);
+}
+
+TEST(CliPlugins, ListsTheBuiltInPlugins) {
+  const Result result = run("plugins --json");
+  ASSERT_EQ(result.status, 0);
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  std::vector<std::string> names;
+  for (const auto& plugin : json["plugins"]) {
+    names.push_back(plugin["kind"].get<std::string>() + "/" + plugin["name"].get<std::string>());
+    EXPECT_EQ(plugin["abi"], 1);
+    EXPECT_TRUE(fs::exists(plugin["path"].get<std::string>()));
+  }
+  for (const std::string expected : {"planner/amdp", "planner/brtdp", "body/grid"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+}
+
+}  // namespace
