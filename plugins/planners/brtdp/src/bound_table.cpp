@@ -1,5 +1,6 @@
 #include "strata_brtdp/bound_table.hpp"
 
+#include <algorithm>
 #include <bit>
 
 namespace strata::brtdp {
@@ -20,68 +21,58 @@ inline std::uint64_t mix(std::uint64_t value) {
 
 BoundTable::BoundTable(std::size_t expected_states) {
   const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, expected_states * 2));
-  keys_.assign(capacity, kEmptyKey);
-  bounds_.resize(capacity + 1);
+  slot_keys_.assign(capacity, 0);
+  slot_ids_.assign(capacity, kNoState);
   mask_ = capacity - 1;
+  keys_.reserve(expected_states);
+  bounds_.reserve(expected_states);
 }
 
 std::size_t BoundTable::slot_of(StateKey key) const {
   std::size_t slot = mix(key) & mask_;
-  while (keys_[slot] != kEmptyKey && keys_[slot] != key) slot = (slot + 1) & mask_;
+  while (slot_ids_[slot] != kNoState && slot_keys_[slot] != key) slot = (slot + 1) & mask_;
   return slot;
 }
 
-std::size_t BoundTable::find(StateKey key) const {
-  if (key == kEmptyKey) return has_all_ones_key_ ? keys_.size() : kMissing;
-  const std::size_t slot = slot_of(key);
-  return keys_[slot] == key ? slot : kMissing;
+StateId BoundTable::find(StateKey key) const {
+  return slot_ids_[slot_of(key)];
 }
 
-std::size_t BoundTable::insert(StateKey key, const StateBounds& initial, bool* inserted) {
-  if (key == kEmptyKey) {
-    *inserted = !has_all_ones_key_;
-    if (*inserted) {
-      has_all_ones_key_ = true;
-      bounds_.back() = initial;
-      ++size_;
-    }
-    return keys_.size();
-  }
+StateId BoundTable::insert(StateKey key, const StateBounds& initial, bool* inserted) {
   std::size_t slot = slot_of(key);
-  if (keys_[slot] == key) {
+  if (slot_ids_[slot] != kNoState) {
     *inserted = false;
-    return slot;
+    return slot_ids_[slot];
   }
-  if ((size_ + 1) * 2 > keys_.size()) {
+  if ((keys_.size() + 1) * 2 > slot_ids_.size()) {
     grow();
     slot = slot_of(key);
   }
-  keys_[slot] = key;
-  bounds_[slot] = initial;
-  ++size_;
+  const StateId id = static_cast<StateId>(keys_.size());
+  slot_keys_[slot] = key;
+  slot_ids_[slot] = id;
+  keys_.push_back(key);
+  bounds_.push_back(initial);
   *inserted = true;
-  return slot;
+  return id;
 }
 
 void BoundTable::grow() {
-  std::vector<StateKey> old_keys(keys_.size() * 2, kEmptyKey);
-  std::vector<StateBounds> old_bounds(old_keys.size() + 1);
-  old_keys.swap(keys_);
-  old_bounds.swap(bounds_);
-  mask_ = keys_.size() - 1;
-  bounds_.back() = old_bounds.back();
-  for (std::size_t slot = 0; slot < old_keys.size(); ++slot) {
-    if (old_keys[slot] == kEmptyKey) continue;
-    const std::size_t target = slot_of(old_keys[slot]);
-    keys_[target] = old_keys[slot];
-    bounds_[target] = old_bounds[slot];
+  const std::size_t capacity = slot_ids_.size() * 2;
+  slot_keys_.assign(capacity, 0);
+  slot_ids_.assign(capacity, kNoState);
+  mask_ = capacity - 1;
+  for (std::size_t id = 0; id < keys_.size(); ++id) {
+    const std::size_t slot = slot_of(keys_[id]);
+    slot_keys_[slot] = keys_[id];
+    slot_ids_[slot] = static_cast<StateId>(id);
   }
 }
 
 void BoundTable::clear() {
-  std::fill(keys_.begin(), keys_.end(), kEmptyKey);
-  size_ = 0;
-  has_all_ones_key_ = false;
+  std::fill(slot_ids_.begin(), slot_ids_.end(), kNoState);
+  keys_.clear();
+  bounds_.clear();
 }
 
 }  // namespace strata::brtdp

@@ -11,9 +11,15 @@ namespace {
 constexpr double kNegativeInfinity = -std::numeric_limits<double>::infinity();
 
 StateBounds initial_bounds(const Mdp& mdp, const BrtdpSettings& settings, StateKey state) {
-  if (mdp.is_terminal(state)) return StateBounds{0.0, 0.0, true};
-  const double upper = settings.use_mdp_upper_bound ? mdp.upper_bound(state) : settings.upper_init;
-  return StateBounds{settings.lower_init, upper, false};
+  StateBounds bounds;
+  if (mdp.is_terminal(state)) {
+    bounds.lower = bounds.upper = 0.0;
+    bounds.terminal = true;
+    return bounds;
+  }
+  bounds.lower = settings.lower_init;
+  bounds.upper = settings.use_mdp_upper_bound ? mdp.upper_bound(state) : settings.upper_init;
+  return bounds;
 }
 
 }  // namespace
@@ -21,26 +27,46 @@ StateBounds initial_bounds(const Mdp& mdp, const BrtdpSettings& settings, StateK
 // ----------------------------------------------------------------------------- BrtdpPolicy
 
 BrtdpPolicy::BrtdpPolicy(const Mdp& mdp, const BrtdpSettings& settings,
-                         std::unique_ptr<BoundTable> table, std::int64_t bellman_updates,
-                         std::int64_t rollouts, StopReason stop_reason)
+                         std::unique_ptr<BoundTable> table, std::vector<Edge> edges,
+                         std::int64_t bellman_updates, std::int64_t rollouts,
+                         StopReason stop_reason)
     : mdp_(&mdp),
       settings_(settings),
       table_(std::move(table)),
+      edges_(std::move(edges)),
       bellman_updates_(bellman_updates),
       rollouts_(rollouts),
       stop_reason_(stop_reason) {}
 
 StateBounds BrtdpPolicy::bounds_of(StateKey state) const {
-  const std::size_t slot = table_->find(state);
-  if (slot != BoundTable::kMissing) return table_->at(slot);
+  const StateId id = table_->find(state);
+  if (id != kNoState) return table_->at(id);
   return initial_bounds(*mdp_, settings_, state);
 }
 
 int BrtdpPolicy::action(StateKey state) const {
-  mdp_->applicable_actions(state, &actions_);
   const double discount = mdp_->discount();
   int best_action = -1;
   double best_value = kNegativeInfinity;
+  const StateId id = table_->find(state);
+  if (id != kNoState && table_->at(id).first_edge >= 0) {
+    // Expanded during the solve: its transitions are stored.
+    const StateBounds& bounds = table_->at(id);
+    for (std::int32_t e = bounds.first_edge; e < bounds.end_edge;) {
+      const int action = edges_[e].action;
+      double value = 0.0;
+      for (; e < bounds.end_edge && edges_[e].action == action; ++e) {
+        value += edges_[e].probability *
+                 (edges_[e].reward + discount * table_->at(edges_[e].next).lower);
+      }
+      if (value > best_value) {
+        best_value = value;
+        best_action = action;
+      }
+    }
+    return best_action;
+  }
+  mdp_->applicable_actions(state, &actions_);
   for (const int candidate : actions_) {
     mdp_->outcomes(state, candidate, &outcomes_);
     double value = 0.0;
@@ -67,43 +93,60 @@ double BrtdpPolicy::upper(StateKey state) const {
 BoundedRtdp::BoundedRtdp(BrtdpSettings settings)
     : settings_(std::move(settings)), random_(settings_.seed) {}
 
-std::size_t BoundedRtdp::ensure_state(const Mdp& mdp, StateKey state) {
-  const std::size_t slot = table_->find(state);
-  if (slot != BoundTable::kMissing) return slot;
+StateId BoundedRtdp::ensure_state(const Mdp& mdp, StateKey state) {
+  const StateId id = table_->find(state);
+  if (id != kNoState) return id;
   bool inserted = false;
   return table_->insert(state, initial_bounds(mdp, settings_, state), &inserted);
 }
 
-int BoundedRtdp::back_up(const Mdp& mdp, StateKey state) {
+void BoundedRtdp::expand(const Mdp& mdp, StateId state) {
+  const StateKey key = table_->key_of(state);
+  const auto first = static_cast<std::int32_t>(edges_.size());
+  mdp.applicable_actions(key, &actions_);
+  for (const int action : actions_) {
+    mdp.outcomes(key, action, &outcomes_);
+    for (const Outcome& outcome : outcomes_) {
+      edges_.push_back(
+          Edge{ensure_state(mdp, outcome.next), action, outcome.probability, outcome.reward});
+    }
+  }
+  StateBounds& bounds = table_->at(state);
+  bounds.first_edge = first;
+  bounds.end_edge = static_cast<std::int32_t>(edges_.size());
+}
+
+int BoundedRtdp::back_up(const Mdp& mdp, StateId state) {
   ++bellman_updates_;
-  mdp.applicable_actions(state, &actions_);
-  const double discount = mdp.discount();
+  if (table_->at(state).first_edge < 0) expand(mdp, state);
+  const std::int32_t end = table_->at(state).end_edge;
   int greedy_action = -1;
   double best_upper = kNegativeInfinity;
   double best_lower = kNegativeInfinity;
-  for (const int action : actions_) {
-    mdp.outcomes(state, action, &outcomes_);
+  for (std::int32_t e = table_->at(state).first_edge; e < end;) {
+    const std::int32_t begin = e;
+    const int action = edges_[e].action;
     double upper = 0.0;
     double lower = 0.0;
-    for (const Outcome& outcome : outcomes_) {
-      const StateBounds& next = table_->at(ensure_state(mdp, outcome.next));
-      upper += outcome.probability * (outcome.reward + discount * next.upper);
-      lower += outcome.probability * (outcome.reward + discount * next.lower);
+    for (; e < end && edges_[e].action == action; ++e) {
+      const Edge& edge = edges_[e];
+      const StateBounds& next = table_->at(edge.next);
+      upper += edge.probability * (edge.reward + discount_ * next.upper);
+      lower += edge.probability * (edge.reward + discount_ * next.lower);
     }
     if (upper > best_upper) {
       best_upper = upper;
       greedy_action = action;
-      greedy_outcomes_.assign(outcomes_.begin(), outcomes_.end());
+      greedy_begin_ = begin;
+      greedy_end_ = e;
     }
     best_lower = std::max(best_lower, lower);
   }
-  // Inserting successors may have moved the slots, so look the state up again.
-  StateBounds& bounds = table_->at(ensure_state(mdp, state));
+  StateBounds& bounds = table_->at(state);
   if (greedy_action < 0) {
     // No applicable action: the state is absorbing with value 0.
-    bounds.lower = 0.0;
-    bounds.upper = 0.0;
-    greedy_outcomes_.clear();
+    bounds.lower = bounds.upper = 0.0;
+    greedy_begin_ = greedy_end_ = 0;
     return -1;
   }
   bounds.upper = best_upper;
@@ -111,49 +154,50 @@ int BoundedRtdp::back_up(const Mdp& mdp, StateKey state) {
   return greedy_action;
 }
 
-bool BoundedRtdp::select_next_state(StateKey* next) {
-  weights_.resize(greedy_outcomes_.size());
+bool BoundedRtdp::select_next_state(StateId* next) {
+  const std::int32_t count = greedy_end_ - greedy_begin_;
+  weights_.resize(static_cast<std::size_t>(count));
   double expected_gap = 0.0;
-  for (std::size_t i = 0; i < greedy_outcomes_.size(); ++i) {
-    const StateBounds& bounds = table_->at(table_->find(greedy_outcomes_[i].next));
-    weights_[i] = greedy_outcomes_[i].probability * (bounds.upper - bounds.lower);
+  for (std::int32_t i = 0; i < count; ++i) {
+    const Edge& edge = edges_[greedy_begin_ + i];
+    const StateBounds& bounds = table_->at(edge.next);
+    weights_[i] = edge.probability * (bounds.upper - bounds.lower);
     expected_gap += weights_[i];
   }
   if (expected_gap < settings_.max_diff) return false;
-  if (greedy_outcomes_.size() == 1) {
-    *next = greedy_outcomes_.front().next;
+  if (count == 1) {
+    *next = edges_[greedy_begin_].next;
     return true;
   }
-  const bool by_margin = settings_.outcome_selection == OutcomeSelection::kWeightedMargin;
   double total = expected_gap;
-  if (!by_margin) {
+  if (settings_.outcome_selection == OutcomeSelection::kSample) {
     total = 0.0;
-    for (std::size_t i = 0; i < greedy_outcomes_.size(); ++i) {
-      weights_[i] = greedy_outcomes_[i].probability;
+    for (std::int32_t i = 0; i < count; ++i) {
+      weights_[i] = edges_[greedy_begin_ + i].probability;
       total += weights_[i];
     }
   }
   const double draw = std::uniform_real_distribution<double>(0.0, total)(random_);
   double cumulative = 0.0;
-  for (std::size_t i = 0; i < greedy_outcomes_.size(); ++i) {
+  for (std::int32_t i = 0; i < count; ++i) {
     cumulative += weights_[i];
     if (draw < cumulative) {
-      *next = greedy_outcomes_[i].next;
+      *next = edges_[greedy_begin_ + i].next;
       return true;
     }
   }
-  *next = greedy_outcomes_.back().next;
+  *next = edges_[greedy_end_ - 1].next;
   return true;
 }
 
-void BoundedRtdp::run_rollout(const Mdp& mdp, StateKey start, int max_depth) {
+void BoundedRtdp::run_rollout(const Mdp& mdp, StateId start, int max_depth) {
   trajectory_.clear();
-  StateKey state = start;
+  StateId state = start;
   for (int depth = 0; depth < max_depth; ++depth) {
-    if (table_->at(ensure_state(mdp, state)).terminal) break;
+    if (table_->at(state).terminal) break;
     trajectory_.push_back(state);
     if (back_up(mdp, state) < 0) break;
-    StateKey next = 0;
+    StateId next = kNoState;
     if (!select_next_state(&next)) break;
     state = next;
   }
@@ -171,14 +215,15 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
 
   // Each solve starts from the seed, so a solve's result never depends on earlier solves.
   random_.seed(settings_.seed);
-  table_ = std::make_unique<BoundTable>(1024);
+  table_ = std::make_unique<BoundTable>(64);
+  edges_.clear();
   bellman_updates_ = 0;
+  discount_ = mdp.discount();
   std::int64_t rollouts = 0;
-  const StateKey start = mdp.initial_state();
-  ensure_state(mdp, start);
+  const StateId start = ensure_state(mdp, mdp.initial_state());
   StopReason reason = StopReason::kConverged;
   while (true) {
-    const StateBounds& bounds = table_->at(table_->find(start));
+    const StateBounds& bounds = table_->at(start);
     if (bounds.upper - bounds.lower <= settings_.max_diff) {
       reason = StopReason::kConverged;
       break;
@@ -198,8 +243,9 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
     run_rollout(mdp, start, max_depth);
     ++rollouts;
   }
-  return std::make_unique<BrtdpPolicy>(mdp, settings_, std::move(table_), bellman_updates_,
-                                       rollouts, reason);
+  // The policy takes the tables; the next solve starts new ones.
+  return std::make_unique<BrtdpPolicy>(mdp, settings_, std::move(table_), std::move(edges_),
+                                       bellman_updates_, rollouts, reason);
 }
 
 }  // namespace strata::brtdp

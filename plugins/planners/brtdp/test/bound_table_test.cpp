@@ -25,30 +25,35 @@ TEST(BoundTable, AgreesWithStdUnorderedMapOverManyRandomKeysAndGrowths) {
   }
   EXPECT_EQ(table.size(), reference.size());
   for (const auto& [key, upper] : reference) {
-    const std::size_t slot = table.find(key);
-    ASSERT_NE(slot, BoundTable::kMissing) << "key " << key;
+    const StateId slot = table.find(key);
+    ASSERT_NE(slot, kNoState) << "key " << key;
+    EXPECT_EQ(table.key_of(slot), key);
     EXPECT_EQ(table.at(slot).upper, upper);
     EXPECT_EQ(table.at(slot).lower, upper / 2);
   }
-  EXPECT_EQ(table.find(5001), BoundTable::kMissing);
+  EXPECT_EQ(table.find(5001), kNoState);
 }
 
-TEST(BoundTable, StoresTheAllOnesKeyThatMarksEmptySlots) {
+TEST(BoundTable, StoresExtremeKeysWithDenseStableIds) {
   BoundTable table;
   const StateKey all_ones = std::numeric_limits<StateKey>::max();
-  EXPECT_EQ(table.find(all_ones), BoundTable::kMissing);
+  EXPECT_EQ(table.find(all_ones), kNoState);
   bool inserted = false;
-  table.insert(all_ones, StateBounds{0.25, 0.5}, &inserted);
+  EXPECT_EQ(table.insert(all_ones, StateBounds{0.25, 0.5}, &inserted), 0);
   EXPECT_TRUE(inserted);
-  table.insert(0, StateBounds{0.1, 0.2}, &inserted);
-  ASSERT_NE(table.find(all_ones), BoundTable::kMissing);
+  EXPECT_EQ(table.insert(0, StateBounds{0.1, 0.2}, &inserted), 1);
+  // Ids survive the table growing.
+  for (StateKey key = 1; key < 1000; ++key) table.insert(key << 40, StateBounds{}, &inserted);
+  EXPECT_EQ(table.find(all_ones), 0);
+  EXPECT_EQ(table.find(0), 1);
+  ASSERT_NE(table.find(all_ones), kNoState);
   EXPECT_EQ(table.at(table.find(all_ones)).upper, 0.5);
   EXPECT_EQ(table.at(table.find(0)).upper, 0.2);
-  EXPECT_EQ(table.size(), 2u);
+  EXPECT_EQ(table.size(), 1001u);
   table.clear();
   EXPECT_EQ(table.size(), 0u);
-  EXPECT_EQ(table.find(all_ones), BoundTable::kMissing);
-  EXPECT_EQ(table.find(0), BoundTable::kMissing);
+  EXPECT_EQ(table.find(all_ones), kNoState);
+  EXPECT_EQ(table.find(0), kNoState);
 }
 
 }  // namespace

@@ -1,54 +1,64 @@
 #pragma once
-// Lower/upper value bounds keyed by StateKey: an open-addressing hash table (linear probing,
-// power-of-two capacity, load <= 1/2). BRTDP does millions of lookups per solve, where
-// std::unordered_map's node allocations and pointer chasing dominate the run time.
+// The states a BRTDP solve has seen: their lower/upper bounds and their expanded transitions,
+// in dense arrays indexed by a state id, with an open-addressing hash index (linear probing,
+// power-of-two capacity, load <= 1/2) from StateKey to id. Ids never move, so a state's
+// successors are stored once as ids and every later backup is plain array work: no hashing and
+// no calls into the MDP. std::unordered_map's node allocations made the same solve ~2x slower.
 
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "strata/mdp.hpp"
 
 namespace strata::brtdp {
 
-/// The bounds of one state. `terminal` is cached so rollouts do not ask the MDP again.
+using StateId = std::int32_t;
+inline constexpr StateId kNoState = -1;
+
+/// The bounds of one state, and where its transitions are (edges [first_edge, end_edge)).
 struct StateBounds {
   double lower = 0.0;
   double upper = 1.0;
   bool terminal = false;
+  std::int32_t first_edge = -1;  ///< -1 until the state is expanded
+  std::int32_t end_edge = -1;
+};
+
+/// One outcome of one action, with the successor as an id.
+struct Edge {
+  StateId next = kNoState;
+  std::int32_t action = 0;
+  double probability = 1.0;
+  double reward = 0.0;
 };
 
 class BoundTable {
  public:
-  explicit BoundTable(std::size_t expected_states = 1024);
+  explicit BoundTable(std::size_t expected_states = 64);
 
-  /// Index of `key`'s slot, or kMissing.
-  std::size_t find(StateKey key) const;
-  /// Inserts `key` with `initial` if absent; returns its slot and whether it was inserted.
-  /// Inserting may move every slot: indices from before are invalid afterwards.
-  std::size_t insert(StateKey key, const StateBounds& initial, bool* inserted);
+  /// The id of `key`, or kNoState.
+  StateId find(StateKey key) const;
+  /// Adds `key` with `initial` if absent; returns its id and whether it was added. Ids are
+  /// dense (0, 1, 2, ...) and stable, but references from at() are invalidated by an insert.
+  StateId insert(StateKey key, const StateBounds& initial, bool* inserted);
 
-  StateBounds& at(std::size_t slot) { return bounds_[slot]; }
-  const StateBounds& at(std::size_t slot) const { return bounds_[slot]; }
-  std::size_t size() const { return size_; }
-  /// Forgets every state but keeps the memory, so a solver can reuse the table.
+  StateBounds& at(StateId id) { return bounds_[static_cast<std::size_t>(id)]; }
+  const StateBounds& at(StateId id) const { return bounds_[static_cast<std::size_t>(id)]; }
+  StateKey key_of(StateId id) const { return keys_[static_cast<std::size_t>(id)]; }
+  std::size_t size() const { return keys_.size(); }
+  /// Forgets every state but keeps the memory.
   void clear();
 
-  static constexpr std::size_t kMissing = std::numeric_limits<std::size_t>::max();
-
  private:
-  // The all-ones key marks an empty slot; a real state with that key lives in its own slot.
-  static constexpr StateKey kEmptyKey = std::numeric_limits<StateKey>::max();
-
   std::size_t slot_of(StateKey key) const;
   void grow();
 
-  std::vector<StateKey> keys_;
-  std::vector<StateBounds> bounds_;  // one more than keys_: the last is the all-ones key's slot
+  std::vector<StateKey> slot_keys_;
+  std::vector<StateId> slot_ids_;  // kNoState = empty slot
   std::size_t mask_ = 0;
-  std::size_t size_ = 0;
-  bool has_all_ones_key_ = false;
+  std::vector<StateKey> keys_;       // by id
+  std::vector<StateBounds> bounds_;  // by id
 };
 
 }  // namespace strata::brtdp

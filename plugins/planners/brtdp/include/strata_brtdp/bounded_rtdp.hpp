@@ -42,7 +42,8 @@ enum class StopReason { kConverged, kRolloutLimit, kBellmanLimit, kCancelled };
 class BrtdpPolicy final : public MdpPolicy {
  public:
   BrtdpPolicy(const Mdp& mdp, const BrtdpSettings& settings, std::unique_ptr<BoundTable> table,
-              std::int64_t bellman_updates, std::int64_t rollouts, StopReason stop_reason);
+              std::vector<Edge> edges, std::int64_t bellman_updates, std::int64_t rollouts,
+              StopReason stop_reason);
 
   int action(StateKey state) const override;
   double lower(StateKey state) const override;
@@ -58,6 +59,7 @@ class BrtdpPolicy final : public MdpPolicy {
   const Mdp* mdp_;
   BrtdpSettings settings_;
   std::unique_ptr<BoundTable> table_;
+  std::vector<Edge> edges_;
   std::int64_t bellman_updates_;
   std::int64_t rollouts_;
   StopReason stop_reason_;
@@ -78,24 +80,30 @@ class BoundedRtdp {
                                      const std::function<bool()>& cancelled = {});
 
  private:
-  std::size_t ensure_state(const Mdp& mdp, StateKey state);
+  StateId ensure_state(const Mdp& mdp, StateKey state);
+  // Asks the MDP for a state's transitions once and stores them as edges.
+  void expand(const Mdp& mdp, StateId state);
   // Backs both bounds up at `state`; returns the action greedy on the upper bound (or -1) and
-  // leaves its outcomes in greedy_outcomes_.
-  int back_up(const Mdp& mdp, StateKey state);
-  void run_rollout(const Mdp& mdp, StateKey start, int max_depth);
-  // Chooses the next state among greedy_outcomes_; false ends the rollout (expected gap small).
-  bool select_next_state(StateKey* next);
+  // leaves its edges in [greedy_begin_, greedy_end_).
+  int back_up(const Mdp& mdp, StateId state);
+  void run_rollout(const Mdp& mdp, StateId start, int max_depth);
+  // Chooses the next state among the greedy action's edges; false ends the rollout (the
+  // expected gap there is below max_diff).
+  bool select_next_state(StateId* next);
 
   BrtdpSettings settings_;
   std::unique_ptr<BoundTable> table_;
+  std::vector<Edge> edges_;
   std::mt19937_64 random_;
   std::int64_t bellman_updates_ = 0;
-  // Scratch buffers reused by every backup: no allocation in the hot loop.
+  double discount_ = 0.99;
+  std::int32_t greedy_begin_ = 0;
+  std::int32_t greedy_end_ = 0;
+  // Scratch buffers reused by every expansion and rollout: no allocation in the hot loop.
   std::vector<int> actions_;
   std::vector<Outcome> outcomes_;
-  std::vector<Outcome> greedy_outcomes_;
   std::vector<double> weights_;
-  std::vector<StateKey> trajectory_;
+  std::vector<StateId> trajectory_;
 };
 
 }  // namespace strata::brtdp
