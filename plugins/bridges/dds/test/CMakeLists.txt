@@ -11,3 +11,10 @@ strata_add_test(dds_bridge_unit_test SOURCES bridge_unit_test.cpp LINK strata_dd
 strata_add_test(dds_bridge_process_test SOURCES bridge_process_test.cpp
   LINK strata_dds_client strata_dds_test_support
   PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 300 LABELS dds)
+
+# The pure C client: generated IDL code + Cyclone only (no Strata library).
+add_executable(strata_c_client c_client/strata_c_client.c)
+target_link_libraries(strata_c_client PRIVATE strata_idl CycloneDDS::ddsc)
+strata_add_test(dds_c_client_test SOURCES c_client_test.cpp LINK strata_dds_client strata_dds_test_support
+  PLUGINS dds grid amdp brtdp strata_cli strata_c_client TIMEOUT 120 LABELS dds)
+target_compile_definitions(dds_c_client_test PRIVATE STRATA_C_CLIENT="$<TARGET_FILE:strata_c_client>")

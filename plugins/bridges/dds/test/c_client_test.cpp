@@ -1,0 +1,28 @@
+// A client written in C from the IDL alone (no Strata library) drives a `strata serve`.
+#include <gtest/gtest.h>
+
+#include "child_process.hpp"
+#include "strata_dds/cyclone_config.hpp"
+
+namespace strata::dds::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(CClient, DrivesAGoalToSuccessOverLoopback) {
+  ChildProcess server({strata_cli(), "serve", test_world("bridge_goals.yaml"), "--domain", "151"});
+  ASSERT_TRUE(server.wait_for_stdout("ready", 60s)) << server.stderr_text();
+  // The C program reads its network setup the Cyclone way; give it the same loopback config.
+  ChildProcess client({STRATA_C_CLIENT, "151", "L2 blockInRegion block0 roomIsGreen"},
+                      {{"CYCLONEDDS_URI", cyclone_config_xml(NetworkOptions{})}});
+  const std::optional<int> exit_status = client.wait_for_exit(90s);
+  ASSERT_TRUE(exit_status.has_value()) << client.stdout_text();
+  EXPECT_EQ(*exit_status, 0) << client.stdout_text() << client.stderr_text();
+  const std::string out = client.stdout_text();
+  EXPECT_NE(out.find("status received"), std::string::npos) << out;
+  EXPECT_NE(out.find("result grounded level=L2 grounded=L2 blockInRegion block0 room1"), std::string::npos) << out;
+  EXPECT_NE(out.find("result succeeded"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace strata::dds::test
