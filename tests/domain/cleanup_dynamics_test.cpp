@@ -152,10 +152,10 @@ TEST_F(CleanupDynamicsTest, StepRejectsStatesThatDoNotFitTheMap) {
   EXPECT_THROW(cardinal.step(no_blocks, PrimitiveAction::kNorth), std::invalid_argument);
 }
 
-TEST_F(CleanupDynamicsTest, ReachableStateCountMatchesThePaper) {
-  // Breadth-first over L0 keys from the start: ~4,920 on the paper's map (spec §1).
-  const auto mdp = cardinal.make_mdp(Level::kL0, parse_goal("L0 agentInRoom agent0 room1"),
-                                     initial_state(cardinal.map()), Heuristic::kNone);
+// Breadth-first over L0 keys from the start of a world.
+std::size_t count_reachable(const CleanupHierarchy& domain) {
+  const auto mdp = domain.make_mdp(Level::kL0, parse_goal("L0 agentInRoom agent0 room1"),
+                                   initial_state(domain.map()), Heuristic::kNone);
   std::vector<StateKey> frontier{mdp->initial_state()};
   std::unordered_set<StateKey> seen{mdp->initial_state()};
   std::vector<int> actions;
@@ -171,7 +171,14 @@ TEST_F(CleanupDynamicsTest, ReachableStateCountMatchesThePaper) {
       }
     }
   }
-  EXPECT_NEAR(static_cast<double>(seen.size()), 4920.0, 100.0);
+  return seen.size();
+}
+
+TEST_F(CleanupDynamicsTest, ReachableStateCountsMatchThePaper) {
+  // Spec §1: 4,920 on the paper's map, 147,168 on the doubled one.
+  EXPECT_EQ(count_reachable(cardinal), 4920u);
+  const CleanupHierarchy large(testing::load_map("cleanup_large"), ActionSet::kCardinal);
+  EXPECT_EQ(count_reachable(large), 147168u);
 }
 
 }  // namespace

@@ -23,6 +23,18 @@ struct Region {
   bool operator==(const Region&) const = default;
 };
 
+/// The Cleanup World hierarchy (spec cleanup-domain.md).
+///
+/// - L0 keys pack the agent cell, facing and every block cell; L1 keys each object's region
+///   (rooms first, then doors); L2 keys each object's room.
+/// - L2 abstraction of objects standing in a door: the agent counts as in the connected room it
+///   faces (else the first connected room by index); a block counts as in the agent's L2 room
+///   when that room is connected to the door (else the first connected room).
+/// - Action layouts: L1 agentToDoor(d), agentToRoom(r), blockToDoor(b, d), blockToRoom(b, r);
+///   L2 agentToRoom(r), blockToRoom(b, r) (see action_name()).
+/// - subtask_goal() returns a goal at the MDP's own level (e.g. L1 agentToDoor(door0) ->
+///   "L1 agentInRegion agent0 door0"), to be solved with make_mdp(level - 1, goal, ...).
+/// - Level MDPs share the hierarchy's immutable data and may outlive it.
 class STRATA_EXPORT CleanupHierarchy : public TaskHierarchy {
  public:
   /// Throws std::invalid_argument naming the problem if the map is inconsistent (objects
