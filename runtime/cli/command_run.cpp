@@ -41,7 +41,7 @@ nlohmann::json goal_json(const Goal& lifted, const Goal& grounded) {
 nlohmann::json report_json(const RunReport& report, const std::string& text, double wall_s) {
   nlohmann::json json;
   json["input"] = text;
-  json["goal"] = goal_json(report.lifted, report.grounded);
+  json["goal"] = report.grounded.atoms.empty() ? nlohmann::json() : goal_json(report.lifted, report.grounded);
   json["planner"] = report.planner_id;
   json["body"] = report.body_id;
   json["plan_ms"] = report.plan_ms;

@@ -231,6 +231,8 @@ GroundingReport Session::ground(const std::string& text, int k, std::optional<do
 RunReport Session::run(const RunRequest& request) {
   RunReport report;
   report.body_id = impl_->body_id;
+  report.final_pose = impl_->body->pose();
+  report.states.push_back(impl_->body->observe());
   report.planner_id = request.planner_id.empty() ? impl_->config.default_planner : request.planner_id;
   const auto status = [&](CommandStatus value, const std::string& message) {
     if (request.on_status) request.on_status(value, message);
