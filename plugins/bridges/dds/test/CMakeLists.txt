@@ -18,3 +18,6 @@ target_link_libraries(strata_c_client PRIVATE strata_idl CycloneDDS::ddsc)
 strata_add_test(dds_c_client_test SOURCES c_client_test.cpp LINK strata_dds_client strata_dds_test_support
   PLUGINS dds grid amdp brtdp strata_cli strata_c_client TIMEOUT 120 LABELS dds)
 target_compile_definitions(dds_c_client_test PRIVATE STRATA_C_CLIENT="$<TARGET_FILE:strata_c_client>")
+
+strata_add_test(dds_netns_test SOURCES netns_test.cpp LINK strata_dds_test_support
+  PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 180 LABELS dds)

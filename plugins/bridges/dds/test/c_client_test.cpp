@@ -20,7 +20,9 @@ TEST(CClient, DrivesAGoalToSuccessOverLoopback) {
   EXPECT_EQ(*exit_status, 0) << client.stdout_text() << client.stderr_text();
   const std::string out = client.stdout_text();
   EXPECT_NE(out.find("status received"), std::string::npos) << out;
-  EXPECT_NE(out.find("result grounded level=L2 grounded=L2 blockInRegion block0 room1"), std::string::npos) << out;
+  EXPECT_NE(out.find("result grounded level=L2 grounded=L2 blockInRegion block0 room1"),
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("result succeeded"), std::string::npos) << out;
 }
 
