@@ -1,4 +1,5 @@
 // Inverted dropout with a mask drawn from the caller's seeded generator.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -24,9 +25,15 @@ Matrix<Scalar> Dropout<Scalar>::forward(const Matrix<Scalar>& input, Random* ran
   const Scalar scale = static_cast<Scalar>(1.0 / keep_probability_);
   cache->scaled_mask.resize(input.rows(), input.cols());
   Scalar* mask = cache->scaled_mask.data();
-  for (Eigen::Index i = 0; i < input.size(); ++i) {
-    mask[i] = random->uniform() < keep_probability_ ? scale : Scalar(0);
+  // keep iff a 32-bit uniform integer is below keep * 2^32: two draws per 64-bit output.
+  const std::uint64_t threshold = static_cast<std::uint64_t>(keep_probability_ * 4294967296.0);
+  Eigen::Index i = 0;
+  for (; i + 1 < input.size(); i += 2) {
+    const std::uint64_t bits = random->next_u64();
+    mask[i] = (bits & 0xffffffffULL) < threshold ? scale : Scalar(0);
+    mask[i + 1] = (bits >> 32) < threshold ? scale : Scalar(0);
   }
+  if (i < input.size()) mask[i] = (random->next_u64() >> 32) < threshold ? scale : Scalar(0);
   return input.cwiseProduct(cache->scaled_mask);
 }
 

@@ -27,20 +27,20 @@ void Embedding<Scalar>::backward_lookup(const std::vector<int>& ids,
 }
 
 template <class Scalar>
-Matrix<Scalar> Embedding<Scalar>::bag_sum(const std::vector<std::vector<int>>& bags) const {
+Matrix<Scalar> Embedding<Scalar>::bag_sum(const std::vector<const std::vector<int>*>& bags) const {
   Matrix<Scalar> output =
       Matrix<Scalar>::Zero(table_.value.rows(), static_cast<Eigen::Index>(bags.size()));
   for (std::size_t j = 0; j < bags.size(); ++j) {
-    for (const int id : bags[j]) output.col(j) += table_.value.col(id);
+    for (const int id : *bags[j]) output.col(j) += table_.value.col(id);
   }
   return output;
 }
 
 template <class Scalar>
-void Embedding<Scalar>::backward_bag_sum(const std::vector<std::vector<int>>& bags,
+void Embedding<Scalar>::backward_bag_sum(const std::vector<const std::vector<int>*>& bags,
                                          const Matrix<Scalar>& d_output) {
   for (std::size_t j = 0; j < bags.size(); ++j) {
-    for (const int id : bags[j]) table_.gradient.col(id) += d_output.col(j);
+    for (const int id : *bags[j]) table_.gradient.col(id) += d_output.col(j);
   }
 }
 

@@ -6,15 +6,6 @@
 
 namespace strata::nn {
 
-namespace {
-
-template <class Scalar>
-Scalar sigmoid(Scalar x) {
-  return Scalar(1) / (Scalar(1) + std::exp(-x));
-}
-
-}  // namespace
-
 template <class Scalar>
 Gru<Scalar>::Gru(const std::string& name, int inputs, int hidden)
     : input_weight_(name + ".input_weight", 3 * hidden, inputs),
@@ -56,20 +47,23 @@ Matrix<Scalar> Gru<Scalar>::forward(const Matrix<Scalar>& packed_inputs,
   }
   const auto gate_weight = hidden_weight_.value.topRows(2 * h);
   const auto candidate_weight = hidden_weight_.value.bottomRows(h);
-  Matrix<Scalar> gates;
-  Matrix<Scalar> reset_hidden;
-  Matrix<Scalar> candidate;
+  // Step buffers sized once for the widest step; each step uses their leading columns.
+  const Eigen::Index widest = packing.batch();
+  Matrix<Scalar> gates_buffer(2 * h, widest);
+  Matrix<Scalar> reset_hidden_buffer(h, widest);
+  Matrix<Scalar> candidate_buffer(h, widest);
   for (int t = 0; t < packing.steps(); ++t) {
     const Eigen::Index n = packing.batch_sizes[t];
     const Eigen::Index offset = packing.step_offsets[t];
     auto active = state.leftCols(n);
+    auto gates = gates_buffer.leftCols(n);
+    auto reset_hidden = reset_hidden_buffer.leftCols(n);
+    auto candidate = candidate_buffer.leftCols(n);
     gates.noalias() = gate_weight * active;
-    gates += projected.block(0, offset, 2 * h, n);
-    gates = gates.unaryExpr([](Scalar x) { return sigmoid(x); });
+    gates = (gates + projected.block(0, offset, 2 * h, n)).array().logistic().matrix();
     reset_hidden = gates.topRows(h).cwiseProduct(active);
     candidate.noalias() = candidate_weight * reset_hidden;
-    candidate += projected.block(2 * h, offset, h, n);
-    candidate = candidate.array().tanh().matrix();
+    candidate = (candidate + projected.block(2 * h, offset, h, n)).array().tanh().matrix();
     if (cache != nullptr) {
       cache->previous.middleCols(offset, n) = active;
       cache->reset_hidden.middleCols(offset, n) = reset_hidden;
@@ -91,7 +85,9 @@ Matrix<Scalar> Gru<Scalar>::backward(const Matrix<Scalar>& d_final, const Cache&
   Matrix<Scalar> d_state = d_final;
   const auto gate_weight = hidden_weight_.value.topRows(2 * h);
   const auto candidate_weight = hidden_weight_.value.bottomRows(h);
-  Matrix<Scalar> d_reset_hidden;
+  const Eigen::Index widest = packing.batch();
+  Matrix<Scalar> d_reset_hidden_buffer(h, widest);
+  Matrix<Scalar> d_previous_buffer(h, widest);
   for (int t = packing.steps() - 1; t >= 0; --t) {
     const Eigen::Index n = packing.batch_sizes[t];
     const Eigen::Index offset = packing.step_offsets[t];
@@ -100,18 +96,20 @@ Matrix<Scalar> Gru<Scalar>::backward(const Matrix<Scalar>& d_final, const Cache&
     const auto candidate = cache.activations.block(2 * h, offset, h, n).array();
     const auto previous = cache.previous.middleCols(offset, n).array();
     auto d_next = d_state.leftCols(n);
-    const auto d_next_array = d_next.array();
+    auto d_reset_hidden = d_reset_hidden_buffer.leftCols(n);
+    auto d_previous = d_previous_buffer.leftCols(n);
 
     auto d_reset_pre = d_projected.block(0, offset, h, n);
     auto d_update_pre = d_projected.block(h, offset, h, n);
     auto d_candidate_pre = d_projected.block(2 * h, offset, h, n);
-    d_update_pre = (d_next_array * (previous - candidate) * update * (Scalar(1) - update)).matrix();
+    d_update_pre =
+        (d_next.array() * (previous - candidate) * update * (Scalar(1) - update)).matrix();
     d_candidate_pre =
-        (d_next_array * (Scalar(1) - update) * (Scalar(1) - candidate * candidate)).matrix();
+        (d_next.array() * (Scalar(1) - update) * (Scalar(1) - candidate * candidate)).matrix();
     d_reset_hidden.noalias() = candidate_weight.transpose() * d_candidate_pre;
     d_reset_pre = (d_reset_hidden.array() * previous * reset * (Scalar(1) - reset)).matrix();
     // d previous = direct path through u*h + through r*h + through the gate GEMM.
-    Matrix<Scalar> d_previous = (d_next_array * update + d_reset_hidden.array() * reset).matrix();
+    d_previous = (d_next.array() * update + d_reset_hidden.array() * reset).matrix();
     d_previous.noalias() += gate_weight.transpose() * d_projected.block(0, offset, 2 * h, n);
     d_next = d_previous;
   }

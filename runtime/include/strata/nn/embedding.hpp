@@ -26,8 +26,9 @@ class STRATA_EXPORT Embedding {
 
   /// [dimension x bags.size()]: column j is the sum of the embeddings of bags[j]'s ids
   /// (repeats counted); an empty bag gives a zero column.
-  Matrix<Scalar> bag_sum(const std::vector<std::vector<int>>& bags) const;
-  void backward_bag_sum(const std::vector<std::vector<int>>& bags, const Matrix<Scalar>& d_output);
+  Matrix<Scalar> bag_sum(const std::vector<const std::vector<int>*>& bags) const;
+  void backward_bag_sum(const std::vector<const std::vector<int>*>& bags,
+                        const Matrix<Scalar>& d_output);
 
   ParameterList<Scalar> parameters() { return {&table_}; }
   int vocabulary_size() const { return static_cast<int>(table_.value.cols()); }

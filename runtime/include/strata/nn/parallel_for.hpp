@@ -1,0 +1,15 @@
+#pragma once
+/// @file
+/// Runs independent jobs (e.g. ensemble members) on up to `threads` threads; the first
+/// exception thrown by a job is rethrown to the caller after all threads have joined.
+
+#include <functional>
+
+#include "strata/export.hpp"
+
+namespace strata::nn {
+
+/// threads <= 0 means the hardware concurrency.
+STRATA_EXPORT void parallel_for(int jobs, int threads, const std::function<void(int job)>& run);
+
+}  // namespace strata::nn
