@@ -44,10 +44,10 @@ cv::Mat bar_chart(const std::vector<EvaluationResult>& results) {
   const int left = 70;
   const int top = 60;
   const int plot_height = 360;
-  const int width = std::max(520, left + 40 + group_width * static_cast<int>(results.size()));
+  const int width = std::max(680, left + 40 + group_width * static_cast<int>(results.size()));
   const int height = top + plot_height + 110;
   cv::Mat image(height, width, CV_8UC3, kWhite);
-  put_text(&image, "Grounding accuracy, 10-fold CV (paper protocol)", {left, 30}, 0.7, kBlack, 2);
+  put_text(&image, "Grounding accuracy, 10-fold CV (paper protocol)", {left, 30}, 0.65, kBlack, 2);
   const auto y_of = [&](double percent) {
     return top + plot_height - static_cast<int>(percent / 100.0 * plot_height);
   };
@@ -96,7 +96,7 @@ cv::Mat bar_chart(const std::vector<EvaluationResult>& results) {
 cv::Mat matrix_chart(const std::vector<EvaluationResult>& results) {
   const int cell = 110;
   const int panel = cell * 3 + 120;
-  const int width = std::max(480, panel * static_cast<int>(results.size()) + 40);
+  const int width = std::max(760, panel * static_cast<int>(results.size()) + 40);
   const int height = cell * 3 + 170;
   cv::Mat image(height, width, CV_8UC3, kWhite);
   put_text(&image,

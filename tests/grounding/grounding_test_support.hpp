@@ -1,0 +1,77 @@
+#pragma once
+// Shared by the grounding tests: the project's corpus, the paper's corpus (if present), and
+// every grounder plugin that is built.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "strata/grounder.hpp"
+#include "strata/runtime/corpus.hpp"
+#include "strata/runtime/plugin_loader.hpp"
+
+namespace strata::testing {
+
+inline std::filesystem::path source_dir() {
+  const char* dir = std::getenv("STRATA_SOURCE_DIR");
+  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(".");
+}
+
+/// The project's own corpus (always in the tree).
+inline Corpus project_corpus() {
+  return read_corpus(source_dir() / "corpus");
+}
+
+/// The paper's corpus directory from STRATA_CORPUS, or empty.
+inline std::filesystem::path paper_corpus_dir() {
+  const char* dir = std::getenv("STRATA_CORPUS");
+  return dir != nullptr && *dir != '\0' ? std::filesystem::path(dir) : std::filesystem::path();
+}
+
+inline TrainingData training_data(const Corpus& corpus) {
+  TrainingData data;
+  data.examples = corpus.all_examples();
+  data.inventory = corpus.inventory();
+  return data;
+}
+
+/// Names of every grounder plugin on the search path.
+inline std::vector<std::string> installed_grounders(PluginLoader* loader) {
+  std::vector<std::string> names;
+  for (const PluginInfo& info : loader->discover()) {
+    if (info.kind == PluginKind::kGrounder) names.push_back(info.name);
+  }
+  return names;
+}
+
+inline PluginPtr<Grounder> make_grounder(
+    PluginLoader* loader, const std::string& name,
+    const std::map<std::string, ParameterValue>& parameters = {}) {
+  return loader->instantiate_as<Grounder>(PluginKind::kGrounder, name, parameters, PluginContext{});
+}
+
+/// A unique path in the temp folder, removed with its folder at scope exit.
+class TempDir {
+ public:
+  TempDir() {
+    path_ =
+        std::filesystem::temp_directory_path() /
+        ("strata_grounding_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) + "_" +
+         std::to_string(std::rand()));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace strata::testing
