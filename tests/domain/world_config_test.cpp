@@ -114,6 +114,24 @@ TEST(WorldConfigTest, ShippedWorldsLoad) {
   EXPECT_GE(testing::load_map("four_rooms").rooms.size(), 4u);
 }
 
+TEST(WorldConfigTest, EveryWorldInTheTreeDefinesThePapersPlannerIds) {
+  int worlds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::source_dir() / "worlds")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const WorldConfig config = load_world_config(entry.path(), nullptr);
+    const std::string name = entry.path().filename().string();
+    ASSERT_EQ(config.planners.count("amdp"), 1u) << name;
+    ASSERT_EQ(config.planners.count("nh"), 1u) << name;
+    ASSERT_EQ(config.planners.count("base"), 1u) << name;
+    EXPECT_EQ(config.planners.at("amdp").plugin, "amdp") << name;
+    EXPECT_EQ(config.planners.at("nh").plugin, "amdp") << name;
+    EXPECT_EQ(config.planners.at("base").plugin, "brtdp") << name;
+    EXPECT_EQ(config.default_planner, "amdp") << name;
+    ++worlds;
+  }
+  EXPECT_GE(worlds, 4);
+}
+
 TEST(WorldConfigTest, ShippedWorldsValidateAgainstThePluginsThatAreBuilt) {
   PluginLoader loader;
   std::vector<PluginInfo> found = loader.discover();
