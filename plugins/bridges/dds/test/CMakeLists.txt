@@ -21,3 +21,8 @@ target_compile_definitions(dds_c_client_test PRIVATE STRATA_C_CLIENT="$<TARGET_F
 
 strata_add_test(dds_netns_test SOURCES netns_test.cpp LINK strata_dds_test_support
   PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 180 LABELS dds)
+
+strata_add_test(dds_security_test SOURCES security_test.cpp LINK strata_dds_test_support
+  PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 300 LABELS dds)
+target_compile_definitions(dds_security_test PRIVATE
+  STRATA_DDS_TEST_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/security")

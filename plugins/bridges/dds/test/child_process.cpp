@@ -105,6 +105,13 @@ void ChildProcess::kill_now() {
   exit_status_ = 128 + SIGKILL;
 }
 
+std::optional<int> ChildProcess::terminate(const std::chrono::milliseconds grace) {
+  if (running()) ::kill(pid_, SIGTERM);
+  const std::optional<int> status = wait_for_exit(grace);
+  if (!status) kill_now();
+  return status;
+}
+
 std::string ChildProcess::stdout_text() const {
   return read_file(stdout_file_);
 }

@@ -29,6 +29,8 @@ class ChildProcess {
   std::optional<int> wait_for_exit(std::chrono::milliseconds timeout);
   bool running();
   void kill_now();  ///< SIGKILL and reap
+  /// SIGTERM, then waits; SIGKILL if still running after `grace`.
+  std::optional<int> terminate(std::chrono::milliseconds grace);
   std::string stdout_text() const;
   std::string stderr_text() const;
 
