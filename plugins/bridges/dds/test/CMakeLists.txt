@@ -26,3 +26,9 @@ strata_add_test(dds_security_test SOURCES security_test.cpp LINK strata_dds_test
   PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 300 LABELS dds)
 target_compile_definitions(dds_security_test PRIVATE
   STRATA_DDS_TEST_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/security")
+
+# A world with a trained grounder (IBM2 trains in well under a second; serve makes the model).
+set(STRATA_DDS_IBM2_MODEL "${PROJECT_BINARY_DIR}/dds_models/ibm2.model")
+configure_file(worlds/bridge_ibm2.yaml.in "${PROJECT_BINARY_DIR}/dds_worlds/bridge_ibm2.yaml" @ONLY)
+strata_add_test(dds_language_test SOURCES language_test.cpp LINK strata_dds_client strata_dds_test_support
+  PLUGINS dds grid amdp brtdp ibm2 strata_cli TIMEOUT 300 LABELS dds)
