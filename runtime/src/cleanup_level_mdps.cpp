@@ -15,6 +15,11 @@ class GridMdp final : public CleanupLevelMdp {
 
   void set_primitives(std::vector<PrimitiveAction> primitives) {
     primitives_ = std::move(primitives);
+    // gamma^(d-1) for every step bound d the map allows (agent->block->region < 3 * (w + h)).
+    const int longest = 3 * (data_->geometry.width + data_->geometry.height) + 2;
+    discount_powers_.resize(longest + 1);
+    for (int d = 0; d <= longest; ++d)
+      discount_powers_[d] = std::pow(kDiscount, std::max(0, d - 1));
   }
 
   int num_actions() const override { return static_cast<int>(primitives_.size()); }
@@ -50,7 +55,8 @@ class GridMdp final : public CleanupLevelMdp {
     if (holds_on_grid(data_->geometry, resolved_, state)) return 0.0;
     if (heuristic_ == Heuristic::kNone) return 1.0;
     const int steps = steps_lower_bound(data_->geometry, resolved_, state);
-    return std::pow(kDiscount, std::max(0, steps - 1));
+    if (steps < static_cast<int>(discount_powers_.size())) return discount_powers_[steps];
+    return std::pow(kDiscount, steps - 1);
   }
 
   StateKey key_of(const WorldState& state) const override {
@@ -67,6 +73,7 @@ class GridMdp final : public CleanupLevelMdp {
 
  private:
   std::vector<PrimitiveAction> primitives_;
+  std::vector<double> discount_powers_;
 };
 
 class AbstractMdp final : public CleanupLevelMdp {
