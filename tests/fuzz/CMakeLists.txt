@@ -44,3 +44,19 @@ if(STRATA_WITH_TESTS)
     set_tests_properties(fuzz_${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
   endforeach()
 endif()
+
+# Tokeniser + IBM2 grounding of arbitrary bytes (ibm2 plugin sources compiled in).
+set(strata_ibm2_dir "${PROJECT_SOURCE_DIR}/plugins/grounders/ibm2")
+add_executable(fuzz_tokenize_ground fuzz_tokenize_ground.cpp ${PROJECT_SOURCE_DIR}/interfaces/src/text.cpp
+               ${strata_ibm2_dir}/src/ibm2_model.cpp ${strata_ibm2_dir}/src/ibm2_scoring.cpp
+               ${strata_ibm2_dir}/src/ibm2_training.cpp)
+target_include_directories(fuzz_tokenize_ground PRIVATE ${strata_ibm2_dir}/include)
+target_compile_options(fuzz_tokenize_ground PRIVATE ${strata_fuzz_flags})
+target_link_options(fuzz_tokenize_ground PRIVATE ${strata_fuzz_flags})
+target_link_libraries(fuzz_tokenize_ground PRIVATE strata_sdk)
+if(STRATA_WITH_TESTS)
+  set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_tokenize_ground")
+  add_test(NAME fuzz_tokenize_ground_smoke
+           COMMAND sh -c "rm -rf '${work}' && cp -r '${CMAKE_CURRENT_SOURCE_DIR}/seeds/tokenize_ground' '${work}' && exec '$<TARGET_FILE:fuzz_tokenize_ground>' -runs=20000 '${work}'")
+  set_tests_properties(fuzz_tokenize_ground_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+endif()
