@@ -17,12 +17,16 @@ using testing::training_data;
 void expect_sane(const std::vector<GroundingHypothesis>& hypotheses, int k,
                  const LabelInventory& inventory, const std::string& what) {
   EXPECT_LE(hypotheses.size(), static_cast<std::size_t>(k)) << what;
+  // Most probable first, except that the multi-level models put their greedy (level first)
+  // decode on top, as the paper does, which need not have the highest joint probability.
   double previous = 1.0;
   double total = 0.0;
-  for (const GroundingHypothesis& hypothesis : hypotheses) {
+  for (std::size_t index = 0; index < hypotheses.size(); ++index) {
+    const GroundingHypothesis& hypothesis = hypotheses[index];
     EXPECT_GE(hypothesis.probability, 0.0) << what;
     EXPECT_LE(hypothesis.probability, 1.0) << what;
-    EXPECT_LE(hypothesis.probability, previous + 1e-12) << what << ": not sorted by probability";
+    if (index >= 2)
+      EXPECT_LE(hypothesis.probability, previous + 1e-12) << what << ": not sorted by probability";
     previous = hypothesis.probability;
     total += hypothesis.probability;
     const auto tagged = std::make_pair(hypothesis.level, hypothesis.label);
