@@ -96,6 +96,7 @@ int run_bench_sim(const std::vector<std::string>& args) {
   for (long long trial = 0; trial < trials; ++trial) {
     SessionOptions options;
     options.body_id = arguments.value("--body");
+    options.train_missing_model = false;  // goals only: no grounder needed
     options.body_overrides["seed"] = ParameterValue(static_cast<std::int64_t>(trial));
     if (arguments.has("--noise"))
       options.body_overrides["odometry_noise"] = ParameterValue(arguments.number("--noise", 0.0));

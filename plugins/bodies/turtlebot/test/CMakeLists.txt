@@ -24,3 +24,9 @@ strata_add_test(turtlebot_navigation_test
   LABELS turtlebot)
 target_compile_definitions(turtlebot_navigation_test PRIVATE
   TURTLEBOT_TEST_ROBOT_DIR="${PROJECT_SOURCE_DIR}/robots/turtlebot")
+
+# End to end through Session with the AMDP/BRTDP planner plugins (built first as dependencies).
+strata_add_test(turtlebot_session_test
+  SOURCES test_session.cpp
+  PLUGINS turtlebot amdp brtdp
+  LABELS turtlebot)
