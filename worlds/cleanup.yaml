@@ -19,6 +19,7 @@ grounders:
   single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
 bodies:
   grid: {plugin: grid}
+  grid_slip: {plugin: grid, slip: 0.1, seed: 3}   # 10 % of moves go astray: exercises replanning
 bridges:
   dds: {plugin: dds}
 defaults: {planner: amdp, grounder: single_rnn, body: grid, bridge: dds}

@@ -5,3 +5,7 @@ strata_add_test(domain_test
   PLUGINS grid
   LABELS domain)
 target_compile_definitions(domain_test PRIVATE STRATA_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The domain with the grid body and the planners, through a session (slip forces replanning).
+strata_add_test(domain_session_test SOURCES slip_replanning_test.cpp PLUGINS grid amdp brtdp LABELS domain)
+target_compile_definitions(domain_session_test PRIVATE STRATA_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
