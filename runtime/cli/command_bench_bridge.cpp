@@ -130,6 +130,7 @@ int run_bench_bridge(const std::vector<std::string>& args) {
 
   // Latency: one client, one command at a time.
   std::vector<double> latencies_ms;
+  std::vector<double> ground_ms;  // the server's share: grounding + binding
   int latency_resends = 0;
   int latency_unanswered = 0;
   std::string first_answer;
@@ -152,6 +153,7 @@ int run_bench_bridge(const std::vector<std::string>& args) {
       latency_resends += outcome.resends;
       if (!outcome.answered) ++latency_unanswered;
       latencies_ms.push_back(ms);
+      ground_ms.push_back(outcome.result.ground_ms);
     }
   }
   const auto [rss_before_kb, peak_before_kb] = server.memory_kb();
@@ -218,6 +220,8 @@ int run_bench_bridge(const std::vector<std::string>& args) {
                        {"p90_ms", p90},
                        {"p99_ms", p99},
                        {"max_ms", max_ms},
+                       {"server_ground_p50_ms", percentile(ground_ms, 0.5)},
+                       {"server_ground_p99_ms", percentile(ground_ms, 0.99)},
                        {"resends", latency_resends},
                        {"unanswered", latency_unanswered},
                        {"floor_p99_ms", 2.0},
@@ -244,6 +248,8 @@ int run_bench_bridge(const std::vector<std::string>& args) {
                 latency_count);
     std::printf("  p50 %.3f ms  p90 %.3f ms  p99 %.3f ms  max %.3f ms  resends %d  unanswered %d\n",
                 p50, p90, p99, max_ms, latency_resends, latency_unanswered);
+    std::printf("  of which grounding + binding in the server: p50 %.3f ms  p99 %.3f ms\n",
+                percentile(ground_ms, 0.5), percentile(ground_ms, 0.99));
     std::printf("  floor p99 <= 2 ms: %s\n", latency_ok ? "met" : "NOT MET");
     std::printf("load, %lld clients x %lld commands in %.2f s (%.0f commands/s)\n", clients,
                 commands, load_s, static_cast<double>(total) / load_s);

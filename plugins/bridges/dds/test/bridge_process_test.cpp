@@ -2,6 +2,7 @@
 // (the `strata send` program, or this test through the client library).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <thread>
 
 #include "child_process.hpp"
@@ -249,6 +250,114 @@ TEST_F(BridgeProcessTest, ResentRequestIsAnsweredAgainNotRunTwice) {
   ASSERT_TRUE(fresh.answered);
   EXPECT_EQ(fresh.result.status, CommandStatus::kSucceeded);
   EXPECT_EQ(fresh.result.steps, 0);
+}
+
+struct SeenEndpoint {
+  std::string type_name;
+  dds_reliability_kind_t reliability = DDS_RELIABILITY_BEST_EFFORT;
+  dds_durability_kind_t durability = DDS_DURABILITY_VOLATILE;
+};
+
+/// Endpoints by topic name, as a ROS 2 tool would discover them.
+std::map<std::string, SeenEndpoint> discovered(Participant& participant,
+                                               const dds_entity_t builtin_topic,
+                                               const std::size_t wanted) {
+  const dds_entity_t reader =
+      dds_create_reader(participant.handle(), builtin_topic, nullptr, nullptr);
+  std::map<std::string, SeenEndpoint> seen;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (seen.size() < wanted && std::chrono::steady_clock::now() < deadline) {
+    void* samples[16] = {};
+    dds_sample_info_t infos[16];
+    const dds_return_t count = dds_take(reader, samples, infos, 16, 16);
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto* endpoint = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      SeenEndpoint entry;
+      entry.type_name = endpoint->type_name;
+      dds_duration_t blocking = 0;
+      dds_qget_reliability(endpoint->qos, &entry.reliability, &blocking);
+      dds_qget_durability(endpoint->qos, &entry.durability);
+      seen[endpoint->topic_name] = entry;
+    }
+    if (count > 0) dds_return_loan(reader, samples, count);
+    std::this_thread::sleep_for(50ms);
+  }
+  dds_delete(reader);
+  return seen;
+}
+
+TEST_F(BridgeProcessTest, Ros2ToolsSeeRosNamesTypesAndQos) {
+  serve("bridge_goals.yaml", 155, {"--set", "publish_cmd_vel=true"});
+  NetworkOptions network;
+  network.domain_id = 155;
+  Participant participant(network);
+  const auto readers = discovered(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, 2);
+  const auto writers = discovered(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, 4);
+  ASSERT_EQ(readers.count("rt/strata/command"), 1u);
+  EXPECT_EQ(readers.at("rt/strata/command").type_name, "std_msgs::msg::dds_::String_");
+  EXPECT_EQ(readers.at("rt/strata/command").reliability, DDS_RELIABILITY_RELIABLE);
+  EXPECT_EQ(readers.at("rt/strata/command").durability, DDS_DURABILITY_VOLATILE);
+  ASSERT_EQ(readers.count("rt/strata/request"), 1u);
+  EXPECT_EQ(readers.at("rt/strata/request").type_name, "strata_msgs::msg::dds_::CommandRequest_");
+  ASSERT_EQ(writers.count("rt/strata/result"), 1u);
+  EXPECT_EQ(writers.at("rt/strata/result").type_name, "strata_msgs::msg::dds_::CommandResult_");
+  EXPECT_EQ(writers.at("rt/strata/result").reliability, DDS_RELIABILITY_RELIABLE);
+  EXPECT_EQ(writers.at("rt/strata/result").durability, DDS_DURABILITY_VOLATILE);
+  ASSERT_EQ(writers.count("rt/strata/pose"), 1u);
+  EXPECT_EQ(writers.at("rt/strata/pose").type_name, "geometry_msgs::msg::dds_::PoseStamped_");
+  EXPECT_EQ(writers.at("rt/strata/pose").reliability, DDS_RELIABILITY_BEST_EFFORT);
+  ASSERT_EQ(writers.count("rt/cmd_vel"), 1u);
+  EXPECT_EQ(writers.at("rt/cmd_vel").type_name, "geometry_msgs::msg::dds_::Twist_");
+  EXPECT_EQ(writers.at("rt/cmd_vel").reliability, DDS_RELIABILITY_RELIABLE);
+
+  // A ROS 2-default subscriber on /cmd_vel gets the commanded velocity while a goal runs.
+  const auto qos = ros_default_qos();
+  const dds_entity_t cmd_vel = dds_create_reader(
+      participant.handle(), participant.topic(geometry_msgs_msg_dds__Twist__desc, kCmdVelTopic),
+      qos->get(), nullptr);
+  ASSERT_GT(cmd_vel, 0);
+  std::this_thread::sleep_for(500ms);
+  auto bridge = client(155);
+  ASSERT_EQ(call(*bridge, kReachGoal, true, true).result.status, CommandStatus::kSucceeded);
+  int twists = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (twists == 0 && std::chrono::steady_clock::now() < deadline) {
+    void* samples[8] = {};
+    dds_sample_info_t infos[8];
+    const dds_return_t count = dds_take(cmd_vel, samples, infos, 8, 8);
+    for (dds_return_t i = 0; i < count; ++i) twists += infos[i].valid_data ? 1 : 0;
+    if (count > 0) dds_return_loan(cmd_vel, samples, count);
+    std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_GT(twists, 0);
+}
+
+TEST_F(BridgeProcessTest, TenConcurrentClientsLoseNothing) {
+  serve("bridge_goals.yaml", 156, {"--ground-only"});
+  std::atomic<int> answered{0};
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> threads;
+  for (int c = 0; c < 10; ++c) {
+    threads.emplace_back([&] {
+      ClientOptions options;
+      options.network.domain_id = 156;
+      BridgeClient bridge(options);
+      if (!bridge.wait_for_server(20s)) return;
+      for (int i = 0; i < 100; ++i) {
+        const CommandRequest request{bridge.next_id(), kReachGoal, true, ""};
+        const CallOutcome outcome = bridge.call(request, false, 20s);
+        if (!outcome.answered) continue;
+        (outcome.result.id == request.id && outcome.result.status == CommandStatus::kGrounded
+             ? answered
+             : wrong)++;
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(answered.load(), 1000);
+  EXPECT_EQ(wrong.load(), 0);
+  EXPECT_TRUE(server_->running());
 }
 
 }  // namespace
