@@ -2,6 +2,7 @@
 // cross-level matrices (ours over the paper's in each cell).
 #include "eval_chart.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -67,8 +68,10 @@ cv::Mat bar_chart(const std::vector<EvaluationResult>& results) {
       const int x = x0 + bar * 70;
       cv::rectangle(image, {x, y_of(measured[bar])}, {x + 60, top + plot_height}, colours[bar],
                     cv::FILLED);
-      put_text(&image, percent_text(measured[bar]), {x + 30, y_of(measured[bar]) - 6}, 0.45, kBlack,
-               1, true);
+      // The value inside the bar's top, so it never hides under the paper's marker.
+      put_text(&image, percent_text(measured[bar]),
+               {x + 30, std::min(y_of(measured[bar]) + 20, top + plot_height - 4)}, 0.45, kWhite, 1,
+               true);
       if (paper) {
         const double value = bar == 0 ? paper->level : paper->reward;
         // The paper's value: a black diamond on a line across the bar.
