@@ -127,10 +127,9 @@ int run_planning_time_study(const Corpus& corpus, const CvOrder& order, std::siz
                       {"wilcoxon_z", test.z},
                       {"wilcoxon_p", test.p_value},
                       {"pairs", test.pairs}};
-        boxes.push_back(BoxPlotSeries{std::string(kPlanners[planner]) == "nh"
-                                          ? "NH / AMDP, " + std::string(world_name)
-                                          : "BASE / AMDP, " + std::string(world_name),
-                                      ratios});
+        const std::string map_name = std::string(world_name) == "cleanup.yaml" ? "9x9" : "17x17";
+        boxes.push_back(
+            BoxPlotSeries{(planner == 1 ? "NH/AMDP " : "BASE/AMDP ") + map_name, ratios});
       }
     }
     json["worlds"].push_back(world);
@@ -160,8 +159,9 @@ int run_planning_time_study(const Corpus& corpus, const CvOrder& order, std::siz
   }
   if (!png.empty() && !boxes.empty()) {
     BoxPlotOptions plot;
-    plot.title = "Ground + plan time relative to AMDP (per command)";
-    plot.y_label = "time ratio (log scale)";
+    plot.title =
+        "Ground + plan time relative to AMDP, per command (9x9 = paper map, 17x17 = doubled)";
+    plot.y_label = "time ratio";
     plot.reference_lines = {1.0};
     write_box_plot_png(png, boxes, plot);
     if (!json_output) std::printf("wrote %s\n", png.c_str());
