@@ -14,7 +14,9 @@ strata::WorldMap paper_map() {
   map.name = "cleanup";
   map.width = 9;
   map.height = 9;
-  map.rooms = {{"room0", "red", {4, 0, 0, 8}}, {"room1", "green", {8, 0, 4, 4}}, {"room2", "blue", {8, 4, 4, 8}}};
+  map.rooms = {{"room0", "red", {4, 0, 0, 8}},
+               {"room1", "green", {8, 0, 4, 4}},
+               {"room2", "blue", {8, 4, 4, 8}}};
   map.doors = {{"door0", {4, 6, 4, 6}, false}, {"door1", {4, 2, 4, 2}, false}};
   map.blocks = {{"block0", "chair", "red", 2, 2}};
   map.agent = {"agent0", 6, 6, strata::Facing::kSouth};

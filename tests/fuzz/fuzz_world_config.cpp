@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A config that parsed is a valid map: the hierarchy must accept it and step from its start.
   const strata::CleanupHierarchy hierarchy(config.map, strata::ActionSet::kCardinal);
   strata::WorldState state = strata::initial_state(config.map);
-  for (const strata::PrimitiveAction action : strata::primitive_actions(strata::ActionSet::kCardinal)) {
+  for (const strata::PrimitiveAction action :
+       strata::primitive_actions(strata::ActionSet::kCardinal)) {
     state = hierarchy.step(state, action);
   }
   strata::Goal goal;
