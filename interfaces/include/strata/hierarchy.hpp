@@ -43,8 +43,9 @@ class STRATA_EXPORT TaskHierarchy {
   /// goal over L0). A goal at a lower level than `level` is an error (std::invalid_argument).
   virtual std::unique_ptr<LevelMdp> make_mdp(Level level, const Goal& goal, const WorldState& start,
                                              Heuristic heuristic) const = 0;
-  /// For an abstract action (level >= L1) taken in abstract state `state` of `mdp`: the goal at
-  /// the level below that the action's subtask must reach.
+  /// For an abstract action (level k >= L1) taken in abstract state `state` of `mdp`: the
+  /// condition its subtask must reach, as a goal at level k (evaluated with holds() at level k),
+  /// which the hierarchical planner solves with make_mdp(k - 1, goal, ...).
   virtual Goal subtask_goal(const LevelMdp& mdp, StateKey state, int action) const = 0;
   /// Whether a grounded goal holds in a world state (evaluated at the goal's level).
   virtual bool holds(const Goal& goal, const WorldState& state) const = 0;
