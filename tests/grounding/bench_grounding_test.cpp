@@ -1,0 +1,54 @@
+// `strata bench grounding` as a user runs it: one grounder on the project corpus, JSON out.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "grounding_test_support.hpp"
+
+namespace strata {
+namespace {
+
+std::string run_command(const std::string& command, int* status) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return {};
+  std::string output;
+  char buffer[4096];
+  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  *status = pclose(pipe);
+  return output;
+}
+
+TEST(BenchGrounding, ReportsLatencyTrainingAndCvTime) {
+  const char* cli = std::getenv("STRATA_CLI");
+  ASSERT_NE(cli, nullptr);
+  int status = -1;
+  const std::string output =
+      run_command(std::string(cli) + " bench grounding --grounder ibm2 --corpus " +
+                      (testing::source_dir() / "corpus").string() + " --queries 300 --json --quiet",
+                  &status);
+  ASSERT_EQ(status, 0) << output;
+  const nlohmann::json json = nlohmann::json::parse(output);
+  EXPECT_EQ(json.at("grounder"), "ibm2");
+  EXPECT_EQ(json.at("queries"), 300);
+  const double p50 = json.at("ground_p50_ms").get<double>();
+  const double p99 = json.at("ground_p99_ms").get<double>();
+  EXPECT_GT(p50, 0.0);
+  EXPECT_GE(p99, p50);
+  EXPECT_GT(json.at("train_s").get<double>(), 0.0);
+  EXPECT_GT(json.at("cv_wall_s").get<double>(), 0.0);
+  EXPECT_GT(json.at("cv_reward_accuracy").get<double>(), 0.0);
+}
+
+TEST(BenchGrounding, RejectsBadOptions) {
+  const char* cli = std::getenv("STRATA_CLI");
+  ASSERT_NE(cli, nullptr);
+  int status = -1;
+  const std::string output =
+      run_command(std::string(cli) + " bench grounding --queries 0 2>&1", &status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(output.find("--queries"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace strata
