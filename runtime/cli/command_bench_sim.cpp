@@ -133,6 +133,7 @@ int run_bench_sim(const std::vector<std::string>& args) {
     }
   }
 
+  double body_cpu_s = 0.0;
   double sim_s = 0.0, body_wall_s = 0.0, primitives = 0.0, within = 0.0, error_sum = 0.0,
          error_max = 0.0;
   double heading_max = 0.0, succeeded_total = 0.0;
@@ -141,6 +142,7 @@ int run_bench_sim(const std::vector<std::string>& args) {
   for (const TaskResult& result : results) {
     sim_s += value_or(result.telemetry, "sim_s");
     body_wall_s += value_or(result.telemetry, "wall_s");
+    body_cpu_s += value_or(result.telemetry, "cpu_s");
     const double task_primitives = value_or(result.telemetry, "primitives");
     primitives += task_primitives;
     within += value_or(result.telemetry, "primitives_within_tolerance");
@@ -193,6 +195,8 @@ int run_bench_sim(const std::vector<std::string>& args) {
     json["summary"] = {{"sim_s", sim_s},
                        {"body_wall_s", body_wall_s},
                        {"real_time_factor", real_time_factor},
+                       {"body_cpu_s", body_cpu_s},
+                       {"cpu_real_time_factor", body_cpu_s > 0.0 ? sim_s / body_cpu_s : 0.0},
                        {"task_wall_s_p50", percentile(walls, 0.5)},
                        {"task_wall_s_max", percentile(walls, 1.0)},
                        {"headline_goal", kHeadlineGoal},

@@ -67,10 +67,10 @@ PhysicsWorld::PhysicsWorld(const WorldMap& map, const PhysicsWorldOptions& optio
       walls_(wall_cells(map)),
       bullet_(std::make_unique<Bullet>()) {
   btMultiBodyDynamicsWorld& world = bullet_->world;
-  // A cylinder lying on the floor touches it along a line; one contact point per step jumps
-  // between the rims and makes turning in place wander. Several points keep the line.
-  bullet_->configuration.setPlaneConvexMultipointIterations(3, 3);
   world.setGravity(btVector3(0, 0, -9.81));  // Bullet defaults to y-up
+  // Two friction directions instead of the implicit cone: cheaper per contact, and in our
+  // measurements the turns-in-place track the wheel kinematics more closely.
+  world.getSolverInfo().m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
   const double cell = map.cell_size_m;
 
   bullet_->floor_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);

@@ -1,6 +1,7 @@
 #include "turtlebot_body/turtlebot_body.hpp"
 
 #include <dlfcn.h>
+#include <time.h>
 
 #include <cmath>
 #include <cstdio>
@@ -63,6 +64,13 @@ std::filesystem::path resolve_resource(const std::string& parameter, const std::
   }
   throw std::runtime_error("parameter '" + parameter + "': cannot find '" + value + "' (tried " +
                            tried + ")");
+}
+
+// CPU time of this thread: the simulation's cost without what other processes take.
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 std::string cell_text(const Cell& cell) {
@@ -289,6 +297,7 @@ void TurtlebotBody::reset(const WorldMap& map, const WorldState& start) {
   command_ = Twist{};
   trajectory_.clear();
   wall_s_ = 0.0;
+  cpu_s_ = 0.0;
   primitives_ = primitive_failures_ = primitives_within_tolerance_ = 0;
   end_position_error_sum_m_ = end_position_error_max_m_ = end_heading_error_max_rad_ = 0.0;
   absolute_error_max_m_ = 0.0;
@@ -464,6 +473,7 @@ void TurtlebotBody::settle(int pushed_block) {
 BodyStepResult TurtlebotBody::execute(PrimitiveAction action) {
   require_reset();
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
   pace_wall_start_ = wall_start;
   pace_sim_start_s_ = physics_->time_s();
   const WorldMap& map = *map_;
@@ -557,6 +567,7 @@ BodyStepResult TurtlebotBody::execute(PrimitiveAction action) {
     result.failure = failure.empty() ? seen.problem : failure;
   }
   wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  cpu_s_ += thread_cpu_seconds() - cpu_start;
   return result;
 }
 
@@ -569,6 +580,7 @@ std::map<std::string, double> TurtlebotBody::telemetry() const {
   figures["sim_s"] = physics_->time_s();
   figures["wall_s"] = wall_s_;
   figures["real_time_factor"] = wall_s_ > 0.0 ? physics_->time_s() / wall_s_ : 0.0;
+  figures["cpu_s"] = cpu_s_;
   figures["physics_steps"] = static_cast<double>(physics_steps_);
   figures["primitives"] = primitives_;
   figures["primitive_failures"] = primitive_failures_;

@@ -12,23 +12,32 @@ namespace {
 
 std::filesystem::path world_file() {
   const char* source = std::getenv("STRATA_SOURCE_DIR");
-  return std::filesystem::path(source != nullptr ? source : ".") / "worlds" / "cleanup_turtlebot.yaml";
+  return std::filesystem::path(source != nullptr ? source : ".") / "worlds" /
+         "cleanup_turtlebot.yaml";
 }
 
-const std::vector<std::string> kNavigationGoals = {
-    "L0 goNorth", "L0 goSouth", "L0 goEast", "L0 goWest",
-    "L0 agentInRoom agent0 roomIsRed", "L0 agentInRoom agent0 roomIsGreen",
-    "L1 agentInRegion agent0 roomIsRed", "L1 agentInRegion agent0 roomIsGreen",
-    "L2 agentInRegion agent0 roomIsRed", "L2 agentInRegion agent0 roomIsGreen"};
+const std::vector<std::string> kNavigationGoals = {"L0 goNorth",
+                                                   "L0 goSouth",
+                                                   "L0 goEast",
+                                                   "L0 goWest",
+                                                   "L0 agentInRoom agent0 roomIsRed",
+                                                   "L0 agentInRoom agent0 roomIsGreen",
+                                                   "L1 agentInRegion agent0 roomIsRed",
+                                                   "L1 agentInRegion agent0 roomIsGreen",
+                                                   "L2 agentInRegion agent0 roomIsRed",
+                                                   "L2 agentInRegion agent0 roomIsGreen"};
 
 const std::vector<std::string> kBlockGoals = {
-    "L0 blockInRoom block0 roomIsBlue", "L0 blockInRoom block0 roomIsGreen",
+    "L0 blockInRoom block0 roomIsBlue",
+    "L0 blockInRoom block0 roomIsGreen",
     "L0 agentInRoom agent0 roomIsGreen blockInRoom block0 roomIsBlue",
     "L0 agentInRoom agent0 roomIsBlue blockInRoom block0 roomIsGreen",
-    "L1 blockInRegion block0 roomIsBlue", "L1 blockInRegion block0 roomIsGreen",
+    "L1 blockInRegion block0 roomIsBlue",
+    "L1 blockInRegion block0 roomIsGreen",
     "L1 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
     "L1 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen",
-    "L2 blockInRegion block0 roomIsBlue", "L2 blockInRegion block0 roomIsGreen",
+    "L2 blockInRegion block0 roomIsBlue",
+    "L2 blockInRegion block0 roomIsGreen",
     "L2 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
     "L2 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen"};
 

@@ -98,6 +98,7 @@ class TurtlebotBody final : public Body {
 
   // Telemetry since reset.
   double wall_s_ = 0.0;
+  double cpu_s_ = 0.0;
   int primitives_ = 0;
   int primitive_failures_ = 0;
   int primitives_within_tolerance_ = 0;
