@@ -1,11 +1,15 @@
 // `strata bench planning WORLD`: plan-only times of AMDP, NH and BASE (the world's planner IDs
 // amdp, nh, base) from the start state, on every (level, goal) pair attested in the paper's
 // corpus, as in the paper's planning-time study (cleanup-domain.md §8), without grounding.
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <thread>
 
 #include "cli_command.hpp"
 #include "strata/planner.hpp"
@@ -32,6 +36,8 @@ const char* kUsage =
     "  --json           machine-readable output on stdout\n"
     "  --png FILE       box plot of the per-goal time ratios AMDP/BASE, NH/BASE, AMDP/NH\n"
     "  --only TEXT      time only the goals whose \"level label\" contains TEXT\n"
+    "  --clock wall|cpu wall-clock time (default) or the planning thread's CPU time, which a\n"
+    "                   machine shared with other work disturbs much less\n"
     "Times are plan() wall-clock times only (no grounding), per-goal medians over the trials.\n"
     "Floors: doubled map, BASE/AMDP >= 20x at the median and AMDP p90 <= 10 ms; paper's map,\n"
     "AMDP p90 <= 2 ms.";
@@ -75,8 +81,23 @@ std::vector<std::pair<Level, std::string>> corpus_goals(const Corpus& corpus) {
   return goals;
 }
 
+double thread_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
+// The 1-minute load average, or -1 where /proc/loadavg is missing.
+double load_average() {
+  std::ifstream file("/proc/loadavg");
+  double load = -1.0;
+  file >> load;
+  return file ? load : -1.0;
+}
+
 struct Measurement {
-  std::vector<double> times_ms;
+  std::vector<double> times_ms;        // on the selected clock
+  std::vector<double> other_times_ms;  // on the other clock
   double median_ms = 0.0;
   bool solved = true;
   int steps = -1;
@@ -108,8 +129,8 @@ std::string pad(const std::string& text, std::size_t width) {
 }
 
 int run_bench_planning(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"--trials", "--base-trials", "--corpus", "--png", "--only"},
-                            {"--json"});
+  const Arguments arguments(
+      args, {"--trials", "--base-trials", "--corpus", "--png", "--only", "--clock"}, {"--json"});
   if (arguments.positionals().size() != 1) throw UsageError{"expected exactly one world file"};
   const long long trials = arguments.integer("--trials", 20);
   const long long base_trials = arguments.integer("--base-trials", trials);
@@ -117,6 +138,10 @@ int run_bench_planning(const std::vector<std::string>& args) {
   if (base_trials < 1) throw UsageError{"--base-trials must be at least 1"};
   const bool json_output = arguments.has("--json");
   const std::string png_file = arguments.value("--png");
+  const std::string clock = arguments.value("--clock", "wall");
+  if (clock != "wall" && clock != "cpu")
+    throw UsageError{"--clock must be wall or cpu, not '" + clock + "'"};
+  const bool cpu_clock = clock == "cpu";
   if (!png_file.empty() && !box_plot_available()) {
     throw UsageError{"--png needs a build with OpenCV"};
   }
@@ -176,6 +201,7 @@ int run_bench_planning(const std::vector<std::string>& args) {
                                                 std::vector<Measurement>(kPlannerIds.size()));
   const std::int64_t total = static_cast<std::int64_t>(goals.size()) * (2 * trials + base_trials);
   std::int64_t done = 0;
+  const double load_before = load_average();
   ProgressBar progress("planning " + config.map.name, true);
   for (std::size_t g = 0; g < goals.size(); ++g) {
     const PlanningProblem problem{&hierarchy, goals[g].grounded, start, {}};
@@ -202,6 +228,7 @@ int run_bench_planning(const std::vector<std::string>& args) {
     }
   }
   progress.finish();
+  const double load_after = load_average();
 
   // Per-planner summaries over the per-goal medians, and the paired comparisons.
   std::vector<std::vector<double>> medians(kPlannerIds.size());
@@ -262,6 +289,9 @@ int run_bench_planning(const std::vector<std::string>& args) {
     out["goal_source"] = goal_source;
     out["trials"] = trials;
     out["base_trials"] = base_trials;
+    out["clock"] = clock;
+    out["load_average"] = {{"before", load_before}, {"after", load_after}};
+    out["cores"] = std::thread::hardware_concurrency();
     out["unbound_goals"] = unbound;
     for (std::size_t g = 0; g < goals.size(); ++g) {
       nlohmann::json goal = {{"level", to_string(goals[g].level)},
@@ -308,8 +338,15 @@ int run_bench_planning(const std::vector<std::string>& args) {
 
   std::cout << "world " << config.file.string() << " (" << config.map.width << "x"
             << config.map.height << "), " << goals.size() << " goals from " << goal_source
-            << "\nplan() times in ms, median of " << trials << " trials (BASE " << base_trials
-            << "); steps = primitive plan length\n\n";
+            << "\nplan() " << (cpu_clock ? "thread CPU" : "wall-clock")
+            << " times in ms, median of " << trials << " trials (BASE " << base_trials
+            << "); steps = primitive plan length\n";
+  std::cout << "load average " << load_before << " before, " << load_after << " after, on "
+            << std::thread::hardware_concurrency() << " cores"
+            << (!cpu_clock && load_after > std::thread::hardware_concurrency()
+                    ? " -- the machine is busy: wall times are inflated, try --clock cpu"
+                    : "")
+            << "\n\n";
   std::cout << pad("goal", 72) << pad("AMDP", 10) << pad("NH", 10) << pad("BASE", 10)
             << pad("steps", 12) << pad("AMDP/BASE", 11) << pad("NH/BASE", 10) << "AMDP/NH\n";
   for (std::size_t g = 0; g < goals.size(); ++g) {
@@ -351,6 +388,8 @@ int run_bench_planning(const std::vector<std::string>& args) {
     std::cout << "  " << (floor.pass ? "PASS " : "FAIL ") << floor.name << ": "
               << format_ms(floor.value) << "\n";
   }
+  std::cout << "  (for reference: BASE p50 / AMDP p50 = "
+            << format_ms(percentile(medians[2], 50) / percentile(medians[0], 50)) << "x)\n";
   for (const std::string& problem : unbound) std::cout << "not bound: " << problem << "\n";
   if (failures > 0) {
     std::cout << "\n" << failures << " (goal, planner) pairs failed:\n";

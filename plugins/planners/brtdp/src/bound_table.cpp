@@ -24,6 +24,7 @@ BoundTable::BoundTable(std::size_t expected_states) {
   slot_keys_.assign(capacity, 0);
   slot_ids_.assign(capacity, kNoState);
   mask_ = capacity - 1;
+  slots_.reserve(expected_states);
   keys_.reserve(expected_states);
   bounds_.reserve(expected_states);
 }
@@ -51,6 +52,7 @@ StateId BoundTable::insert(StateKey key, const StateBounds& initial, bool* inser
   const StateId id = static_cast<StateId>(keys_.size());
   slot_keys_[slot] = key;
   slot_ids_[slot] = id;
+  slots_.push_back(static_cast<std::uint32_t>(slot));
   keys_.push_back(key);
   bounds_.push_back(initial);
   *inserted = true;
@@ -66,11 +68,13 @@ void BoundTable::grow() {
     const std::size_t slot = slot_of(keys_[id]);
     slot_keys_[slot] = keys_[id];
     slot_ids_[slot] = static_cast<StateId>(id);
+    slots_[id] = static_cast<std::uint32_t>(slot);
   }
 }
 
 void BoundTable::clear() {
-  std::fill(slot_ids_.begin(), slot_ids_.end(), kNoState);
+  for (const std::uint32_t slot : slots_) slot_ids_[slot] = kNoState;
+  slots_.clear();
   keys_.clear();
   bounds_.clear();
 }

@@ -26,17 +26,27 @@ StateBounds initial_bounds(const Mdp& mdp, const BrtdpSettings& settings, StateK
 
 // ----------------------------------------------------------------------------- BrtdpPolicy
 
-BrtdpPolicy::BrtdpPolicy(const Mdp& mdp, const BrtdpSettings& settings,
-                         std::unique_ptr<BoundTable> table, std::vector<Edge> edges,
-                         std::int64_t bellman_updates, std::int64_t rollouts,
-                         StopReason stop_reason)
+BrtdpPolicy::BrtdpPolicy(const Mdp& mdp, const BrtdpSettings& settings, SolveWorkspace workspace,
+                         std::weak_ptr<WorkspacePool> pool, std::int64_t bellman_updates,
+                         std::int64_t rollouts, StopReason stop_reason)
     : mdp_(&mdp),
       settings_(settings),
-      table_(std::move(table)),
-      edges_(std::move(edges)),
+      table_(std::move(workspace.table)),
+      edges_(std::move(workspace.edges)),
+      pool_(std::move(pool)),
       bellman_updates_(bellman_updates),
       rollouts_(rollouts),
       stop_reason_(stop_reason) {}
+
+BrtdpPolicy::~BrtdpPolicy() {
+  // Recycle small tables only: clearing a huge one would cost more than a fresh small one.
+  constexpr std::size_t kLargestRecycledCapacity = std::size_t{1} << 15;
+  const std::shared_ptr<WorkspacePool> pool = pool_.lock();
+  if (!pool || table_->capacity() > kLargestRecycledCapacity || pool->size() >= 8) return;
+  table_->clear();
+  edges_.clear();
+  pool->push_back(SolveWorkspace{std::move(table_), std::move(edges_)});
+}
 
 StateBounds BrtdpPolicy::bounds_of(StateKey state) const {
   const StateId id = table_->find(state);
@@ -215,8 +225,15 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
 
   // Each solve starts from the seed, so a solve's result never depends on earlier solves.
   random_.seed(settings_.seed);
-  table_ = std::make_unique<BoundTable>(64);
-  edges_.clear();
+  if (pool_->empty()) {
+    table_ = std::make_unique<BoundTable>(64);
+    edges_.clear();
+    edges_.reserve(512);
+  } else {
+    table_ = std::move(pool_->back().table);
+    edges_ = std::move(pool_->back().edges);
+    pool_->pop_back();
+  }
   bellman_updates_ = 0;
   discount_ = mdp.discount();
   std::int64_t rollouts = 0;
@@ -244,7 +261,8 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
     ++rollouts;
   }
   // The policy takes the tables; the next solve starts new ones.
-  return std::make_unique<BrtdpPolicy>(mdp, settings_, std::move(table_), std::move(edges_),
+  return std::make_unique<BrtdpPolicy>(mdp, settings_,
+                                       SolveWorkspace{std::move(table_), std::move(edges_)}, pool_,
                                        bellman_updates_, rollouts, reason);
 }
 

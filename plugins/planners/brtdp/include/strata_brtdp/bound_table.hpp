@@ -47,7 +47,9 @@ class BoundTable {
   const StateBounds& at(StateId id) const { return bounds_[static_cast<std::size_t>(id)]; }
   StateKey key_of(StateId id) const { return keys_[static_cast<std::size_t>(id)]; }
   std::size_t size() const { return keys_.size(); }
-  /// Forgets every state but keeps the memory.
+  /// Hash slots allocated (twice the states it holds before growing, at least).
+  std::size_t capacity() const { return slot_ids_.size(); }
+  /// Forgets every state but keeps the memory; costs O(states), not O(capacity).
   void clear();
 
  private:
@@ -57,8 +59,9 @@ class BoundTable {
   std::vector<StateKey> slot_keys_;
   std::vector<StateId> slot_ids_;  // kNoState = empty slot
   std::size_t mask_ = 0;
-  std::vector<StateKey> keys_;       // by id
-  std::vector<StateBounds> bounds_;  // by id
+  std::vector<std::uint32_t> slots_;  // by id: where its key is in the hash index
+  std::vector<StateKey> keys_;        // by id
+  std::vector<StateBounds> bounds_;   // by id
 };
 
 }  // namespace strata::brtdp

@@ -37,13 +37,23 @@ struct BrtdpSettings {
 /// Why a solve stopped.
 enum class StopReason { kConverged, kRolloutLimit, kBellmanLimit, kCancelled };
 
+/// Memory of one solve. A finished policy hands it back to its solver, so the many small
+/// solves of a hierarchical plan do not allocate their tables again.
+struct SolveWorkspace {
+  std::unique_ptr<BoundTable> table;
+  std::vector<Edge> edges;
+};
+using WorkspacePool = std::vector<SolveWorkspace>;
+
 /// The solved bounds, and the greedy (lower-bound) policy over them. Keeps a pointer to the
-/// MDP it was solved on, which must outlive it.
+/// MDP it was solved on, which must outlive it. A solver and its policies are used from one
+/// thread at a time.
 class BrtdpPolicy final : public MdpPolicy {
  public:
-  BrtdpPolicy(const Mdp& mdp, const BrtdpSettings& settings, std::unique_ptr<BoundTable> table,
-              std::vector<Edge> edges, std::int64_t bellman_updates, std::int64_t rollouts,
-              StopReason stop_reason);
+  BrtdpPolicy(const Mdp& mdp, const BrtdpSettings& settings, SolveWorkspace workspace,
+              std::weak_ptr<WorkspacePool> pool, std::int64_t bellman_updates,
+              std::int64_t rollouts, StopReason stop_reason);
+  ~BrtdpPolicy() override;
 
   int action(StateKey state) const override;
   double lower(StateKey state) const override;
@@ -60,6 +70,7 @@ class BrtdpPolicy final : public MdpPolicy {
   BrtdpSettings settings_;
   std::unique_ptr<BoundTable> table_;
   std::vector<Edge> edges_;
+  std::weak_ptr<WorkspacePool> pool_;
   std::int64_t bellman_updates_;
   std::int64_t rollouts_;
   StopReason stop_reason_;
@@ -94,6 +105,7 @@ class BoundedRtdp {
   BrtdpSettings settings_;
   std::unique_ptr<BoundTable> table_;
   std::vector<Edge> edges_;
+  std::shared_ptr<WorkspacePool> pool_ = std::make_shared<WorkspacePool>();
   std::mt19937_64 random_;
   std::int64_t bellman_updates_ = 0;
   double discount_ = 0.99;
