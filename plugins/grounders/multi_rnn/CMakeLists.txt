@@ -2,3 +2,14 @@
 strata_add_plugin(multi_rnn
   SOURCES src/multi_rnn_grounder.cpp src/multi_rnn_network.cpp)
 target_include_directories(multi_rnn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+if(STRATA_WITH_TESTS)
+  # The root finds GoogleTest after the plugins are added, so find it here too.
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  strata_add_test(multi_rnn_network_test
+    SOURCES test/multi_rnn_network_test.cpp src/multi_rnn_network.cpp
+    LABELS nn grounding)
+  target_include_directories(multi_rnn_network_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endif()
