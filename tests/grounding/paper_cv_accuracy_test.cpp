@@ -95,6 +95,10 @@ TEST(PaperCrossValidation, SingleRnnReachesTheRewardFloor) {
   for (const std::string& name : testing::installed_grounders(&loader))
     built = built || name == "single_rnn";
   if (!built) GTEST_SKIP() << "the single_rnn plugin is not built";
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "sanitizer build: 10 folds of Single-RNN training take too long here; the "
+                  "accuracy floor is checked by the normal build";
+#endif
   PluginInfo info = loader.find(PluginKind::kGrounder, "single_rnn");
   std::map<std::string, ParameterValue> params;
   for (const ParameterSpec& spec : info.schema) {
