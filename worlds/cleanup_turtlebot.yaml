@@ -1,6 +1,7 @@
 # The Cleanup World of the paper (Arumugam et al., RSS 2017) with the Bullet-simulated
 # TurtleBot3 Burger as the default body. The paper's robot demo used 1 ft cells, which the
-# Burger (0.178 m wide, turning inside a 0.25 m circle) fits; blocks are 80 % of a cell.
+# Burger (0.178 m wide, turning inside a 0.25 m circle) fits. Blocks are 60 % of a cell (18 cm):
+# that leaves 6 cm either side in a one-cell door for the drift of odometry-only pushing.
 name: cleanup_turtlebot
 grid: {width: 9, height: 9, cell_size_m: 0.3048}
 rooms:            # top, left, bottom, right inclusive; boundary = walls; list order = room0, room1, ...
@@ -30,6 +31,7 @@ bodies:
     physics_hz: 240.0
     block_mass_kg: 0.3
     block_friction: 0.4
+    block_size_fraction: 0.6
     primitive_timeout_s: 20.0
   grid: {plugin: grid}
 bridges:

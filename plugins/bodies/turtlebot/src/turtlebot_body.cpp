@@ -158,7 +158,7 @@ ParameterSchema TurtlebotBody::parameter_schema() {
   schema.push_back({"block_size_fraction",
                     ParameterType::kDouble,
                     "block edge as a fraction of the cell",
-                    ParameterValue(0.7),
+                    ParameterValue(0.6),
                     0.3,
                     0.95,
                     {}});

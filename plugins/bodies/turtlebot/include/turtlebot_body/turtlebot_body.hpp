@@ -71,7 +71,7 @@ class TurtlebotBody final : public Body {
   std::uint64_t seed_ = 0;
   bool realtime_ = false;
   double primitive_timeout_s_ = 20.0;
-  double block_size_fraction_ = 0.7;
+  double block_size_fraction_ = 0.6;
   double start_position_noise_m_ = 0.0;
   double start_heading_noise_rad_ = 0.0;
   std::mt19937_64 start_generator_;
