@@ -62,7 +62,12 @@ int run_watch(const std::vector<std::string>& args) {
   const bool json = arguments.has("--json");
   const auto start = std::chrono::steady_clock::now();
   long long printed = 0;
+  bool found = false;
   while (!watch_stopped) {
+    if (!found && client.server_matched()) {
+      found = true;
+      std::cerr << "found a Strata server" << std::endl;
+    }
     if (timeout_s > 0.0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
             timeout_s) {

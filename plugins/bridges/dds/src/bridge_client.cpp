@@ -70,18 +70,20 @@ BridgeClient::BridgeClient(ClientOptions options) : options_(std::move(options))
 
 BridgeClient::~BridgeClient() = default;
 
+bool BridgeClient::server_matched() const {
+  dds_publication_matched_status_t requests{};
+  dds_subscription_matched_status_t results{};
+  dds_subscription_matched_status_t statuses{};
+  dds_get_publication_matched_status(request_writer_, &requests);
+  dds_get_subscription_matched_status(result_reader_, &results);
+  dds_get_subscription_matched_status(status_reader_, &statuses);
+  return requests.current_count > 0 && results.current_count > 0 && statuses.current_count > 0;
+}
+
 bool BridgeClient::wait_for_server(const std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    dds_publication_matched_status_t requests{};
-    dds_subscription_matched_status_t results{};
-    dds_subscription_matched_status_t statuses{};
-    dds_get_publication_matched_status(request_writer_, &requests);
-    dds_get_subscription_matched_status(result_reader_, &results);
-    dds_get_subscription_matched_status(status_reader_, &statuses);
-    if (requests.current_count > 0 && results.current_count > 0 && statuses.current_count > 0) {
-      return true;
-    }
+    if (server_matched()) return true;
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

@@ -36,6 +36,10 @@ std::unique_ptr<Qos> reliable_keep_all_qos(const int max_samples) {
   dds_qset_durability(qos->get(), DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos->get(), DDS_HISTORY_KEEP_ALL, 0);
   dds_qset_resource_limits(qos->get(), max_samples, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  // Above Cyclone's SynchronousDeliveryPriorityThreshold (0): readers get these samples on the
+  // receive thread itself instead of through a delivery thread, one hand-off less per hop
+  // (measured: command -> result p90 3 ms -> 0.3 ms on a busy 2-core machine).
+  dds_qset_transport_priority(qos->get(), 1);
   return qos;
 }
 

@@ -88,6 +88,17 @@ bool ChildProcess::wait_for_stdout(const std::string& text,
   return false;
 }
 
+bool ChildProcess::wait_for_stderr(const std::string& text,
+                                   const std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (stderr_text().find(text) != std::string::npos) return true;
+    if (!running()) return stderr_text().find(text) != std::string::npos;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
 std::optional<int> ChildProcess::wait_for_exit(const std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (running()) {

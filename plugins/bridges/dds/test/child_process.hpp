@@ -25,6 +25,7 @@ class ChildProcess {
   pid_t pid() const { return pid_; }
   /// Waits until stdout contains `text`; false on timeout or when the child exited first.
   bool wait_for_stdout(const std::string& text, std::chrono::milliseconds timeout);
+  bool wait_for_stderr(const std::string& text, std::chrono::milliseconds timeout);
   /// Waits for the exit status; nullopt on timeout (the child keeps running).
   std::optional<int> wait_for_exit(std::chrono::milliseconds timeout);
   bool running();

@@ -54,6 +54,8 @@ class BridgeClient {
 
   /// Waits until a server's request reader and its result and status writers are matched.
   bool wait_for_server(std::chrono::milliseconds timeout);
+  /// Whether a server is matched right now (does not wait).
+  bool server_matched() const;
   /// A fresh id: "<name>-<pid>-<random>-<n>".
   std::string next_id();
   /// Publishes on rt/strata/request.

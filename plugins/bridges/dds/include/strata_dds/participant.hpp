@@ -50,6 +50,8 @@ std::unique_ptr<Qos> ros_default_qos();
 std::unique_ptr<Qos> sensor_data_qos();
 /// Reliable and volatile like ROS 2's default (so it matches ROS 2 endpoints) but keep-all,
 /// bounded to `max_samples`: reliable flow control instead of silently overwriting samples.
+/// Writers with it have transport priority 1, which makes Cyclone deliver their samples
+/// synchronously on the receiving side.
 std::unique_ptr<Qos> reliable_keep_all_qos(int max_samples);
 
 /// A participant; several in one process share the process's domain instance, which must
