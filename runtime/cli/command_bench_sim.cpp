@@ -217,6 +217,12 @@ int run_bench_sim(const std::vector<std::string>& args) {
         "  simulated %.1f s in %.3f s of body wall time: real-time factor %.0fx   (floor >= "
         "100x)\n",
         sim_s, body_wall_s, real_time_factor);
+    if (body_cpu_s > 0.0) {
+      std::printf(
+          "  CPU time of the body's thread %.3f s: %.0fx real time (wall time also counts other "
+          "processes' load)\n",
+          body_cpu_s, sim_s / body_cpu_s);
+    }
     std::printf("  wall time per task (plan + execute): p50 %.3f s, max %.3f s\n",
                 percentile(walls, 0.5), percentile(walls, 1.0));
     std::printf("  '%s': %.3f s wall (worst trial)   (floor <= 5 s)\n", kHeadlineGoal.c_str(),
