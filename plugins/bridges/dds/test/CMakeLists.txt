@@ -1,4 +1,10 @@
 # Bridge tests: real DDS between real processes (`strata serve`, `strata send`, a pure C client).
+# Plugins are configured before the top level turns testing on; do it here so these register.
+enable_testing()
+if(NOT COMMAND gtest_discover_tests)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
 add_library(strata_dds_test_support STATIC child_process.cpp)
 target_include_directories(strata_dds_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(strata_dds_test_support PRIVATE
