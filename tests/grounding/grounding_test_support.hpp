@@ -3,7 +3,6 @@
 // every grounder plugin that is built.
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
@@ -59,11 +58,9 @@ inline PluginPtr<Grounder> make_grounder(
 class TempDir {
  public:
   TempDir() {
-    path_ =
-        std::filesystem::temp_directory_path() /
-        ("strata_grounding_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) + "_" +
-         std::to_string(std::rand()));
+    path_ = std::filesystem::temp_directory_path() /
+            ("strata_grounding_" + std::to_string(::getpid()) + "_" +
+             std::to_string(reinterpret_cast<std::uintptr_t>(this)));
     std::filesystem::create_directories(path_);
   }
   ~TempDir() {
