@@ -185,6 +185,29 @@ TEST_P(NeuralGrounder, OddTextNeverThrows) {
   EXPECT_TRUE(grounder->ground("red room", 0).empty());
 }
 
+TEST_P(NeuralGrounder, EnsembleMembersTrainInParallelDeterministicallyAndRoundTrip) {
+  const auto ensemble = [&]() {
+    PluginPtr<Grounder> grounder = make({{"ensemble", std::int64_t{2}}});
+    TrainOptions options;
+    options.threads = 2;
+    grounder->train(nn::testing::synthetic_commands(), options);
+    return grounder;
+  };
+  const PluginPtr<Grounder> first = ensemble();
+  const PluginPtr<Grounder> second = ensemble();
+  const PluginPtr<Grounder> single = trained();
+  const auto top = [](const Grounder& grounder) { return grounder.ground("go to red", 1).at(0); };
+  EXPECT_EQ(top(*first).probability, top(*second).probability);
+  EXPECT_NE(top(*first).probability, top(*single).probability);  // the average of two members
+  const fs::path file = temp_file("ensemble.bin");
+  first->save(file);
+  const PluginPtr<Grounder> loaded = make();
+  loaded->load(file);
+  EXPECT_EQ(top(*loaded).probability, top(*first).probability);
+  EXPECT_EQ(top(*loaded).label, top(*first).label);
+  fs::remove(file);
+}
+
 TEST_P(NeuralGrounder, RefusesTrainingExamplesOutsideTheInventory) {
   PluginPtr<Grounder> grounder = make();
   TrainingData data = nn::testing::synthetic_commands();
