@@ -57,14 +57,17 @@ elseif(EXISTS "${STRATA_DEFAULT_CORPUS}/L0.en")
   set(STRATA_TEST_CORPUS_ENV "STRATA_CORPUS=${STRATA_DEFAULT_CORPUS};")
 endif()
 
-add_subdirectory(interfaces)
-add_subdirectory(runtime)
-add_subdirectory(plugins)
-
+# Testing is set up before any folder, since plugin folders hold their own tests.
 if(STRATA_WITH_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+endif()
+
+add_subdirectory(interfaces)
+add_subdirectory(runtime)
+add_subdirectory(plugins)
+if(STRATA_WITH_TESTS)
   add_subdirectory(tests)
 endif()
 if(STRATA_FUZZ)

@@ -83,6 +83,7 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
       state = result.observed;
       report.executed.push_back(PlanStep{step.action, state});
       report.states.push_back(state);
+      if (options.on_step) options.on_step(state);
       if (!result.ok) {
         report.execute_ms += elapsed_ms(execute_start);
         report.failure = "body failed on " + to_string(step.action) + ": " + result.failure;

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <mutex>
 
 #include "strata/runtime/binder.hpp"
 #include "strata/runtime/cleanup_domain.hpp"
@@ -136,6 +137,18 @@ struct Session::Impl {
   PluginPtr<Grounder> grounder;
   bool grounder_loaded = false;
   std::string grounder_problem;
+  std::mutex grounder_mutex;  // ground() may run beside run() (the bridge's receive thread)
+  mutable std::mutex state_mutex;
+  WorldState state_snapshot;  // the body's last observed state, for binding without the body
+
+  void set_snapshot(const WorldState& state) {
+    const std::lock_guard<std::mutex> lock(state_mutex);
+    state_snapshot = state;
+  }
+  WorldState snapshot() const {
+    const std::lock_guard<std::mutex> lock(state_mutex);
+    return state_snapshot;
+  }
 };
 
 Session::Session() = default;
@@ -162,6 +175,7 @@ std::unique_ptr<Session> Session::open(const fs::path& world_file, const Session
                                                impl.context_for(impl.body_id));
   impl.hierarchy = std::make_unique<CleanupHierarchy>(impl.config.map, impl.body->action_set());
   impl.body->reset(impl.config.map, initial_state(impl.config.map));
+  impl.set_snapshot(impl.body->observe());
   return session;
 }
 
@@ -184,14 +198,18 @@ Planner& Session::planner(const std::string& id) {
 }
 
 Grounder* Session::grounder() {
+  const std::lock_guard<std::mutex> lock(impl_->grounder_mutex);
   impl_->load_grounder();
   return impl_->grounder.get();
 }
 
-void Session::reset() { impl_->body->reset(impl_->config.map, initial_state(impl_->config.map)); }
+void Session::reset() {
+  impl_->body->reset(impl_->config.map, initial_state(impl_->config.map));
+  impl_->set_snapshot(impl_->body->observe());
+}
 
 Goal Session::bind(const std::string& goal_text) const {
-  return bind_goal(parse_goal(goal_text), impl_->config.map, impl_->body->observe());
+  return bind_goal(parse_goal(goal_text), impl_->config.map, impl_->snapshot());
 }
 
 GroundingReport Session::ground(const std::string& text, int k, std::optional<double> min_confidence) {
@@ -214,7 +232,7 @@ GroundingReport Session::ground(const std::string& text, int k, std::optional<do
   const double floor = min_confidence.value_or(impl_->config.min_confidence);
   try {
     report.lifted = parse_goal_label(best.level, best.label);
-    report.grounded = bind_goal(report.lifted, impl_->config.map, impl_->body->observe());
+    report.grounded = bind_goal(report.lifted, impl_->config.map, impl_->snapshot());
   } catch (const std::exception& error) {
     report.message = std::string("cannot bind '") + to_string(best.level) + " " + best.label + "': " + error.what();
     return report;
@@ -269,6 +287,7 @@ RunReport Session::run(const RunRequest& request) {
   options.max_replans = impl_->config.max_replans;
   options.cancelled = request.cancelled;
   options.on_status = request.on_status;
+  options.on_step = [this](const WorldState& state) { impl_->set_snapshot(state); };
   ExecutionReport execution;
   try {
     execution = execute_goal(*impl_->hierarchy, chosen, *impl_->body, report.grounded, options);
@@ -277,6 +296,7 @@ RunReport Session::run(const RunRequest& request) {
     throw;
   }
   impl_->body->set_observer({});
+  impl_->set_snapshot(impl_->body->observe());
   report.reached = execution.reached;
   report.preempted = execution.preempted;
   report.failure = execution.failure;

@@ -21,6 +21,7 @@ struct ExecutionOptions {
   int max_replans = 20;
   std::function<bool()> cancelled;  ///< polled before every primitive
   std::function<void(CommandStatus, const std::string&)> on_status;
+  std::function<void(const WorldState&)> on_step;  ///< the observed state after every primitive
 };
 
 struct ExecutionReport {
