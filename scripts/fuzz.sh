@@ -4,8 +4,13 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-30}
 build_dir="$root/build-fuzz"
-CC=clang CXX=clang++ STRATA_BUILD_DIR="$build_dir" STRATA_BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" \
-  -DSTRATA_FUZZ=ON -DSTRATA_WITH_TESTS=OFF -DSTRATA_WITH_BENCHMARKS=OFF -DSTRATA_WITH_PHYSICS=OFF -DSTRATA_WITH_DDS=OFF
+CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTRATA_FUZZ=ON \
+  -DSTRATA_WITH_TESTS=OFF -DSTRATA_WITH_BENCHMARKS=OFF -DSTRATA_WITH_PHYSICS=OFF -DSTRATA_WITH_DDS=OFF \
+  > "$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
+# Only the fuzz targets: each compiles its own instrumented copy of what it fuzzes.
+targets=$(ninja -C "$build_dir" -t targets all | sed -n 's/^\(fuzz_[a-z_]*\): phony$/\1/p' | sort -u)
+[ -n "$targets" ] || { echo "FAIL: no fuzz targets were configured"; exit 1; }
+ninja -C "$build_dir" $targets
 status=0
 for target in "$build_dir"/tests/fuzz/fuzz_*; do
   [ -x "$target" ] || continue
