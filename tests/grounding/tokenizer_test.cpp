@@ -29,8 +29,8 @@ TEST(Tokenizer, NormalizedModeHandlesRawUserText) {
 
 TEST(Tokenizer, NormalizedModeMatchesThePapersPreprocessedText) {
   // The paper's Jan-2017 rows were lowercased with digits spelled out: the same words result.
-  EXPECT_EQ(tokenize("go down four left five up two", TokenizerMode::kNormalized),
-            tokenize("Go down 4, left 5, up 2.", TokenizerMode::kNormalized));
+  EXPECT_EQ(tokenize("walk up three then right six", TokenizerMode::kNormalized),
+            tokenize("Walk up 3, then right 6.", TokenizerMode::kNormalized));
 }
 
 TEST(Tokenizer, OddBytesAreSeparatorsNotCrashes) {
