@@ -135,28 +135,34 @@ PluginInfo PluginLoader::inspect(const fs::path& library_path) {
 }
 
 std::vector<PluginInfo> PluginLoader::discover(std::vector<std::string>* problems) {
-  std::vector<PluginInfo> found;
-  for (const fs::path& directory : search_path_) {
-    std::error_code error;
-    if (!fs::is_directory(directory, error)) continue;
-    std::vector<fs::path> files;
-    for (const fs::directory_entry& entry : fs::directory_iterator(directory, error)) {
-      if (entry.is_regular_file() && is_plugin_file(entry.path())) files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const fs::path& file : files) {
-      try {
-        PluginInfo info = inspect(file);
-        const bool duplicate = std::any_of(found.begin(), found.end(), [&](const PluginInfo& other) {
-          return other.kind == info.kind && other.name == info.name;
-        });
-        if (!duplicate) found.push_back(std::move(info));
-      } catch (const PluginLoadError& load_error) {
-        if (problems != nullptr) problems->push_back(load_error.what());
+  // Opening every library is the expensive part of start-up: do it once per loader.
+  if (!discovered_) {
+    for (const fs::path& directory : search_path_) {
+      std::error_code error;
+      if (!fs::is_directory(directory, error)) continue;
+      std::vector<fs::path> files;
+      for (const fs::directory_entry& entry : fs::directory_iterator(directory, error)) {
+        if (entry.is_regular_file() && is_plugin_file(entry.path())) files.push_back(entry.path());
+      }
+      std::sort(files.begin(), files.end());
+      for (const fs::path& file : files) {
+        try {
+          discovered_libraries_.push_back(open(file));  // opened once; inspect reuses it
+          PluginInfo info = inspect(file);
+          const bool duplicate =
+              std::any_of(discovered_plugins_.begin(), discovered_plugins_.end(), [&](const PluginInfo& other) {
+                return other.kind == info.kind && other.name == info.name;
+              });
+          if (!duplicate) discovered_plugins_.push_back(std::move(info));
+        } catch (const PluginLoadError& load_error) {
+          discovery_problems_.push_back(load_error.what());
+        }
       }
     }
+    discovered_ = true;
   }
-  return found;
+  if (problems != nullptr) problems->insert(problems->end(), discovery_problems_.begin(), discovery_problems_.end());
+  return discovered_plugins_;
 }
 
 PluginInfo PluginLoader::find(PluginKind kind, const std::string& name) {

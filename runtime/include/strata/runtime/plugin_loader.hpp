@@ -47,7 +47,8 @@ class STRATA_EXPORT PluginLoader {
   const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
 
   /// Every plugin on the search path (the first of a kind+name wins). Libraries that are
-  /// refused are described in `problems` (if given) instead.
+  /// refused are described in `problems` (if given) instead. The search runs once per loader;
+  /// later calls return what it found (the libraries stay loaded while the loader lives).
   std::vector<PluginInfo> discover(std::vector<std::string>* problems = nullptr);
 
   /// Opens one library and reads its descriptor. Throws PluginLoadError: not loadable, no
@@ -90,6 +91,10 @@ class STRATA_EXPORT PluginLoader {
   std::vector<std::filesystem::path> search_path_;
   std::mutex mutex_;
   std::map<std::filesystem::path, std::weak_ptr<Library>> open_libraries_;
+  bool discovered_ = false;
+  std::vector<PluginInfo> discovered_plugins_;
+  std::vector<std::string> discovery_problems_;
+  std::vector<std::shared_ptr<Library>> discovered_libraries_;  // keeps found plugins loaded
 };
 
 }  // namespace strata
