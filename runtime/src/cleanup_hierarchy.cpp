@@ -27,6 +27,7 @@ CleanupHierarchy::CleanupHierarchy(WorldMap map, ActionSet action_set)
   data->action_set = action_set;
   data->geometry = cleanup::Geometry::build(data->map);
   cleanup::init_key_layout(data.get());
+  cleanup::init_level_tables(data.get());
   impl_->data = std::move(data);
 }
 
@@ -44,6 +45,14 @@ std::unique_ptr<LevelMdp> CleanupHierarchy::make_mdp(Level level, const Goal& go
                                                      const WorldState& start,
                                                      Heuristic heuristic) const {
   return cleanup::make_level_mdp(impl_->data, level, goal, start, heuristic);
+}
+
+std::unique_ptr<LevelMdp> CleanupHierarchy::make_subtask_mdp(Level level, const Goal& goal,
+                                                             const WorldState& start,
+                                                             Heuristic heuristic) const {
+  return cleanup::make_level_mdp(impl_->data, level, goal, start, heuristic,
+                                 level == Level::kL0 ? cleanup::Termination::kGoalOrLeftStartRegion
+                                                     : cleanup::Termination::kGoalOnly);
 }
 
 Goal CleanupHierarchy::subtask_goal(const LevelMdp& mdp, StateKey, int action) const {

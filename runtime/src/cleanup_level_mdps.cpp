@@ -3,6 +3,7 @@
 // not allocate beyond the caller's vectors.
 #include "cleanup_level_mdps.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,22 +14,20 @@ class GridMdp final : public CleanupLevelMdp {
  public:
   using CleanupLevelMdp::CleanupLevelMdp;
 
-  void set_primitives(std::vector<PrimitiveAction> primitives) {
-    primitives_ = std::move(primitives);
-    // gamma^(d-1) for every step bound d the map allows (agent->block->region < 3 * (w + h)).
-    const int longest = 3 * (data_->geometry.width + data_->geometry.height) + 2;
-    discount_powers_.resize(longest + 1);
-    for (int d = 0; d <= longest; ++d)
-      discount_powers_[d] = std::pow(kDiscount, std::max(0, d - 1));
+  /// Makes every state whose L1 abstraction is not `region_key` (and the goal fails) terminal.
+  void end_outside(StateKey region_key) {
+    bounded_ = true;
+    start_region_key_ = region_key;
   }
 
-  int num_actions() const override { return static_cast<int>(primitives_.size()); }
+  int num_actions() const override { return static_cast<int>(data_->primitives.size()); }
 
   void applicable_actions(StateKey key, std::vector<int>* out) const override {
     out->clear();
     const GridState state = decode_grid(*data_, key);
-    for (int a = 0; a < static_cast<int>(primitives_.size()); ++a) {
-      if (primitives_[a] == PrimitiveAction::kPull) {
+    const std::vector<PrimitiveAction>& primitives = data_->primitives;
+    for (int a = 0; a < static_cast<int>(primitives.size()); ++a) {
+      if (primitives[a] == PrimitiveAction::kPull) {
         // Pull does something only with a block directly in front.
         const int front = data_->geometry.next(state.agent, state.facing);
         if (front < 0 || state.block_at(front) < 0) continue;
@@ -40,22 +39,24 @@ class GridMdp final : public CleanupLevelMdp {
   void outcomes(StateKey key, int action, std::vector<Outcome>* out) const override {
     out->clear();
     GridState state = decode_grid(*data_, key);
-    apply_primitive(data_->geometry, primitives_.at(action), &state);
+    apply_primitive(data_->geometry, data_->primitives.at(action), &state);
     const StateKey next = encode(*data_, state);
     const double reward = holds_on_grid(data_->geometry, resolved_, state) ? 1.0 : 0.0;
     out->push_back(Outcome{next, 1.0, reward});
   }
 
   bool is_terminal(StateKey key) const override {
-    return holds_on_grid(data_->geometry, resolved_, decode_grid(*data_, key));
+    const GridState state = decode_grid(*data_, key);
+    return holds_on_grid(data_->geometry, resolved_, state) || left_start_region(state);
   }
 
   double upper_bound(StateKey key) const override {
     const GridState state = decode_grid(*data_, key);
-    if (holds_on_grid(data_->geometry, resolved_, state)) return 0.0;
+    if (holds_on_grid(data_->geometry, resolved_, state) || left_start_region(state)) return 0.0;
     if (heuristic_ == Heuristic::kNone) return 1.0;
     const int steps = steps_lower_bound(data_->geometry, resolved_, state);
-    if (steps < static_cast<int>(discount_powers_.size())) return discount_powers_[steps];
+    const std::vector<double>& powers = data_->discount_powers;
+    if (steps < static_cast<int>(powers.size())) return powers[steps];
     return std::pow(kDiscount, steps - 1);
   }
 
@@ -65,15 +66,22 @@ class GridMdp final : public CleanupLevelMdp {
   WorldState world_state_of(StateKey key) const override {
     return cleanup::world_state_of(*data_, decode_grid(*data_, key));
   }
-  PrimitiveAction primitive_of(int action) const override { return primitives_.at(action); }
-  std::string action_name(int action) const override { return to_string(primitives_.at(action)); }
+  PrimitiveAction primitive_of(int action) const override { return data_->primitives.at(action); }
+  std::string action_name(int action) const override {
+    return to_string(data_->primitives.at(action));
+  }
   std::string state_name(StateKey key) const override {
     return to_string(cleanup::world_state_of(*data_, decode_grid(*data_, key)));
   }
 
  private:
-  std::vector<PrimitiveAction> primitives_;
-  std::vector<double> discount_powers_;
+  bool left_start_region(const GridState& state) const {
+    return bounded_ &&
+           encode(data_->region_bits, abstract_l1(data_->geometry, state)) != start_region_key_;
+  }
+
+  bool bounded_ = false;
+  StateKey start_region_key_ = 0;
 };
 
 class AbstractMdp final : public CleanupLevelMdp {
@@ -190,6 +198,15 @@ class AbstractMdp final : public CleanupLevelMdp {
 
 }  // namespace
 
+void init_level_tables(DomainData* data) {
+  data->primitives = primitive_actions(data->action_set);
+  // An agent->block->region bound stays below 3 * (w + h) steps on any map.
+  const int longest = 3 * (data->geometry.width + data->geometry.height) + 2;
+  data->discount_powers.resize(longest + 1);
+  for (int d = 0; d <= longest; ++d)
+    data->discount_powers[d] = std::pow(kDiscount, std::max(0, d - 1));
+}
+
 int num_abstract_actions(const DomainData& data, Level level) {
   const int rooms = data.geometry.num_rooms;
   const int doors = data.geometry.num_doors;
@@ -251,7 +268,7 @@ CleanupLevelMdp::CleanupLevelMdp(std::shared_ptr<const DomainData> data, Level l
 
 std::unique_ptr<LevelMdp> make_level_mdp(std::shared_ptr<const DomainData> data, Level level,
                                          const Goal& goal, const WorldState& start,
-                                         Heuristic heuristic) {
+                                         Heuristic heuristic, Termination termination) {
   if (static_cast<int>(goal.level) < static_cast<int>(level)) {
     throw std::invalid_argument("make_mdp: goal '" + to_string(goal) + "' is at " +
                                 to_string(goal.level) + ", below the MDP's level " +
@@ -262,7 +279,9 @@ std::unique_ptr<LevelMdp> make_level_mdp(std::shared_ptr<const DomainData> data,
   if (level == Level::kL0) {
     const StateKey key = encode(*data, grid);
     auto mdp = std::make_unique<GridMdp>(data, level, goal, std::move(resolved), key, heuristic);
-    mdp->set_primitives(primitive_actions(data->action_set));
+    if (termination == Termination::kGoalOrLeftStartRegion) {
+      mdp->end_outside(encode(data->region_bits, abstract_l1(data->geometry, grid)));
+    }
     return mdp;
   }
   const AbstractState state =

@@ -27,6 +27,9 @@ struct AbstractAction {
   int target = -1;  ///< door index or room index
 };
 
+/// Fills the per-map tables the level MDPs share (primitives, discount powers).
+void init_level_tables(DomainData* data);
+
 int num_abstract_actions(const DomainData& data, Level level);
 /// Throws std::out_of_range for an index outside the layout.
 AbstractAction decode_abstract_action(const DomainData& data, Level level, int action);
@@ -53,9 +56,17 @@ class CleanupLevelMdp : public LevelMdp {
   Heuristic heuristic_;
 };
 
+/// Where a level MDP ends besides its goal states.
+enum class Termination {
+  kGoalOnly,
+  /// L0 only: also where the L1 abstraction differs from the start's (a subtask's failure).
+  kGoalOrLeftStartRegion,
+};
+
 /// Creates the MDP at `level` for a goal at that level or above, from a world state.
 std::unique_ptr<LevelMdp> make_level_mdp(std::shared_ptr<const DomainData> data, Level level,
                                          const Goal& goal, const WorldState& start,
-                                         Heuristic heuristic);
+                                         Heuristic heuristic,
+                                         Termination termination = Termination::kGoalOnly);
 
 }  // namespace strata::cleanup

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "cleanup_geometry.hpp"
 #include "cleanup_map_check.hpp"
@@ -22,6 +23,10 @@ struct DomainData {
   int cell_bits = 1;    ///< L0: bits per cell index
   int region_bits = 1;  ///< L1: bits per region id
   int room_bits = 1;    ///< L2: bits per room index
+  /// The body's primitives, in action-index order of the L0 MDP.
+  std::vector<PrimitiveAction> primitives;
+  /// discount^(d-1) for every step bound d the map allows, so L0 heuristics never call pow.
+  std::vector<double> discount_powers;
 };
 
 /// An unpacked L0 state: cells are Geometry cell indices, facing is a direction index.

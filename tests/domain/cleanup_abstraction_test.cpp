@@ -256,6 +256,47 @@ TEST_F(CleanupAbstractionTest, SubtaskGoalsChainIntoAnOptimalPlan) {
   EXPECT_EQ(primitive_steps, flat_path.size());
 }
 
+TEST_F(CleanupAbstractionTest, AnL0SubtaskEndsWhereTheAgentLeavesItsRegion) {
+  // Doubled map: door0 (12,8) and door1 (4,8) both open onto the red room's top wall. From just
+  // below door0, "agent in door1" is 9 steps inside the red room; stepping back into door0 leaves
+  // the L1 state the subtask was called in, which ends it with value 0.
+  const CleanupHierarchy large(testing::load_map("cleanup_large"), ActionSet::kCardinal);
+  const Goal to_door1 = parse_goal("L1 agentInRegion agent0 door1");
+  const WorldState below_door0 = state_of(12, 7, Facing::kSouth, 4, 4);
+  const auto subtask =
+      large.make_subtask_mdp(Level::kL0, to_door1, below_door0, Heuristic::kManhattan);
+  const auto whole = large.make_mdp(Level::kL0, to_door1, below_door0, Heuristic::kManhattan);
+  const StateKey in_door0 = subtask->key_of(state_of(12, 8, Facing::kNorth, 4, 4));
+  const StateKey in_door1 = subtask->key_of(state_of(4, 8, Facing::kNorth, 4, 4));
+  const StateKey in_room = subtask->key_of(state_of(8, 7, Facing::kWest, 4, 4));
+  EXPECT_TRUE(subtask->is_terminal(in_door0));
+  EXPECT_DOUBLE_EQ(subtask->upper_bound(in_door0), 0.0);
+  EXPECT_FALSE(whole->is_terminal(in_door0));
+  EXPECT_GT(whole->upper_bound(in_door0), 0.9);
+  EXPECT_TRUE(subtask->is_terminal(in_door1));
+  EXPECT_FALSE(subtask->is_terminal(in_room));
+  // Entering door0 pays nothing; entering door1 pays the goal's reward.
+  std::vector<Outcome> outcomes;
+  const int north = 0;
+  ASSERT_EQ(subtask->action_name(north), "north");
+  subtask->outcomes(subtask->initial_state(), north, &outcomes);
+  ASSERT_EQ(outcomes.size(), 1u);
+  EXPECT_EQ(outcomes[0].next, in_door0);
+  EXPECT_DOUBLE_EQ(outcomes[0].reward, 0.0);
+  subtask->outcomes(subtask->key_of(state_of(4, 7, Facing::kWest, 4, 4)), north, &outcomes);
+  EXPECT_EQ(outcomes[0].next, in_door1);
+  EXPECT_DOUBLE_EQ(outcomes[0].reward, 1.0);
+  // Above L0 a subtask MDP is the level's ordinary MDP.
+  const WorldState start = initial_state(large.map());
+  const auto l1_subtask = large.make_subtask_mdp(
+      Level::kL1, parse_goal("L1 agentInRegion agent0 room1"), start, Heuristic::kNone);
+  const auto l1_whole = large.make_mdp(Level::kL1, parse_goal("L1 agentInRegion agent0 room1"),
+                                       start, Heuristic::kNone);
+  EXPECT_EQ(applicable_names(*l1_subtask, l1_subtask->initial_state()),
+            applicable_names(*l1_whole, l1_whole->initial_state()));
+  EXPECT_FALSE(l1_subtask->is_terminal(l1_subtask->key_of(below_door0)));
+}
+
 TEST_F(CleanupAbstractionTest, FourRoomsAdjacencyAndL2Moves) {
   const CleanupHierarchy four(testing::load_map("four_rooms"), ActionSet::kCardinal);
   EXPECT_EQ(four.rooms_of_door(0), (std::vector<int>{0, 1}));

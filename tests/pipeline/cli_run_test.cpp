@@ -7,6 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "strata/plugin.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -17,7 +19,8 @@ struct Result {
 };
 
 Result run(const std::string& arguments) {
-  const std::string command = std::string(std::getenv("STRATA_CLI")) + " " + arguments + " 2>/dev/null";
+  const std::string command =
+      std::string(std::getenv("STRATA_CLI")) + " " + arguments + " 2>/dev/null";
   Result result;
   FILE* pipe = ::popen(command.c_str(), "r");
   char buffer[4096];
@@ -33,7 +36,8 @@ std::string world(const std::string& name) {
 }
 
 TEST(CliRun, GoalRunPrintsJsonWithTheContractKeys) {
-  const Result result = run("run " + world("cleanup.yaml") + " --goal 'L2 blockInRegion block0 roomIsBlue' --json");
+  const Result result =
+      run("run " + world("cleanup.yaml") + " --goal 'L2 blockInRegion block0 roomIsBlue' --json");
   ASSERT_EQ(result.status, 0) << result.out;
   const nlohmann::json json = nlohmann::json::parse(result.out);
   EXPECT_EQ(json["goal"]["level"], "L2");
@@ -46,7 +50,8 @@ TEST(CliRun, GoalRunPrintsJsonWithTheContractKeys) {
 }
 
 TEST(CliRun, HumanOutputSaysWhatHappened) {
-  const Result result = run("run " + world("cleanup.yaml") + " --goal 'L1 blockInRegion block0 room1' --planner base");
+  const Result result = run("run " + world("cleanup.yaml") +
+                            " --goal 'L1 blockInRegion block0 room1' --planner base");
   ASSERT_EQ(result.status, 0) << result.out;
   EXPECT_NE(result.out.find("L1 blockInRegion block0 room1"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("reached   yes"), std::string::npos) << result.out;
@@ -54,28 +59,36 @@ TEST(CliRun, HumanOutputSaysWhatHappened) {
 }
 
 TEST(CliRun, RecolouredWorldBindsToTheOtherRoom) {
-  const Result paper = run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsGreen' --json");
-  const Result recoloured =
-      run("run " + world("cleanup_recoloured.yaml") + " --goal 'L2 agentInRegion agent0 roomIsGreen' --json");
+  const Result paper =
+      run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsGreen' --json");
+  const Result recoloured = run("run " + world("cleanup_recoloured.yaml") +
+                                " --goal 'L2 agentInRegion agent0 roomIsGreen' --json");
   ASSERT_EQ(paper.status, 0) << paper.out;
   ASSERT_EQ(recoloured.status, 0) << recoloured.out;
-  EXPECT_NE(nlohmann::json::parse(paper.out)["goal"]["grounded"], nlohmann::json::parse(recoloured.out)["goal"]["grounded"]);
+  EXPECT_NE(nlohmann::json::parse(paper.out)["goal"]["grounded"],
+            nlohmann::json::parse(recoloured.out)["goal"]["grounded"]);
 }
 
 TEST(CliRun, BadInputExitsNonZeroWithAMessage) {
-  EXPECT_EQ(run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple'").status, 1);
+  EXPECT_EQ(
+      run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple'").status,
+      1);
   EXPECT_EQ(run("run /nonexistent/world.yaml --goal 'L0 goNorth'").status, 1);
-  EXPECT_EQ(run("run " + world("cleanup.yaml") + " --goal 'L0 goNorth' --planner nosuch").status, 1);
+  EXPECT_EQ(run("run " + world("cleanup.yaml") + " --goal 'L0 goNorth' --planner nosuch").status,
+            1);
   EXPECT_EQ(run("run " + world("cleanup.yaml") + " --frobnicate").status, 2);
   EXPECT_EQ(run("run").status, 2);
-  const Result unknown = run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple'");
+  const Result unknown =
+      run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple'");
   EXPECT_NE(unknown.out.find("roomIsPurple"), std::string::npos) << unknown.out;
   EXPECT_NE(unknown.out.find("room1 green"), std::string::npos) << unknown.out;
 }
 
 TEST(CliRun, PngShowsTheRun) {
-  const fs::path png = fs::temp_directory_path() / ("strata_cli_run_" + std::to_string(::getpid()) + ".png");
-  const Result result = run("run " + world("cleanup.yaml") + " --goal 'L2 blockInRegion block0 roomIsBlue' --png " + png.string());
+  const fs::path png =
+      fs::temp_directory_path() / ("strata_cli_run_" + std::to_string(::getpid()) + ".png");
+  const Result result = run("run " + world("cleanup.yaml") +
+                            " --goal 'L2 blockInRegion block0 roomIsBlue' --png " + png.string());
   ASSERT_EQ(result.status, 0) << result.out;
   ASSERT_TRUE(fs::exists(png));
   std::ifstream in(png, std::ios::binary);
@@ -93,7 +106,7 @@ TEST(CliPlugins, ListsTheBuiltInPlugins) {
   std::vector<std::string> names;
   for (const auto& plugin : json["plugins"]) {
     names.push_back(plugin["kind"].get<std::string>() + "/" + plugin["name"].get<std::string>());
-    EXPECT_EQ(plugin["abi"], 1);
+    EXPECT_EQ(plugin["abi"], strata::kAbiVersion);
     EXPECT_TRUE(fs::exists(plugin["path"].get<std::string>()));
   }
   for (const std::string expected : {"planner/amdp", "planner/brtdp", "body/grid"}) {

@@ -43,6 +43,14 @@ class STRATA_EXPORT TaskHierarchy {
   /// goal over L0). A goal at a lower level than `level` is an error (std::invalid_argument).
   virtual std::unique_ptr<LevelMdp> make_mdp(Level level, const Goal& goal, const WorldState& start,
                                              Heuristic heuristic) const = 0;
+  /// The MDP of the subtask an abstract action one level up was taken for, in `start`: like
+  /// make_mdp, and besides a state whose abstraction one level up differs from start's while
+  /// `goal` does not hold is a terminal failure worth 0 — the subtask left the abstract state it
+  /// was called in (Gopalan et al.'s AMDP subtask termination), so solvers need not explore the
+  /// rest of the world. The default is make_mdp (termination at the goal only).
+  virtual std::unique_ptr<LevelMdp> make_subtask_mdp(Level level, const Goal& goal,
+                                                     const WorldState& start,
+                                                     Heuristic heuristic) const;
   /// For an abstract action (level k >= L1) taken in abstract state `state` of `mdp`: the
   /// condition its subtask must reach, as a goal at level k (evaluated with holds() at level k),
   /// which the hierarchical planner solves with make_mdp(k - 1, goal, ...).

@@ -22,7 +22,7 @@
 namespace strata {
 
 /// Bumped whenever an interface, value type or the descriptor changes layout.
-inline constexpr std::uint32_t kAbiVersion = 1;
+inline constexpr std::uint32_t kAbiVersion = 2;
 
 enum class PluginKind : std::int32_t { kGrounder = 0, kPlanner = 1, kBody = 2, kBridge = 3 };
 
@@ -45,9 +45,9 @@ using PluginPtr = std::unique_ptr<T, PluginDeleter>;
 
 /// What the runtime hands a plugin when it configures it.
 struct PluginContext {
-  std::string instance_id;            ///< the ID in the world config, e.g. "amdp"
-  std::filesystem::path config_dir;   ///< relative paths in parameters resolve against this
-  const WorldMap* map = nullptr;      ///< the world, when the plugin is used inside one
+  std::string instance_id;           ///< the ID in the world config, e.g. "amdp"
+  std::filesystem::path config_dir;  ///< relative paths in parameters resolve against this
+  const WorldMap* map = nullptr;     ///< the world, when the plugin is used inside one
   /// Creates another planner by plugin name (e.g. AMDP's subtask solver), configured with
   /// `params` (validated against that plugin's schema). Throws on an unknown name.
   std::function<PluginPtr<Planner>(const std::string& plugin_name,
@@ -87,18 +87,18 @@ inline constexpr const char* kPluginEntrySymbol = "strata_plugin_entry";
 /// Exports a plugin class. `ClassName` needs a default constructor and a static
 /// `strata::ParameterSchema parameter_schema()`. `Kind` is one of kGrounder, kPlanner, kBody,
 /// kBridge. Use once per plugin library, at namespace scope.
-#define STRATA_PLUGIN(ClassName, Kind, Name, Version, Description)                               \
-  extern "C" __attribute__((visibility("default"))) const ::strata::PluginDescriptor*           \
-  strata_plugin_entry() {                                                                        \
-    static_assert(std::is_base_of_v<::strata::Plugin, ClassName>, "not a strata::Plugin");     \
-    static const ::strata::PluginDescriptor descriptor{                                         \
-        ::strata::kAbiVersion,                                                                   \
-        ::strata::PluginKind::Kind,                                                              \
-        Name,                                                                                    \
-        Version,                                                                                 \
-        Description,                                                                             \
-        []() -> ::strata::ParameterSchema { return ClassName::parameter_schema(); },            \
-        []() -> ::strata::Plugin* { return new ClassName(); },                                  \
-        [](::strata::Plugin* plugin) { delete plugin; }};                                        \
-    return &descriptor;                                                                          \
+#define STRATA_PLUGIN(ClassName, Kind, Name, Version, Description)                         \
+  extern "C" __attribute__((visibility("default"))) const ::strata::PluginDescriptor*      \
+  strata_plugin_entry() {                                                                  \
+    static_assert(std::is_base_of_v<::strata::Plugin, ClassName>, "not a strata::Plugin"); \
+    static const ::strata::PluginDescriptor descriptor{                                    \
+        ::strata::kAbiVersion,                                                             \
+        ::strata::PluginKind::Kind,                                                        \
+        Name,                                                                              \
+        Version,                                                                           \
+        Description,                                                                       \
+        []() -> ::strata::ParameterSchema { return ClassName::parameter_schema(); },       \
+        []() -> ::strata::Plugin* { return new ClassName(); },                             \
+        [](::strata::Plugin* plugin) { delete plugin; }};                                  \
+    return &descriptor;                                                                    \
   }

@@ -48,6 +48,15 @@ ParameterSchema AmdpPlanner::parameter_schema() {
        0.0,
        9.2e18,
        {}},
+      {"subtask_termination",
+       ParameterType::kString,
+       "left_state: a subtask also ends (failing, value 0) where the world leaves the abstract "
+       "state its action was taken in (Gopalan et al.'s AMDP); goal: a subtask ends only at its "
+       "goal and may wander the whole level below",
+       std::string("left_state"),
+       std::nullopt,
+       std::nullopt,
+       {"left_state", "goal"}},
       {"max_steps",
        ParameterType::kInt,
        "primitive steps of a plan at most (the paper: 255)",
@@ -101,6 +110,7 @@ ParameterSchema AmdpPlanner::parameter_schema() {
 void AmdpPlanner::configure(const PluginContext& context, const ParameterValues& parameters) {
   heuristic_ =
       parameters.get_string("heuristic") == "manhattan" ? Heuristic::kManhattan : Heuristic::kNone;
+  end_subtasks_outside_ = parameters.get_string("subtask_termination") == "left_state";
   max_steps_ = static_cast<int>(parameters.get_int("max_steps"));
   max_abstract_actions_ = static_cast<int>(parameters.get_int("max_abstract_actions"));
   for (int level = 0; level < kNumLevels; ++level) {
@@ -157,7 +167,7 @@ class AmdpPlanner::Run {
       StateKey key = mdp ? mdp->key_of(state_) : 0;
       // Plan (again) when the true state left the part of the abstract MDP already solved.
       if (!mdp || policy->lower(key) <= 0.0) {
-        if (!solve(level, goal, &mdp, &policy)) return false;
+        if (!solve(level, goal, depth, &mdp, &policy)) return false;
         key = mdp->initial_state();
         if (policy->lower(key) <= 0.0) {
           return fail("planning " + to_string(goal) + " at " + to_string(level) +
@@ -197,11 +207,14 @@ class AmdpPlanner::Run {
   }
 
  private:
-  bool solve(Level level, const Goal& goal, std::unique_ptr<LevelMdp>* mdp,
+  // Solves `goal` at `level`; depth 0 is the command itself, deeper ones are subtasks.
+  bool solve(Level level, const Goal& goal, int depth, std::unique_ptr<LevelMdp>* mdp,
              std::unique_ptr<MdpPolicy>* policy) {
     if (problem_.cancelled && problem_.cancelled()) return fail("cancelled");
     std::unique_ptr<LevelMdp> fresh_mdp =
-        hierarchy_.make_mdp(level, goal, state_, planner_.heuristic_);
+        depth > 0 && planner_.end_subtasks_outside_
+            ? hierarchy_.make_subtask_mdp(level, goal, state_, planner_.heuristic_)
+            : hierarchy_.make_mdp(level, goal, state_, planner_.heuristic_);
     std::unique_ptr<MdpPolicy> fresh_policy =
         planner_.solver_->solve(*fresh_mdp, planner_.limits_.solve[static_cast<int>(level)]);
     plan_.stats.bellman_updates += fresh_policy->bellman_updates();
@@ -216,7 +229,7 @@ class AmdpPlanner::Run {
   bool achieve_with_primitives(const Goal& goal, int depth) {
     std::unique_ptr<LevelMdp> mdp;
     std::unique_ptr<MdpPolicy> policy;
-    if (!solve(Level::kL0, goal, &mdp, &policy)) return false;
+    if (!solve(Level::kL0, goal, depth, &mdp, &policy)) return false;
     StateKey key = mdp->initial_state();
     const std::size_t first_step = plan_.steps.size();
     while (!mdp->is_terminal(key)) {
@@ -234,6 +247,10 @@ class AmdpPlanner::Run {
       state_ = hierarchy_.step(state_, primitive);
       plan_.steps.push_back(PlanStep{primitive, state_});
       key = mdp->key_of(state_);
+    }
+    if (!hierarchy_.holds(goal, state_)) {
+      return fail("L0 subtask " + to_string(goal) + " left its abstract state at " +
+                  mdp->state_name(key));
     }
     plan_.trace.push_back(std::string(2 * depth, ' ') + "L0 " + label_of(goal) + ": " +
                           std::to_string(plan_.steps.size() - first_step) + " primitives");

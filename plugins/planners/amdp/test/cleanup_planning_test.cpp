@@ -68,6 +68,27 @@ TEST(CleanupPlanning, AmdpTakesTheBlockToTheGreenRoomInTwelveStepsThroughTheHier
   EXPECT_GE(plan.stats.subtasks, 4);
 }
 
+TEST(CleanupPlanning, SubtasksThatEndWhenTheyLeaveTheirAbstractStateSearchLess) {
+  // Doubled map, "go to the green room": from the red room the agent must walk past door0 to
+  // door1; a subtask that may wander back through door0 explores far more of the grid.
+  PlanningWorld world("cleanup_large.yaml");
+  const Goal goal = world.bind(Level::kL2, "agentInRegion agent0 roomIsGreen");
+  const int optimal = shortest_plan_length(world.hierarchy(), goal, world.start());
+  std::int64_t backups[2] = {0, 0};
+  const std::string terminations[2] = {"left_state", "goal"};
+  for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE(terminations[i]);
+    const auto amdp = world.planner_plugin("amdp", {{"heuristic", std::string("manhattan")},
+                                                    {"subtask_termination", terminations[i]}});
+    const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+    ASSERT_TRUE(plan.solved) << plan.failure;
+    EXPECT_EQ(static_cast<int>(plan.steps.size()), optimal);
+    EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
+    backups[i] = plan.stats.bellman_updates;
+  }
+  EXPECT_LT(2 * backups[0], backups[1]) << backups[0] << " vs " << backups[1];
+}
+
 TEST(CleanupPlanning, AnL0GoalIsPlannedAtL0Only) {
   PlanningWorld world("cleanup.yaml");
   const Goal goal = world.bind(Level::kL0, "agentInRoom agent0 roomIsRed");

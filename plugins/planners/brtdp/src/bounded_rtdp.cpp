@@ -100,8 +100,7 @@ double BrtdpPolicy::upper(StateKey state) const {
 
 // ----------------------------------------------------------------------------- BoundedRtdp
 
-BoundedRtdp::BoundedRtdp(BrtdpSettings settings)
-    : settings_(std::move(settings)), random_(settings_.seed) {}
+BoundedRtdp::BoundedRtdp(BrtdpSettings settings) : settings_(std::move(settings)) {}
 
 StateId BoundedRtdp::ensure_state(const Mdp& mdp, StateKey state) {
   const StateId id = table_->find(state);
@@ -187,6 +186,10 @@ bool BoundedRtdp::select_next_state(StateId* next) {
       total += weights_[i];
     }
   }
+  if (!random_seeded_) {
+    random_.seed(settings_.seed);
+    random_seeded_ = true;
+  }
   const double draw = std::uniform_real_distribution<double>(0.0, total)(random_);
   double cumulative = 0.0;
   for (std::int32_t i = 0; i < count; ++i) {
@@ -224,7 +227,7 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
       limits.max_bellman_updates > 0 ? limits.max_bellman_updates : settings_.max_bellman_updates;
 
   // Each solve starts from the seed, so a solve's result never depends on earlier solves.
-  random_.seed(settings_.seed);
+  random_seeded_ = false;
   if (pool_->empty()) {
     table_ = std::make_unique<BoundTable>(64);
     edges_.clear();

@@ -46,6 +46,10 @@ class STRATA_EXPORT CleanupHierarchy : public TaskHierarchy {
   ActionSet action_set() const override;
   std::unique_ptr<LevelMdp> make_mdp(Level level, const Goal& goal, const WorldState& start,
                                      Heuristic heuristic) const override;
+  /// At L0: states where the agent or a block is in another L1 region than at `start` (and the
+  /// goal fails) end the subtask with value 0. At L1 and L2 the same as make_mdp.
+  std::unique_ptr<LevelMdp> make_subtask_mdp(Level level, const Goal& goal, const WorldState& start,
+                                             Heuristic heuristic) const override;
   Goal subtask_goal(const LevelMdp& mdp, StateKey state, int action) const override;
   bool holds(const Goal& goal, const WorldState& state) const override;
   WorldState step(const WorldState& state, PrimitiveAction action) const override;

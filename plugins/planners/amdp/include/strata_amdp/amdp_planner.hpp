@@ -29,6 +29,7 @@ class AmdpPlanner final : public Planner {
   MdpSolver* solver_ = nullptr;  // owned by subtask_planner_
   Heuristic heuristic_ = Heuristic::kManhattan;
   LevelLimits limits_;
+  bool end_subtasks_outside_ = true;
   int max_steps_ = 255;
   int max_abstract_actions_ = 64;
 };

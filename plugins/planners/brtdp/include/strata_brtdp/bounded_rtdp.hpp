@@ -107,6 +107,9 @@ class BoundedRtdp {
   std::vector<Edge> edges_;
   std::shared_ptr<WorkspacePool> pool_ = std::make_shared<WorkspacePool>();
   std::mt19937_64 random_;
+  // Seeding a mt19937_64 fills 312 words; deterministic MDPs never draw, so a solve seeds
+  // only before its first draw.
+  bool random_seeded_ = false;
   std::int64_t bellman_updates_ = 0;
   double discount_ = 0.99;
   std::int32_t greedy_begin_ = 0;
