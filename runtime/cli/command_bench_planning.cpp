@@ -3,7 +3,9 @@
 // corpus, as in the paper's planning-time study (cleanup-domain.md §8), without grounding.
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -38,11 +40,15 @@ const char* kUsage =
     "  --only TEXT      time only the goals whose \"level label\" contains TEXT\n"
     "  --clock wall|cpu wall-clock time (default) or the planning thread's CPU time, which a\n"
     "                   machine shared with other work disturbs much less\n"
-    "Times are plan() wall-clock times only (no grounding), per-goal medians over the trials.\n"
+    "Times are plan() times only (no grounding), per-goal medians over the trials; a trial is\n"
+    "the mean of a batch of identical plans lasting >= 0.5 ms, so clock reads stay negligible.\n"
     "Floors: doubled map, BASE/AMDP >= 20x at the median and AMDP p90 <= 10 ms; paper's map,\n"
     "AMDP p90 <= 2 ms.";
 
 const std::vector<std::string> kPlannerIds = {"amdp", "nh", "base"};
+// Each trial lasts at least this long (a batch of identical plans), at most kMaxBatch plans.
+constexpr double kTrialMs = 0.5;
+constexpr int kMaxBatch = 10000;
 
 struct GoalCase {
   Level level = Level::kL0;
@@ -98,6 +104,7 @@ double load_average() {
 struct Measurement {
   std::vector<double> times_ms;        // on the selected clock
   std::vector<double> other_times_ms;  // on the other clock
+  int plans_per_trial = 1;             // a trial's time is its batch's mean
   double median_ms = 0.0;
   bool solved = true;
   int steps = -1;
@@ -208,13 +215,28 @@ int run_bench_planning(const std::vector<std::string>& args) {
     for (std::size_t p = 0; p < kPlannerIds.size(); ++p) {
       Measurement& measurement = results[g][p];
       const long long runs = kPlannerIds[p] == "base" ? base_trials : trials;
+      // A trial times a batch of plans lasting >= kTrialMs so that reading the clocks (a
+      // thread-CPU read is a system call of ~1-2 us on a VM) stays out of microsecond plans.
+      const auto warm_up_started = std::chrono::steady_clock::now();
+      planners[p]->plan(problem);
+      const double warm_up_ms = std::chrono::duration<double, std::milli>(
+                                    std::chrono::steady_clock::now() - warm_up_started)
+                                    .count();
+      const int batch = static_cast<int>(std::clamp(
+          std::ceil(kTrialMs / std::max(warm_up_ms, 1e-6)), 1.0, static_cast<double>(kMaxBatch)));
+      measurement.plans_per_trial = batch;
       for (long long trial = 0; trial < runs; ++trial) {
+        const double cpu_started = thread_cpu_ms();
         const auto started = std::chrono::steady_clock::now();
+        for (int repeat = 1; repeat < batch; ++repeat) planners[p]->plan(problem);
         const Plan plan = planners[p]->plan(problem);
-        const double ms =
+        const double wall_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-                .count();
-        measurement.times_ms.push_back(ms);
+                .count() /
+            batch;
+        const double cpu_ms = (thread_cpu_ms() - cpu_started) / batch;
+        measurement.times_ms.push_back(cpu_clock ? cpu_ms : wall_ms);
+        measurement.other_times_ms.push_back(cpu_clock ? wall_ms : cpu_ms);
         if (!plan.solved) {
           measurement.solved = false;
           measurement.failure = plan.failure;
@@ -299,13 +321,16 @@ int run_bench_planning(const std::vector<std::string>& args) {
                              {"grounded", to_string(goals[g].grounded)}};
       for (std::size_t p = 0; p < kPlannerIds.size(); ++p) {
         const Measurement& m = results[g][p];
-        goal["planners"][kPlannerIds[p]] = {{"median_ms", m.median_ms},
-                                            {"times_ms", m.times_ms},
-                                            {"solved", m.solved},
-                                            {"steps", m.steps},
-                                            {"bellman_updates", m.bellman_updates},
-                                            {"subtasks", m.subtasks},
-                                            {"failure", m.failure}};
+        goal["planners"][kPlannerIds[p]] = {
+            {"median_ms", m.median_ms},
+            {"times_ms", m.times_ms},
+            {"plans_per_trial", m.plans_per_trial},
+            {cpu_clock ? "wall_times_ms" : "cpu_times_ms", m.other_times_ms},
+            {"solved", m.solved},
+            {"steps", m.steps},
+            {"bellman_updates", m.bellman_updates},
+            {"subtasks", m.subtasks},
+            {"failure", m.failure}};
       }
       for (const RatioSummary& ratio : ratios) goal["ratios"][ratio.name] = ratio.per_goal[g];
       out["goals"].push_back(goal);

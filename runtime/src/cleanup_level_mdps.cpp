@@ -14,10 +14,10 @@ class GridMdp final : public CleanupLevelMdp {
  public:
   using CleanupLevelMdp::CleanupLevelMdp;
 
-  /// Makes every state whose L1 abstraction is not `region_key` (and the goal fails) terminal.
-  void end_outside(StateKey region_key) {
+  /// Makes every state whose L1 abstraction is not `regions` (and the goal fails) terminal.
+  void end_outside(const AbstractState& regions) {
     bounded_ = true;
-    start_region_key_ = region_key;
+    start_regions_ = regions;
   }
 
   int num_actions() const override { return static_cast<int>(data_->primitives.size()); }
@@ -75,13 +75,19 @@ class GridMdp final : public CleanupLevelMdp {
   }
 
  private:
+  // On every new state's hot path: compares regions without building the L1 state.
   bool left_start_region(const GridState& state) const {
-    return bounded_ &&
-           encode(data_->region_bits, abstract_l1(data_->geometry, state)) != start_region_key_;
+    if (!bounded_) return false;
+    const auto& region = data_->geometry.region;
+    if (region[state.agent] != start_regions_.agent) return true;
+    for (int b = 0; b < state.num_blocks; ++b) {
+      if (region[state.blocks[b]] != start_regions_.blocks[b]) return true;
+    }
+    return false;
   }
 
   bool bounded_ = false;
-  StateKey start_region_key_ = 0;
+  AbstractState start_regions_;
 };
 
 class AbstractMdp final : public CleanupLevelMdp {
@@ -280,7 +286,7 @@ std::unique_ptr<LevelMdp> make_level_mdp(std::shared_ptr<const DomainData> data,
     const StateKey key = encode(*data, grid);
     auto mdp = std::make_unique<GridMdp>(data, level, goal, std::move(resolved), key, heuristic);
     if (termination == Termination::kGoalOrLeftStartRegion) {
-      mdp->end_outside(encode(data->region_bits, abstract_l1(data->geometry, grid)));
+      mdp->end_outside(abstract_l1(data->geometry, grid));
     }
     return mdp;
   }

@@ -152,14 +152,17 @@ class AmdpPlanner::Run {
         state_(problem.start) {}
 
   // Reaches `goal` (evaluated at goal.level) by planning at `level`; false = failure set.
+  // Each goal test resolves the goal's names, so every state is tested once.
   bool achieve(Level level, const Goal& goal, int depth) {
+    if (level == Level::kL0) {
+      // A subtask's goal is its action's effect, which never holds yet; the L0 run checks it.
+      return (depth == 0 && hierarchy_.holds(goal, state_)) || achieve_with_primitives(goal, depth);
+    }
     if (hierarchy_.holds(goal, state_)) return true;
-    if (level == Level::kL0) return achieve_with_primitives(goal, depth);
 
     std::unique_ptr<LevelMdp> mdp;
     std::unique_ptr<MdpPolicy> policy;
     for (int taken = 0;; ++taken) {
-      if (hierarchy_.holds(goal, state_)) return true;
       if (taken >= planner_.max_abstract_actions_) {
         return fail("planning " + to_string(goal) + " at " + to_string(level) +
                     ": no progress after " + std::to_string(taken) + " abstract actions");
@@ -184,7 +187,8 @@ class AmdpPlanner::Run {
       if (!achieve(static_cast<Level>(static_cast<int>(level) - 1), subgoal, depth + 1)) {
         return false;
       }
-      if (mdp->key_of(state_) == key && !hierarchy_.holds(goal, state_)) {
+      if (hierarchy_.holds(goal, state_)) return true;
+      if (mdp->key_of(state_) == key) {
         return fail(to_string(level) + " " + mdp->action_name(action) +
                     " left the abstract "
                     "state " +
@@ -244,8 +248,9 @@ class AmdpPlanner::Run {
       const int action = policy->action(key);
       if (action < 0) return fail("no applicable L0 action in " + mdp->state_name(key));
       const PrimitiveAction primitive = mdp->primitive_of(action);
-      state_ = hierarchy_.step(state_, primitive);
-      plan_.steps.push_back(PlanStep{primitive, state_});
+      // Copy-assigning from the stored step reuses state_'s block storage: one allocation a step.
+      plan_.steps.push_back(PlanStep{primitive, hierarchy_.step(state_, primitive)});
+      state_ = plan_.steps.back().expected;
       key = mdp->key_of(state_);
     }
     if (!hierarchy_.holds(goal, state_)) {
