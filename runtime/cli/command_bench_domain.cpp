@@ -10,6 +10,7 @@
 #include "cli_command.hpp"
 #include "strata/runtime/cleanup_domain.hpp"
 #include "strata/runtime/world_config.hpp"
+#include "strata/stopwatch.hpp"
 
 namespace strata::cli {
 namespace {
@@ -20,11 +21,6 @@ const char* kUsage =
     "  --goal GOAL  grounded goal of the L0 MDP (default 'L2 blockInRegion block0 room2')\n"
     "  --repeats N  passes over the reachable states when timing calls (default 5)\n"
     "  --json       machine-readable output";
-
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
-      .count();
-}
 
 nlohmann::json bench_world(const std::string& file, const Goal& goal, int repeats) {
   const WorldConfig config = load_world_config(file, nullptr);
@@ -44,7 +40,7 @@ nlohmann::json bench_world(const std::string& file, const Goal& goal, int repeat
       if (seen.insert(outcomes[0].next).second) reachable.push_back(outcomes[0].next);
     }
   }
-  const double bfs_ms = elapsed_ms(start);
+  const double bfs_ms = milliseconds_since(start);
 
   StateKey sink = 0;
   std::int64_t calls = 0;
@@ -58,13 +54,14 @@ nlohmann::json bench_world(const std::string& file, const Goal& goal, int repeat
       }
     }
   }
-  const double outcome_ns = elapsed_ms(start) * 1e6 / static_cast<double>(calls);
+  const double outcome_ns = milliseconds_since(start) * 1e6 / static_cast<double>(calls);
   double bound_sum = 0.0;
   start = std::chrono::steady_clock::now();
   for (int repeat = 0; repeat < repeats; ++repeat) {
     for (const StateKey state : reachable) bound_sum += mdp->upper_bound(state);
   }
-  const double bound_ns = elapsed_ms(start) * 1e6 / static_cast<double>(reachable.size() * repeats);
+  const double bound_ns =
+      milliseconds_since(start) * 1e6 / static_cast<double>(reachable.size() * repeats);
 
   return {{"world", config.map.name},
           {"file", file},

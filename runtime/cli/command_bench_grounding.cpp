@@ -10,6 +10,7 @@
 #include "planning_time_study.hpp"
 #include "strata/runtime/progress_bar.hpp"
 #include "strata/runtime/statistics.hpp"
+#include "strata/stopwatch.hpp"
 
 namespace strata::cli {
 
@@ -28,11 +29,6 @@ const char* const kBenchGroundingUsage =
     "time ratios, Wilcoxon signed-rank tests and a box plot (--png). --limit N uses every\n"
     "k-th correct command so that about N are planned (default 200; 0 = all).";
 
-double elapsed_ms(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Corpus& corpus,
                          const CvOrder& order, const std::string& params_flag, long long queries,
                          bool with_cv, bool quiet) {
@@ -50,7 +46,7 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
     options.progress = bar.callback();
     grounder->train(data, options);
   }
-  const double train_ms = elapsed_ms(train_start);
+  const double train_ms = milliseconds_since(train_start);
 
   std::vector<double> latencies_ms;
   latencies_ms.reserve(static_cast<std::size_t>(queries));
@@ -59,7 +55,7 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
         data.examples[static_cast<std::size_t>(query) % data.examples.size()].text;
     const auto start = std::chrono::steady_clock::now();
     const std::vector<GroundingHypothesis> hypotheses = grounder->ground(text, 5);
-    latencies_ms.push_back(elapsed_ms(start));
+    latencies_ms.push_back(milliseconds_since(start));
     if (hypotheses.empty() && !text.empty())
       std::cerr << "warning: " << name << " returned nothing for '" << text << "'\n";
   }

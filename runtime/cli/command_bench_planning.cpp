@@ -23,6 +23,7 @@
 #include "strata/runtime/progress_bar.hpp"
 #include "strata/runtime/statistics.hpp"
 #include "strata/runtime/world_config.hpp"
+#include "strata/stopwatch.hpp"
 
 namespace strata::cli {
 namespace {
@@ -85,12 +86,6 @@ std::vector<std::pair<Level, std::string>> corpus_goals(const Corpus& corpus) {
     }
   }
   return goals;
-}
-
-double thread_cpu_ms() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
 }
 
 // The 1-minute load average, or -1 where /proc/loadavg is missing.
@@ -219,22 +214,17 @@ int run_bench_planning(const std::vector<std::string>& args) {
       // thread-CPU read is a system call of ~1-2 us on a VM) stays out of microsecond plans.
       const auto warm_up_started = std::chrono::steady_clock::now();
       planners[p]->plan(problem);
-      const double warm_up_ms = std::chrono::duration<double, std::milli>(
-                                    std::chrono::steady_clock::now() - warm_up_started)
-                                    .count();
+      const double warm_up_ms = milliseconds_since(warm_up_started);
       const int batch = static_cast<int>(std::clamp(
           std::ceil(kTrialMs / std::max(warm_up_ms, 1e-6)), 1.0, static_cast<double>(kMaxBatch)));
       measurement.plans_per_trial = batch;
       for (long long trial = 0; trial < runs; ++trial) {
-        const double cpu_started = thread_cpu_ms();
+        const double cpu_started = 1e3 * thread_cpu_seconds();
         const auto started = std::chrono::steady_clock::now();
         for (int repeat = 1; repeat < batch; ++repeat) planners[p]->plan(problem);
         const Plan plan = planners[p]->plan(problem);
-        const double wall_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-                .count() /
-            batch;
-        const double cpu_ms = (thread_cpu_ms() - cpu_started) / batch;
+        const double wall_ms = milliseconds_since(started) / batch;
+        const double cpu_ms = (1e3 * thread_cpu_seconds() - cpu_started) / batch;
         measurement.times_ms.push_back(cpu_clock ? cpu_ms : wall_ms);
         measurement.other_times_ms.push_back(cpu_clock ? wall_ms : cpu_ms);
         if (!plan.solved) {

@@ -11,17 +11,9 @@
 #include "strata/goal.hpp"
 #include "strata/level.hpp"
 #include "strata/runtime/session.hpp"
+#include "strata/stopwatch.hpp"
 
 namespace strata {
-
-namespace {
-
-double milliseconds_since(const std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
 
 /// A grounded command waiting for the worker.
 struct QueuedCommand {

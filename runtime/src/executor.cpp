@@ -3,13 +3,11 @@
 
 #include <chrono>
 
+#include "strata/stopwatch.hpp"
+
 namespace strata {
 
 namespace {
-
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
-}
 
 void notify(const ExecutionOptions& options, CommandStatus status, const std::string& message) {
   if (options.on_status) options.on_status(status, message);
@@ -34,7 +32,8 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
       report.failure = "preempted";
       return report;
     }
-    notify(options, CommandStatus::kPlanning, plans == 0 ? "planning" : "replanning from " + to_string(state));
+    notify(options, CommandStatus::kPlanning,
+           plans == 0 ? "planning" : "replanning from " + to_string(state));
     PlanningProblem problem;
     problem.hierarchy = &hierarchy;
     problem.goal = grounded_goal;
@@ -42,13 +41,13 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
     problem.cancelled = options.cancelled;
     const auto plan_start = std::chrono::steady_clock::now();
     Plan plan = planner.plan(problem);
-    report.plan_ms += elapsed_ms(plan_start);
+    report.plan_ms += milliseconds_since(plan_start);
     ++plans;
     if (plans == 1) {
       report.trace = plan.trace;
     } else {
-      report.trace.push_back("replan " + std::to_string(plans - 1) + ": " + std::to_string(plan.steps.size()) +
-                             " steps from " + to_string(state));
+      report.trace.push_back("replan " + std::to_string(plans - 1) + ": " +
+                             std::to_string(plan.steps.size()) + " steps from " + to_string(state));
     }
     if (is_cancelled()) {
       report.preempted = true;
@@ -60,7 +59,8 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
       return report;
     }
     if (plan.steps.empty()) {
-      report.failure = "planner returned an empty plan but the goal does not hold in " + to_string(state);
+      report.failure =
+          "planner returned an empty plan but the goal does not hold in " + to_string(state);
       return report;
     }
     notify(options, CommandStatus::kExecuting, std::to_string(plan.steps.size()) + " steps");
@@ -68,14 +68,15 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
     bool drifted = false;
     for (const PlanStep& step : plan.steps) {
       if (is_cancelled()) {
-        report.execute_ms += elapsed_ms(execute_start);
+        report.execute_ms += milliseconds_since(execute_start);
         report.preempted = true;
         report.failure = "preempted";
         return report;
       }
       if (report.steps >= options.max_steps) {
-        report.execute_ms += elapsed_ms(execute_start);
-        report.failure = "step limit of " + std::to_string(options.max_steps) + " primitives reached";
+        report.execute_ms += milliseconds_since(execute_start);
+        report.failure =
+            "step limit of " + std::to_string(options.max_steps) + " primitives reached";
         return report;
       }
       const BodyStepResult result = body.execute(step.action);
@@ -85,12 +86,12 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
       report.states.push_back(state);
       if (options.on_step) options.on_step(state);
       if (!result.ok) {
-        report.execute_ms += elapsed_ms(execute_start);
+        report.execute_ms += milliseconds_since(execute_start);
         report.failure = "body failed on " + to_string(step.action) + ": " + result.failure;
         return report;
       }
       if (hierarchy.holds(grounded_goal, state)) {
-        report.execute_ms += elapsed_ms(execute_start);
+        report.execute_ms += milliseconds_since(execute_start);
         report.reached = true;
         return report;
       }
@@ -99,11 +100,12 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
         break;
       }
     }
-    report.execute_ms += elapsed_ms(execute_start);
+    report.execute_ms += milliseconds_since(execute_start);
     // Either the state drifted from the plan's expectation or the plan ran out: replan.
     ++report.replans;
     if (report.replans > options.max_replans) {
-      report.failure = std::string(drifted ? "the body kept drifting from the plan" : "plans kept ending short of the goal") +
+      report.failure = std::string(drifted ? "the body kept drifting from the plan"
+                                           : "plans kept ending short of the goal") +
                        "; gave up after " + std::to_string(options.max_replans) + " replans";
       return report;
     }

@@ -10,16 +10,13 @@
 #include "strata/runtime/corpus.hpp"
 #include "strata/runtime/executor.hpp"
 #include "strata/runtime/plugin_loader.hpp"
+#include "strata/stopwatch.hpp"
 
 namespace strata {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
-}
 
 fs::path executable_dir() {
   std::error_code error;
@@ -86,15 +83,18 @@ struct Session::Impl {
   void load_grounder() {
     if (grounder_loaded) return;
     grounder_loaded = true;
-    const std::string id = options.grounder_id.empty() ? config.default_grounder : options.grounder_id;
+    const std::string id =
+        options.grounder_id.empty() ? config.default_grounder : options.grounder_id;
     if (id.empty()) {
-      grounder_problem = "the world " + config.file.string() + " has no grounder (add a `grounders:` section)";
+      grounder_problem =
+          "the world " + config.file.string() + " has no grounder (add a `grounders:` section)";
       return;
     }
     const PluginInstanceConfig& instance = config.instance(PluginKind::kGrounder, id);
-    const std::map<std::string, ParameterValue> parameters = require_validated(config, instance, loader);
-    PluginPtr<Grounder> made =
-        loader.instantiate_as<Grounder>(PluginKind::kGrounder, instance.plugin, parameters, context_for(id));
+    const std::map<std::string, ParameterValue> parameters =
+        require_validated(config, instance, loader);
+    PluginPtr<Grounder> made = loader.instantiate_as<Grounder>(
+        PluginKind::kGrounder, instance.plugin, parameters, context_for(id));
     const fs::path model = resolve(instance.model_file);
     if (!model.empty() && fs::exists(model)) {
       made->load(model);
@@ -103,16 +103,18 @@ struct Session::Impl {
         throw std::runtime_error("grounder '" + id + "': model file " + model.string() +
                                  " does not exist (train one with `strata train`)");
       }
-      fs::path corpus_dir = !options.corpus_dir.empty() ? options.corpus_dir : resolve(instance.train_corpus);
+      fs::path corpus_dir =
+          !options.corpus_dir.empty() ? options.corpus_dir : resolve(instance.train_corpus);
       if (corpus_dir.empty()) corpus_dir = locate_paper_corpus();
       if (corpus_dir.empty()) corpus_dir = project_corpus_dir();
       if (corpus_dir.empty()) {
-        throw std::runtime_error("grounder '" + id + "' has no model file and no corpus to train one from "
+        throw std::runtime_error("grounder '" + id +
+                                 "' has no model file and no corpus to train one from "
                                  "(set STRATA_CORPUS or pass --corpus)");
       }
       const Corpus corpus = read_corpus(corpus_dir);
-      std::cerr << "strata: no model file for grounder '" << id << "'; training " << instance.plugin << " on "
-                << corpus.size() << " commands from " << corpus_dir.string() << "\n";
+      std::cerr << "strata: no model file for grounder '" << id << "'; training " << instance.plugin
+                << " on " << corpus.size() << " commands from " << corpus_dir.string() << "\n";
       TrainingData data;
       data.examples = corpus.all_examples();
       data.inventory = corpus.inventory();
@@ -171,27 +173,36 @@ std::unique_ptr<Session> Session::open(const fs::path& world_file, const Session
       }
     }
   }
-  impl.body = impl.loader.instantiate_as<Body>(PluginKind::kBody, body_instance.plugin, body_parameters,
-                                               impl.context_for(impl.body_id));
+  impl.body = impl.loader.instantiate_as<Body>(PluginKind::kBody, body_instance.plugin,
+                                               body_parameters, impl.context_for(impl.body_id));
   impl.hierarchy = std::make_unique<CleanupHierarchy>(impl.config.map, impl.body->action_set());
   impl.body->reset(impl.config.map, initial_state(impl.config.map));
   impl.set_snapshot(impl.body->observe());
   return session;
 }
 
-const WorldConfig& Session::config() const { return impl_->config; }
-const CleanupHierarchy& Session::hierarchy() const { return *impl_->hierarchy; }
-Body& Session::body() { return *impl_->body; }
-PluginLoader& Session::loader() { return impl_->loader; }
+const WorldConfig& Session::config() const {
+  return impl_->config;
+}
+const CleanupHierarchy& Session::hierarchy() const {
+  return *impl_->hierarchy;
+}
+Body& Session::body() {
+  return *impl_->body;
+}
+PluginLoader& Session::loader() {
+  return impl_->loader;
+}
 
 Planner& Session::planner(const std::string& id) {
   const std::string& chosen = id.empty() ? impl_->config.default_planner : id;
   auto it = impl_->planners.find(chosen);
   if (it != impl_->planners.end()) return *it->second;
   const PluginInstanceConfig& instance = impl_->config.instance(PluginKind::kPlanner, chosen);
-  const std::map<std::string, ParameterValue> parameters = require_validated(impl_->config, instance, impl_->loader);
-  PluginPtr<Planner> planner = impl_->loader.instantiate_as<Planner>(PluginKind::kPlanner, instance.plugin,
-                                                                      parameters, impl_->context_for(chosen));
+  const std::map<std::string, ParameterValue> parameters =
+      require_validated(impl_->config, instance, impl_->loader);
+  PluginPtr<Planner> planner = impl_->loader.instantiate_as<Planner>(
+      PluginKind::kPlanner, instance.plugin, parameters, impl_->context_for(chosen));
   Planner& reference = *planner;
   impl_->planners.emplace(chosen, std::move(planner));
   return reference;
@@ -212,7 +223,8 @@ Goal Session::bind(const std::string& goal_text) const {
   return bind_goal(parse_goal(goal_text), impl_->config.map, impl_->snapshot());
 }
 
-GroundingReport Session::ground(const std::string& text, int k, std::optional<double> min_confidence) {
+GroundingReport Session::ground(const std::string& text, int k,
+                                std::optional<double> min_confidence) {
   GroundingReport report;
   report.text = text;
   Grounder* const model = grounder();
@@ -222,7 +234,7 @@ GroundingReport Session::ground(const std::string& text, int k, std::optional<do
   }
   const auto start = std::chrono::steady_clock::now();
   report.hypotheses = model->ground(text, std::max(1, k));
-  report.ground_ms = elapsed_ms(start);
+  report.ground_ms = milliseconds_since(start);
   if (report.hypotheses.empty()) {
     report.message = "not understood: the grounder has no reading of this text";
     return report;
@@ -234,12 +246,14 @@ GroundingReport Session::ground(const std::string& text, int k, std::optional<do
     report.lifted = parse_goal_label(best.level, best.label);
     report.grounded = bind_goal(report.lifted, impl_->config.map, impl_->snapshot());
   } catch (const std::exception& error) {
-    report.message = std::string("cannot bind '") + to_string(best.level) + " " + best.label + "': " + error.what();
+    report.message = std::string("cannot bind '") + to_string(best.level) + " " + best.label +
+                     "': " + error.what();
     return report;
   }
   if (best.probability < floor) {
-    report.message = "not understood: best reading '" + to_string(report.lifted) + "' has probability " +
-                     std::to_string(best.probability) + ", below the confidence floor " + std::to_string(floor);
+    report.message = "not understood: best reading '" + to_string(report.lifted) +
+                     "' has probability " + std::to_string(best.probability) +
+                     ", below the confidence floor " + std::to_string(floor);
     return report;
   }
   report.accepted = true;
@@ -251,7 +265,8 @@ RunReport Session::run(const RunRequest& request) {
   report.body_id = impl_->body_id;
   report.final_pose = impl_->body->pose();
   report.states.push_back(impl_->body->observe());
-  report.planner_id = request.planner_id.empty() ? impl_->config.default_planner : request.planner_id;
+  report.planner_id =
+      request.planner_id.empty() ? impl_->config.default_planner : request.planner_id;
   const auto status = [&](CommandStatus value, const std::string& message) {
     if (request.on_status) request.on_status(value, message);
   };
@@ -310,8 +325,8 @@ RunReport Session::run(const RunRequest& request) {
   report.telemetry = impl_->body->telemetry();
   report.final_pose = impl_->body->pose();
   if (report.reached) {
-    status(CommandStatus::kSucceeded, "reached " + to_string(report.grounded) + " in " + std::to_string(report.steps) +
-                                          " steps");
+    status(CommandStatus::kSucceeded, "reached " + to_string(report.grounded) + " in " +
+                                          std::to_string(report.steps) + " steps");
   } else if (report.preempted) {
     status(CommandStatus::kPreempted, "preempted after " + std::to_string(report.steps) + " steps");
   } else {

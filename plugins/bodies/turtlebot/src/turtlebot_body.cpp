@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "strata/plugin.hpp"
+#include "strata/stopwatch.hpp"
 #include "turtlebot_body/state_discretiser.hpp"
 
 namespace strata::turtlebot {
@@ -67,11 +68,6 @@ std::filesystem::path resolve_resource(const std::string& parameter, const std::
 }
 
 // CPU time of this thread: the simulation's cost without what other processes take.
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 std::string cell_text(const Cell& cell) {
   return "(" + std::to_string(cell.first) + "," + std::to_string(cell.second) + ")";

@@ -5,6 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "strata/stopwatch.hpp"
+
 namespace strata::amdp {
 
 namespace {
@@ -199,9 +201,7 @@ class AmdpPlanner::Run {
 
   Plan finish(std::chrono::steady_clock::time_point started) {
     plan_.solved = plan_.failure.empty();
-    plan_.stats.plan_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-            .count();
+    plan_.stats.plan_ms = milliseconds_since(started);
     return std::move(plan_);
   }
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "strata/stopwatch.hpp"
+
 namespace strata::brtdp {
 
 namespace {
@@ -18,11 +20,6 @@ std::string describe(StopReason reason) {
     case StopReason::kCancelled: return "cancelled";
   }
   return "?";
-}
-
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
-      .count();
 }
 
 }  // namespace
@@ -145,7 +142,7 @@ Plan BrtdpPlanner::plan(const PlanningProblem& problem) {
     const TaskHierarchy& hierarchy = *problem.hierarchy;
     if (hierarchy.holds(problem.goal, problem.start)) {
       plan.solved = true;
-      plan.stats.plan_ms = elapsed_ms(started);
+      plan.stats.plan_ms = milliseconds_since(started);
       return plan;
     }
     const std::unique_ptr<LevelMdp> mdp =
@@ -200,7 +197,7 @@ Plan BrtdpPlanner::plan(const PlanningProblem& problem) {
     plan.solved = false;
     plan.failure = error.what();
   }
-  plan.stats.plan_ms = elapsed_ms(started);
+  plan.stats.plan_ms = milliseconds_since(started);
   return plan;
 }
 
