@@ -16,12 +16,15 @@ namespace {
 const char* const kEvalUsage =
     "usage: strata eval --grounder NAME|all [--corpus DIR] [--protocol paper|cross-level]\n"
     "                   [--trials N] [--folds N] [--threads N] [--seed N] [--params k=v,...]\n"
-    "                   [--json] [--png FILE] [--quiet]\n"
+    "                   [--arrangement ibm2|single-rnn] [--json] [--png FILE] [--quiet]\n"
     "\n"
     "--protocol paper (default): the paper's 10-fold cross-validation with its exact folds\n"
     "  (cv_order.json; a seeded shuffle for corpora without one), level and reward (exact\n"
     "  level + goal) accuracy per fold, per trial (default 3) and their mean (Fig. 5).\n"
     "--protocol cross-level: train on level X, evaluate on level Y (Fig. 4; default 5 runs).\n"
+    "  --arrangement: how the paper split the levels for its IBM2 runs (reshuffled training,\n"
+    "  all of Y tested) or its Single-RNN runs (training in file order, the last 10 % of Y\n"
+    "  tested); default single-rnn for the single_rnn grounder, ibm2 for the others.\n"
     "Each grounder runs with the paper's settings for the protocol (whitespace tokens; ibm2:\n"
     "additive scorer for Fig. 5, sampled scorer without level tag for Fig. 4); --params\n"
     "overrides them. --grounder all = ibm2, multi_nn, multi_rnn, single_rnn (those installed).\n"
@@ -70,6 +73,7 @@ nlohmann::json to_json(const EvaluationResult& result,
   }
   json["trials"] = trials;
   if (result.protocol == "cross-level") {
+    json["arrangement"] = result.arrangement;
     nlohmann::json matrix = nlohmann::json::array();
     for (const std::vector<double>& row : result.cross_level) {
       nlohmann::json values = nlohmann::json::array();
@@ -126,13 +130,20 @@ void print_cross_level_result(const EvaluationResult& result) {
 int run_eval(const std::vector<std::string>& args) {
   const Arguments arguments(args,
                             {"--grounder", "--corpus", "--protocol", "--trials", "--folds",
-                             "--threads", "--seed", "--params", "--png"},
+                             "--threads", "--seed", "--params", "--png", "--arrangement"},
                             {"--json", "--quiet"});
   if (!arguments.positionals().empty())
     throw UsageError{"unexpected argument '" + arguments.positionals()[0] + "'"};
   const std::string protocol = arguments.value("--protocol", "paper");
   if (protocol != "paper" && protocol != "cross-level") {
     throw UsageError{"--protocol must be paper or cross-level, got '" + protocol + "'"};
+  }
+  const std::string arrangement = arguments.value("--arrangement");
+  if (!arrangement.empty() && arrangement != "ibm2" && arrangement != "single-rnn") {
+    throw UsageError{"--arrangement must be ibm2 or single-rnn, got '" + arrangement + "'"};
+  }
+  if (!arrangement.empty() && protocol != "cross-level") {
+    throw UsageError{"--arrangement applies to --protocol cross-level only"};
   }
   EvaluationOptions options;
   options.trials = static_cast<int>(arguments.integer("--trials", protocol == "paper" ? 3 : 5));
@@ -169,16 +180,27 @@ int run_eval(const std::vector<std::string>& args) {
     std::map<std::string, ParameterValue> parameters = protocol_parameters(info, protocol);
     for (const auto& [key, value] : parse_parameter_list(info, arguments.value("--params")))
       parameters[key] = value;
+    // The paper split the levels one way for IBM2 and another for Single-RNN (spec §2.9).
+    const bool single_rnn_split =
+        arrangement.empty() ? name == "single_rnn" : arrangement == "single-rnn";
+    const CrossLevelArrangement cross_level_arrangement =
+        single_rnn_split ? CrossLevelArrangement::kSingleRnn : CrossLevelArrangement::kIbm2;
     if (!json_output) {
+      const std::string protocol_text =
+          protocol == "paper"
+              ? protocol
+              : protocol + " (" + to_string(cross_level_arrangement) + " arrangement)";
       std::printf("%s (%s): %s protocol, %d fold(s) x %d trial(s), corpus %s, folds from %s\n",
-                  name.c_str(), describe_parameters(parameters).c_str(), protocol.c_str(),
+                  name.c_str(), describe_parameters(parameters).c_str(), protocol_text.c_str(),
                   protocol == "paper" ? options.folds : 9, options.trials,
-                  corpus_dir.string().c_str(), folds_from.c_str());
+                  corpus_dir.string().c_str(),
+                  protocol == "paper" || !single_rnn_split ? folds_from.c_str() : "file order");
       std::fflush(stdout);
     }
     ProgressBar bar("evaluating " + name, !quiet);
     EvaluationOptions run_options = options;
     run_options.progress = bar.callback();
+    run_options.cross_level_arrangement = cross_level_arrangement;
     const GrounderFactory factory = make_grounder_factory(&loader, name, parameters);
     EvaluationResult result =
         protocol == "paper" ? evaluate_paper_protocol(corpus, *order, name, factory, run_options)

@@ -193,7 +193,37 @@ std::string map_label_to_level(const std::string& label, Level target) {
   return out;
 }
 
+// The Single-RNN arrangement of Fig. 4 (spec §2.9): same level, a shuffled 90 / 10 split;
+// across levels, all of X in file order and the last 10 % of Y. The test rows are shuffled and
+// the last one skipped, as the paper's evaluation loop did.
+void single_rnn_split(const std::vector<TrainingExample>& train_level_examples,
+                      const std::vector<std::size_t>& train_level_rows,
+                      const std::vector<std::size_t>& eval_level_rows, bool same_level,
+                      std::mt19937_64* generator, std::vector<TrainingExample>* training,
+                      std::vector<std::size_t>* eval_rows) {
+  std::vector<std::size_t> train_rows;
+  if (same_level) {
+    std::vector<std::size_t> shuffled = train_level_rows;
+    std::shuffle(shuffled.begin(), shuffled.end(), *generator);
+    const std::size_t cut = shuffled.size() * 9 / 10;
+    train_rows.assign(shuffled.begin(), shuffled.begin() + static_cast<std::ptrdiff_t>(cut));
+    eval_rows->assign(shuffled.begin() + static_cast<std::ptrdiff_t>(cut), shuffled.end());
+  } else {
+    train_rows = train_level_rows;
+    const std::size_t test_size = eval_level_rows.size() / 10;
+    eval_rows->assign(eval_level_rows.end() - static_cast<std::ptrdiff_t>(test_size),
+                      eval_level_rows.end());
+  }
+  for (const std::size_t row : train_rows) training->push_back(train_level_examples[row]);
+  std::shuffle(eval_rows->begin(), eval_rows->end(), *generator);
+  if (!eval_rows->empty()) eval_rows->pop_back();
+}
+
 }  // namespace
+
+std::string to_string(CrossLevelArrangement arrangement) {
+  return arrangement == CrossLevelArrangement::kSingleRnn ? "single-rnn" : "ibm2";
+}
 
 CvOrder make_shuffled_cv_order(const Corpus& corpus, std::uint64_t seed) {
   CvOrder order;
@@ -279,6 +309,7 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
                                       const GrounderFactory& make_grounder,
                                       const EvaluationOptions& options) {
   check_options(options);
+  const bool single_rnn = options.cross_level_arrangement == CrossLevelArrangement::kSingleRnn;
   // Fig. 4 order where it fits the corpus; it lists condensed L0 rows only, so check it loosely.
   bool use_fig4 = true;
   for (int level = 0; level < kNumLevels; ++level) {
@@ -286,8 +317,13 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
     use_fig4 = use_fig4 && !order.fig4_ibm2[level].empty() && order.fig4_ibm2[level].size() <= rows;
     for (const std::size_t row : order.fig4_ibm2[level]) use_fig4 = use_fig4 && row < rows;
   }
-  if (!use_fig4) check_order_matches(corpus, order.fig5, "cv_order fig5_cross_val");
-  const auto& level_order = use_fig4 ? order.fig4_ibm2 : order.fig5;
+  if (!use_fig4 && !single_rnn) check_order_matches(corpus, order.fig5, "cv_order fig5_cross_val");
+  std::array<std::vector<std::size_t>, kNumLevels> file_order;
+  for (int level = 0; level < kNumLevels; ++level) {
+    file_order[level].resize(corpus.levels[level].examples.size());
+    std::iota(file_order[level].begin(), file_order[level].end(), 0);
+  }
+  const auto& level_order = single_rnn ? file_order : use_fig4 ? order.fig4_ibm2 : order.fig5;
 
   // Per level: the rows in order (single steps and doors dropped: no equivalent elsewhere),
   // and the level's candidate inventory without single steps (L0 condensed to 15).
@@ -320,6 +356,7 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
   EvaluationResult result;
   result.grounder = grounder_name;
   result.protocol = "cross-level";
+  result.arrangement = to_string(options.cross_level_arrangement);
   result.trials.resize(options.trials);
   constexpr int kCells = kNumLevels * kNumLevels;
   for (int trial = 0; trial < options.trials; ++trial) {
@@ -331,26 +368,34 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
     const int trial = job / kCells;
     const int train_level = (job % kCells) / kNumLevels;
     const int eval_level = job % kNumLevels;
-    const std::vector<std::size_t>& train_rows_all = rows_in_order[train_level];
-    const std::size_t train_count =
-        train_level == eval_level ? train_rows_all.size() * 9 / 10 : train_rows_all.size();
     TrainingData data;
     data.inventory = inventories[train_level];
-    for (std::size_t position = 0; position < train_count; ++position) {
-      data.examples.push_back(corpus.levels[train_level].examples[train_rows_all[position]]);
-    }
+    std::vector<std::size_t> eval_rows;
     // The paper reshuffled before every run; runs differ by training order (online EM).
     std::mt19937_64 generator(options.seed + static_cast<std::uint64_t>(trial) * 7919U +
                               static_cast<std::uint64_t>(job % kCells));
-    std::shuffle(data.examples.begin(), data.examples.end(), generator);
+    if (single_rnn) {
+      single_rnn_split(corpus.levels[train_level].examples, rows_in_order[train_level],
+                       rows_in_order[eval_level], train_level == eval_level, &generator,
+                       &data.examples, &eval_rows);
+    } else {
+      const std::vector<std::size_t>& train_rows_all = rows_in_order[train_level];
+      const std::size_t train_count =
+          train_level == eval_level ? train_rows_all.size() * 9 / 10 : train_rows_all.size();
+      for (std::size_t position = 0; position < train_count; ++position) {
+        data.examples.push_back(corpus.levels[train_level].examples[train_rows_all[position]]);
+      }
+      std::shuffle(data.examples.begin(), data.examples.end(), generator);
+      const std::vector<std::size_t>& all_eval_rows = rows_in_order[eval_level];
+      const std::size_t eval_begin = train_level == eval_level ? train_count : 0;
+      eval_rows.assign(all_eval_rows.begin() + static_cast<std::ptrdiff_t>(eval_begin),
+                       all_eval_rows.end());
+    }
     std::vector<ValidationItem> items;
-    const std::vector<std::size_t>& eval_rows = rows_in_order[eval_level];
-    const std::size_t eval_begin = train_level == eval_level ? train_count : 0;
-    for (std::size_t position = eval_begin; position < eval_rows.size(); ++position) {
-      const TrainingExample& example = corpus.levels[eval_level].examples[eval_rows[position]];
-      items.push_back(
-          ValidationItem{&example, eval_rows[position],
-                         map_label_to_level(example.label, static_cast<Level>(train_level))});
+    for (const std::size_t row : eval_rows) {
+      const TrainingExample& example = corpus.levels[eval_level].examples[row];
+      items.push_back(ValidationItem{
+          &example, row, map_label_to_level(example.label, static_cast<Level>(train_level))});
     }
     FoldResult& fold = result.trials[trial].folds[job % kCells];
     fold.fold = job % kCells;

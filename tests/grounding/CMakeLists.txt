@@ -2,7 +2,7 @@
 # paper's cross-validation (skipped where the paper's corpus is absent).
 strata_add_test(grounding_test
   SOURCES tokenizer_test.cpp grounder_bad_input_test.cpp model_file_errors_test.cpp
-          paper_cv_accuracy_test.cpp bench_grounding_test.cpp
+          paper_cv_accuracy_test.cpp cross_level_test.cpp bench_grounding_test.cpp
   PLUGINS ibm2 strata_cli
   LINK nlohmann_json::nlohmann_json
   TIMEOUT 1800

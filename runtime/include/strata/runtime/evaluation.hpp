@@ -52,13 +52,26 @@ struct TrialResult {
 
 struct EvaluationResult {
   std::string grounder;
-  std::string protocol;  ///< "paper" or "cross-level"
+  std::string protocol;     ///< "paper" or "cross-level"
+  std::string arrangement;  ///< cross-level only: "ibm2" or "single-rnn"
   std::vector<TrialResult> trials;
   double level_accuracy = 0.0;  ///< mean over trials
   double reward_accuracy = 0.0;
   double wall_s = 0.0;
   /// cross-level only: accuracy[train level][eval level], mean over trials.
   std::vector<std::vector<double>> cross_level;
+};
+
+/// How the Fig. 4 runs split the levels (spec grounders-and-data.md §2.9): the paper arranged its
+/// IBM2 and its Single-RNN runs differently.
+enum class CrossLevelArrangement {
+  /// Each run reshuffles the training list. Same level: train on the first 90 % of the level's
+  /// order, test on the last 10 %; other levels: train on all of X, test on all of Y.
+  kIbm2,
+  /// Same level: a seeded shuffle of the level, split 90 / 10. Other levels: train on all of X in
+  /// file order (sorted by task, never shuffled), test on the last 10 % of Y in file order.
+  /// Every test set is shuffled and its last item skipped, as the paper's loop did.
+  kSingleRnn,
 };
 
 struct EvaluationOptions {
@@ -68,7 +81,11 @@ struct EvaluationOptions {
   int threads = 0;         ///< folds run in parallel; 0 = hardware concurrency
   std::function<void(std::int64_t done, std::int64_t total)> progress;
   bool keep_predictions = false;  ///< fill FoldResult::predictions
+  /// evaluate_cross_level only.
+  CrossLevelArrangement cross_level_arrangement = CrossLevelArrangement::kIbm2;
 };
+
+STRATA_EXPORT std::string to_string(CrossLevelArrangement arrangement);
 
 /// Creates a fresh configured grounder; called once per fold, possibly from several threads.
 using GrounderFactory = std::function<PluginPtr<Grounder>()>;
@@ -85,13 +102,12 @@ STRATA_EXPORT EvaluationResult evaluate_paper_protocol(const Corpus& corpus, con
 /// level's rows shuffled with a seeded generator, since corpus files are sorted by task.
 STRATA_EXPORT CvOrder make_shuffled_cv_order(const Corpus& corpus, std::uint64_t seed);
 
-/// Fig. 4 protocol (spec §2.9, the IBM2 variant): L0 condensed (go* rows dropped, 15 room
-/// commands), no level distinction in the candidates (the training level's inventory only),
-/// gold labels mapped to the training level's predicates. Same level: train on the first 90 %
-/// of that level's order, test on the last 10 %; different levels: train on all of X, test on
-/// all of Y. Each trial reshuffles the training list with seed + trial. Uses order.fig4_ibm2
-/// when present, else order.fig5. Result: cross_level[X][Y] = mean reward accuracy over trials;
-/// each trial has 9 "folds" (3 * X + Y).
+/// Fig. 4 protocol (spec §2.9): L0 condensed (go* rows dropped, 15 room commands), no level
+/// distinction in the candidates (the training level's inventory only), gold labels mapped to
+/// the training level's predicates; the splits follow options.cross_level_arrangement. The IBM2
+/// arrangement uses order.fig4_ibm2 when present, else order.fig5; the Single-RNN one the file
+/// order. Result: cross_level[X][Y] = mean reward accuracy over trials; each trial has 9
+/// "folds" (3 * X + Y).
 STRATA_EXPORT EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order,
                                                     const std::string& grounder_name,
                                                     const GrounderFactory& make_grounder,
