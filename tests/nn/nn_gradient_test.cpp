@@ -3,7 +3,6 @@
 
 #include <vector>
 
-#include "gradient_check.hpp"
 #include "strata/nn/dense.hpp"
 #include "strata/nn/dropout.hpp"
 #include "strata/nn/embedding.hpp"
@@ -12,6 +11,7 @@
 #include "strata/nn/initializers.hpp"
 #include "strata/nn/multi_level_heads.hpp"
 #include "strata/nn/softmax_cross_entropy.hpp"
+#include "strata_testing/gradient_check.hpp"
 
 namespace strata::nn {
 namespace {

@@ -4,10 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
+#include <map>
+#include <string>
 
 #include "strata/nn/grounder_options.hpp"
+#include "strata_testing/gradient_check.hpp"
 
 namespace strata::single_rnn {
 namespace {
@@ -37,23 +38,7 @@ TEST(SingleRnnNetwork, WholeLossGradientMatchesFiniteDifferences) {
   nn::Random dropout(17);
   const double value = network.train_step(batch, labels, max_length, &dropout);
   EXPECT_NEAR(value, loss(), 1e-12);
-  for (nn::Parameter<double>* parameter : parameters) {
-    const nn::Matrix<double> analytic = parameter->gradient;
-    const Eigen::Index stride = std::max<Eigen::Index>(1, parameter->value.size() / 30);
-    for (Eigen::Index i = 0; i < parameter->value.size(); i += stride) {
-      double& entry = parameter->value.data()[i];
-      const double saved = entry;
-      entry = saved + 1e-6;
-      const double plus = loss();
-      entry = saved - 1e-6;
-      const double minus = loss();
-      entry = saved;
-      const double numeric = (plus - minus) / 2e-6;
-      EXPECT_NEAR(analytic.data()[i], numeric,
-                  1e-6 + 1e-4 * std::max(std::abs(numeric), std::abs(analytic.data()[i])))
-          << parameter->name << " entry " << i;
-    }
-  }
+  nn::testing::expect_network_gradients_match(parameters, parameters, loss, 30);
 }
 
 TEST(SingleRnnGrounder, SchemaHasThePapersDefaults) {
