@@ -135,7 +135,9 @@ PluginInfo PluginLoader::inspect(const fs::path& library_path) {
 }
 
 std::vector<PluginInfo> PluginLoader::discover(std::vector<std::string>* problems) {
-  // Opening every library is the expensive part of start-up: do it once per loader.
+  // Opening every library is the expensive part of start-up: do it once per loader. Grounder
+  // factories call this from evaluation threads, so the search and its results are guarded.
+  const std::lock_guard<std::mutex> lock(discovery_mutex_);
   if (!discovered_) {
     for (const fs::path& directory : search_path_) {
       std::error_code error;

@@ -1,11 +1,15 @@
 // The plugin loader refuses broken plugins with messages that name the file, and keeps
 // libraries loaded while their objects live.
+#include "strata/runtime/plugin_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <latch>
+#include <thread>
+#include <vector>
 
 #include "strata/planner.hpp"
-#include "strata/runtime/plugin_loader.hpp"
 
 namespace strata {
 namespace {
@@ -14,7 +18,9 @@ namespace fs = std::filesystem;
 
 const fs::path kBrokenDir = STRATA_BROKEN_PLUGIN_DIR;
 
-fs::path broken(const std::string& name) { return kBrokenDir / ("strata_plugin_" + name + ".so"); }
+fs::path broken(const std::string& name) {
+  return kBrokenDir / ("strata_plugin_" + name + ".so");
+}
 
 std::string error_of(const std::function<void()>& action) {
   try {
@@ -59,7 +65,8 @@ TEST(PluginLoader, ReportsThrowingFactoryWithFileAndReason) {
 
 TEST(PluginLoader, UnknownNameListsSearchPathAndEveryPluginFound) {
   PluginLoader loader({kBrokenDir, "/nonexistent/strata/plugins"});
-  const std::string message = error_of([&] { (void)loader.find(PluginKind::kPlanner, "nonesuch"); });
+  const std::string message =
+      error_of([&] { (void)loader.find(PluginKind::kPlanner, "nonesuch"); });
   EXPECT_NE(message.find("no planner plugin named 'nonesuch'"), std::string::npos) << message;
   EXPECT_NE(message.find(kBrokenDir.string()), std::string::npos) << message;
   EXPECT_NE(message.find("/nonexistent/strata/plugins"), std::string::npos) << message;
@@ -85,17 +92,20 @@ TEST(PluginLoader, ValidatesParametersAgainstTheSchema) {
   PluginContext context;
   context.instance_id = "mine";
   std::string message = error_of([&] {
-    (void)loader.instantiate(PluginKind::kPlanner, "test_configurable", {{"depht", std::int64_t{2}}}, context);
+    (void)loader.instantiate(PluginKind::kPlanner, "test_configurable",
+                             {{"depht", std::int64_t{2}}}, context);
   });
   EXPECT_NE(message.find("unknown parameter 'depht'"), std::string::npos) << message;
   EXPECT_NE(message.find("depth"), std::string::npos) << message;
   message = error_of([&] {
-    (void)loader.instantiate(PluginKind::kPlanner, "test_configurable", {{"depth", std::int64_t{20}}}, context);
+    (void)loader.instantiate(PluginKind::kPlanner, "test_configurable",
+                             {{"depth", std::int64_t{20}}}, context);
   });
   EXPECT_NE(message.find("'20'"), std::string::npos) << message;
   EXPECT_NE(message.find("int in [1"), std::string::npos) << message;
   message = error_of([&] {
-    (void)loader.instantiate(PluginKind::kPlanner, "test_configurable", {{"depth", std::int64_t{7}}}, context);
+    (void)loader.instantiate(PluginKind::kPlanner, "test_configurable",
+                             {{"depth", std::int64_t{7}}}, context);
   });
   EXPECT_NE(message.find("configure failed: depth 7 is unlucky"), std::string::npos) << message;
 }
@@ -106,7 +116,8 @@ TEST(PluginLoader, LibraryOutlivesTheLoaderWhileObjectsLive) {
     PluginLoader loader({kBrokenDir});
     PluginContext context;
     context.instance_id = "survivor";
-    planner = loader.instantiate_as<Planner>(PluginKind::kPlanner, "test_configurable", {}, context);
+    planner =
+        loader.instantiate_as<Planner>(PluginKind::kPlanner, "test_configurable", {}, context);
   }
   // The loader is gone; the object's code must still be mapped.
   const Plan plan = planner->plan(PlanningProblem{});
@@ -114,12 +125,46 @@ TEST(PluginLoader, LibraryOutlivesTheLoaderWhileObjectsLive) {
   EXPECT_EQ(plan.failure, "this planner plans nothing");
 }
 
+TEST(PluginLoader, ThreadsMayInstantiateThroughOneLoaderAtOnce) {
+  // Evaluation folds create their grounders in parallel through one loader; the first search
+  // of the plugin path (every built plugin, then the broken ones) must happen once, whichever
+  // thread gets there first.
+  std::vector<std::filesystem::path> search_path = PluginLoader::default_search_path();
+  search_path.push_back(kBrokenDir);
+  const std::size_t plugins_found = PluginLoader(search_path).discover().size();
+  ASSERT_GE(plugins_found, 1u);
+  for (int round = 0; round < 5; ++round) {
+    PluginLoader loader(search_path);
+    std::vector<std::string> failures(4);
+    std::latch start(static_cast<std::ptrdiff_t>(failures.size()));
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < failures.size(); ++t) {
+      threads.emplace_back([&loader, &failures, &start, t] {
+        start.arrive_and_wait();
+        try {
+          PluginContext context;
+          context.instance_id = "thread" + std::to_string(t);
+          const auto planner = loader.instantiate_as<Planner>(PluginKind::kPlanner,
+                                                              "test_configurable", {}, context);
+          if (!planner) failures[t] = "no planner";
+        } catch (const std::exception& error) {
+          failures[t] = error.what();
+        }
+      });
+    }
+    for (std::thread& thread : threads) thread.join();
+    for (const std::string& failure : failures) EXPECT_EQ(failure, "") << "round " << round;
+    EXPECT_EQ(loader.discover().size(), plugins_found);
+  }
+}
+
 TEST(PluginLoader, KindMismatchIsRefused) {
   PluginLoader loader({kBrokenDir});
   const std::string message = error_of([&] {
     (void)loader.instantiate(PluginKind::kGrounder, "test_configurable", {}, PluginContext{});
   });
-  EXPECT_NE(message.find("no grounder plugin named 'test_configurable'"), std::string::npos) << message;
+  EXPECT_NE(message.find("no grounder plugin named 'test_configurable'"), std::string::npos)
+      << message;
 }
 
 }  // namespace

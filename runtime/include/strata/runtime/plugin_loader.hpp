@@ -49,6 +49,7 @@ class STRATA_EXPORT PluginLoader {
   /// Every plugin on the search path (the first of a kind+name wins). Libraries that are
   /// refused are described in `problems` (if given) instead. The search runs once per loader;
   /// later calls return what it found (the libraries stay loaded while the loader lives).
+  /// Every method may be called from several threads at once.
   std::vector<PluginInfo> discover(std::vector<std::string>* problems = nullptr);
 
   /// Opens one library and reads its descriptor. Throws PluginLoadError: not loadable, no
@@ -89,8 +90,9 @@ class STRATA_EXPORT PluginLoader {
   std::shared_ptr<Library> open(const std::filesystem::path& library);
 
   std::vector<std::filesystem::path> search_path_;
-  std::mutex mutex_;
+  std::mutex mutex_;  // guards open_libraries_
   std::map<std::filesystem::path, std::weak_ptr<Library>> open_libraries_;
+  std::mutex discovery_mutex_;  // guards the four discovery members below (taken before mutex_)
   bool discovered_ = false;
   std::vector<PluginInfo> discovered_plugins_;
   std::vector<std::string> discovery_problems_;
