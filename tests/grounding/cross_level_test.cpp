@@ -115,10 +115,8 @@ TEST_F(CrossLevelTest, SingleRnnArrangementTestsTheLastTenthOfTheOtherLevelInFil
 
 TEST_F(CrossLevelTest, SingleRnnGroundsItsOwnLevelBestAsInFigure4) {
   PluginLoader loader;
-  bool built = false;
-  for (const std::string& name : testing::installed_grounders(&loader))
-    built = built || name == "single_rnn";
-  if (!built) GTEST_SKIP() << "the single_rnn plugin is not built";
+  if (!testing::grounder_is_built(&loader, "single_rnn"))
+    GTEST_SKIP() << "the single_rnn plugin is not built";
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "sanitizer build: nine Single-RNN trainings take too long here; the normal "
                   "build checks this";

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -46,6 +47,11 @@ inline std::vector<std::string> installed_grounders(PluginLoader* loader) {
     if (info.kind == PluginKind::kGrounder) names.push_back(info.name);
   }
   return names;
+}
+
+inline bool grounder_is_built(PluginLoader* loader, const std::string& name) {
+  const std::vector<std::string> names = installed_grounders(loader);
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 inline PluginPtr<Grounder> make_grounder(

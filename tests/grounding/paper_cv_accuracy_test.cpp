@@ -91,10 +91,8 @@ TEST(PaperCrossValidation, SingleRnnReachesTheRewardFloor) {
     GTEST_SKIP()
         << "STRATA_CORPUS is unset (or has no cv_order.json): the paper's corpus is needed";
   PluginLoader loader;
-  bool built = false;
-  for (const std::string& name : testing::installed_grounders(&loader))
-    built = built || name == "single_rnn";
-  if (!built) GTEST_SKIP() << "the single_rnn plugin is not built";
+  if (!testing::grounder_is_built(&loader, "single_rnn"))
+    GTEST_SKIP() << "the single_rnn plugin is not built";
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "sanitizer build: 10 folds of Single-RNN training take too long here; the "
                   "accuracy floor is checked by the normal build";
