@@ -1,8 +1,6 @@
 // `strata bench planning WORLD`: plan-only times of AMDP, NH and BASE (the world's planner IDs
 // amdp, nh, base) from the start state, on every (level, goal) pair attested in the paper's
 // corpus, as in the paper's planning-time study (cleanup-domain.md §8), without grounding.
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -212,13 +210,8 @@ int run_bench_planning(const std::vector<std::string>& args) {
       const long long runs = kPlannerIds[p] == "base" ? base_trials : trials;
       // A trial times a batch of plans lasting >= kTrialMs so that reading the clocks (a
       // thread-CPU read is a system call of ~1-2 us on a VM) stays out of microsecond plans.
-      const auto warm_up_started = std::chrono::steady_clock::now();
-      planners[p]->plan(problem);
-      const double warm_up_ms = milliseconds_since(warm_up_started);
-      const int batch = static_cast<int>(std::clamp(
-          std::ceil(kTrialMs / std::max(warm_up_ms, 1e-6)), 1.0, static_cast<double>(kMaxBatch)));
-      measurement.plans_per_trial = batch;
-      for (long long trial = 0; trial < runs; ++trial) {
+      // The first single plan sizes the batch; when it alone lasts long enough it is trial 0.
+      const auto time_trial = [&](int batch) {
         const double cpu_started = 1e3 * thread_cpu_seconds();
         const auto started = std::chrono::steady_clock::now();
         for (int repeat = 1; repeat < batch; ++repeat) planners[p]->plan(problem);
@@ -234,6 +227,22 @@ int run_bench_planning(const std::vector<std::string>& args) {
         measurement.steps = static_cast<int>(plan.steps.size());
         measurement.bellman_updates = plan.stats.bellman_updates;
         measurement.subtasks = plan.stats.subtasks;
+        return wall_ms;
+      };
+      const double first_ms = time_trial(1);
+      const int batch = static_cast<int>(std::clamp(std::ceil(kTrialMs / std::max(first_ms, 1e-6)),
+                                                    1.0, static_cast<double>(kMaxBatch)));
+      measurement.plans_per_trial = batch;
+      if (batch > 1) {
+        // A warm-up only: too short to time alone.
+        measurement.times_ms.clear();
+        measurement.other_times_ms.clear();
+      } else {
+        progress.update(++done, total);
+      }
+      for (long long trial = static_cast<long long>(measurement.times_ms.size()); trial < runs;
+           ++trial) {
+        time_trial(batch);
         progress.update(++done, total);
       }
       measurement.median_ms = median(measurement.times_ms);
