@@ -99,6 +99,33 @@ TEST(CliRun, PngShowsTheRun) {
   fs::remove(png);
 }
 
+TEST(CliBenchPlanning, TimesEveryPlannerOnTheChosenClockWithTheOtherAlongside) {
+  // Built-in goal list when no corpus is given is fine; --only keeps the run short.
+  const Result result = run("bench planning " + world("cleanup.yaml") +
+                            " --trials 3 --clock cpu --json --only 'L2 agentInRegion'");
+  ASSERT_EQ(result.status, 0) << result.out;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["clock"], "cpu");
+  ASSERT_FALSE(json["goals"].empty());
+  for (const auto& goal : json["goals"]) {
+    for (const std::string id : {"amdp", "nh", "base"}) {
+      SCOPED_TRACE(goal["label"].get<std::string>() + " " + id);
+      const auto& planner = goal["planners"][id];
+      EXPECT_TRUE(planner["solved"].get<bool>());
+      const auto cpu = planner["times_ms"].get<std::vector<double>>();
+      const auto wall = planner["wall_times_ms"].get<std::vector<double>>();
+      ASSERT_EQ(cpu.size(), 3u);
+      ASSERT_EQ(wall.size(), 3u);
+      EXPECT_GE(planner["plans_per_trial"].get<int>(), 1);
+      for (std::size_t t = 0; t < cpu.size(); ++t) {
+        EXPECT_GT(cpu[t], 0.0);
+        // One planning thread: it cannot use more CPU than the wall time that passed.
+        EXPECT_LE(cpu[t], wall[t] * 1.05 + 1e-3);
+      }
+    }
+  }
+}
+
 TEST(CliPlugins, ListsTheBuiltInPlugins) {
   const Result result = run("plugins --json");
   ASSERT_EQ(result.status, 0);
