@@ -1,5 +1,6 @@
 # The SDK: plugin interfaces, core value types and the helpers every plugin may use.
 add_library(strata_sdk SHARED
+  src/failure.cpp
   src/goal.cpp
   src/interfaces.cpp
   src/model_file.cpp

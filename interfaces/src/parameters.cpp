@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace strata {
 
@@ -25,6 +26,53 @@ std::string to_string(const ParameterValue& value) {
     return out.str();
   }
   return std::get<std::string>(value);
+}
+
+ParameterSpec ParameterSpec::integer(std::string name, std::string description,
+                                     std::int64_t default_value, std::optional<double> minimum,
+                                     std::optional<double> maximum) {
+  return ParameterSpec{std::move(name),
+                       ParameterType::kInt,
+                       std::move(description),
+                       default_value,
+                       minimum,
+                       maximum,
+                       {}};
+}
+
+ParameterSpec ParameterSpec::real(std::string name, std::string description, double default_value,
+                                  std::optional<double> minimum, std::optional<double> maximum) {
+  return ParameterSpec{std::move(name),
+                       ParameterType::kDouble,
+                       std::move(description),
+                       default_value,
+                       minimum,
+                       maximum,
+                       {}};
+}
+
+ParameterSpec ParameterSpec::boolean(std::string name, std::string description,
+                                     bool default_value) {
+  return ParameterSpec{std::move(name),
+                       ParameterType::kBool,
+                       std::move(description),
+                       default_value,
+                       std::nullopt,
+                       std::nullopt,
+                       {}};
+}
+
+ParameterSpec ParameterSpec::text(std::string name, std::string description,
+                                  std::string default_value, std::vector<std::string> choices) {
+  return ParameterSpec{std::move(name),          ParameterType::kString, std::move(description),
+                       std::move(default_value), std::nullopt,           std::nullopt,
+                       std::move(choices)};
+}
+
+ParameterSpec ParameterSpec::required(std::string name, ParameterType type,
+                                      std::string description) {
+  return ParameterSpec{std::move(name), type, std::move(description), std::nullopt, std::nullopt,
+                       std::nullopt,    {}};
 }
 
 namespace {
@@ -84,8 +132,8 @@ ParameterValue coerce(const ParameterSpec& spec, const ParameterValue& value) {
     numeric = *d;
     is_numeric = true;
   }
-  if (is_numeric && ((spec.minimum && numeric < *spec.minimum) ||
-                     (spec.maximum && numeric > *spec.maximum))) {
+  if (is_numeric &&
+      ((spec.minimum && numeric < *spec.minimum) || (spec.maximum && numeric > *spec.maximum))) {
     return fail();
   }
   if (!spec.choices.empty()) {
@@ -106,8 +154,10 @@ ParameterValue ParameterValues::parse_text(const ParameterSpec& spec, const std:
   };
   switch (spec.type) {
     case ParameterType::kBool:
-      if (text == "true" || text == "True" || text == "yes" || text == "on") return coerce(spec, true);
-      if (text == "false" || text == "False" || text == "no" || text == "off") return coerce(spec, false);
+      if (text == "true" || text == "True" || text == "yes" || text == "on")
+        return coerce(spec, true);
+      if (text == "false" || text == "False" || text == "no" || text == "off")
+        return coerce(spec, false);
       return fail();
     case ParameterType::kInt: {
       std::size_t used = 0;
@@ -146,7 +196,8 @@ ParameterValues ParameterValues::validate(const ParameterSchema& schema,
     }
     if (spec == nullptr) {
       std::string known;
-      for (const ParameterSpec& candidate : schema) known += (known.empty() ? "" : ", ") + candidate.name;
+      for (const ParameterSpec& candidate : schema)
+        known += (known.empty() ? "" : ", ") + candidate.name;
       throw ParameterError("unknown parameter '" + name + "' (this plugin takes: " +
                            (known.empty() ? "no parameters" : known) + ")");
     }
@@ -163,7 +214,9 @@ ParameterValues ParameterValues::validate(const ParameterSchema& schema,
   return values;
 }
 
-bool ParameterValues::has(const std::string& name) const { return values_.count(name) != 0; }
+bool ParameterValues::has(const std::string& name) const {
+  return values_.count(name) != 0;
+}
 
 namespace {
 template <class T>
@@ -176,7 +229,9 @@ const T& typed(const std::map<std::string, ParameterValue>& values, const std::s
 }
 }  // namespace
 
-bool ParameterValues::get_bool(const std::string& name) const { return typed<bool>(values_, name); }
+bool ParameterValues::get_bool(const std::string& name) const {
+  return typed<bool>(values_, name);
+}
 std::int64_t ParameterValues::get_int(const std::string& name) const {
   return typed<std::int64_t>(values_, name);
 }

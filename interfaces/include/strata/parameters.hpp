@@ -29,6 +29,27 @@ struct ParameterSpec {
   std::optional<double> minimum;                ///< kInt / kDouble
   std::optional<double> maximum;
   std::vector<std::string> choices;  ///< kString; empty = any
+
+  /// Named constructors: the one way plugins declare their parameters.
+  /// An integer with a default and an inclusive range (nullopt = unbounded on that side).
+  STRATA_EXPORT static ParameterSpec integer(std::string name, std::string description,
+                                             std::int64_t default_value,
+                                             std::optional<double> minimum = std::nullopt,
+                                             std::optional<double> maximum = std::nullopt);
+  /// A real number with a default and an inclusive range.
+  STRATA_EXPORT static ParameterSpec real(std::string name, std::string description,
+                                          double default_value,
+                                          std::optional<double> minimum = std::nullopt,
+                                          std::optional<double> maximum = std::nullopt);
+  STRATA_EXPORT static ParameterSpec boolean(std::string name, std::string description,
+                                             bool default_value);
+  /// A string with a default; `choices` non-empty restricts it to those values.
+  STRATA_EXPORT static ParameterSpec text(std::string name, std::string description,
+                                          std::string default_value,
+                                          std::vector<std::string> choices = {});
+  /// A parameter without a default: the world file must give it.
+  STRATA_EXPORT static ParameterSpec required(std::string name, ParameterType type,
+                                              std::string description);
 };
 
 using ParameterSchema = std::vector<ParameterSpec>;
