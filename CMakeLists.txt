@@ -46,6 +46,7 @@ if(STRATA_WITH_OPENCV)
 endif()
 
 include(cmake/StrataPlugin.cmake)
+include(cmake/StrataLibrary.cmake)
 add_custom_target(strata_plugins)
 
 # The paper's corpus is read in place; tests that need it skip where it is absent.
@@ -64,8 +65,13 @@ if(STRATA_WITH_TESTS)
   include(GoogleTest)
 endif()
 
+# The layers, lowest first; each folder is one library and includes only the ones before it
+# (tests/layering checks this). Plugins build on the SDK and the libraries they name.
 add_subdirectory(interfaces)
+add_subdirectory(domain)
+add_subdirectory(evaluation)
 add_subdirectory(runtime)
+add_subdirectory(cli)
 add_subdirectory(plugins)
 if(STRATA_WITH_TESTS)
   add_subdirectory(tests)

@@ -1,13 +1,11 @@
 # strata_add_plugin(<target> SOURCES ... [LINK ...])
-# Builds a Strata plugin: a MODULE library exporting only the Strata entry points.
+# Builds a Strata plugin: a MODULE library exporting only the Strata entry points. It links the
+# SDK (strata::sdk) and only what LINK names, e.g. strata::domain for the Cleanup World or
+# strata::grounder_nn for the shared neural layers.
 function(strata_add_plugin target)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_library(${target} MODULE ${ARG_SOURCES})
-  if(TARGET strata::strata)
-    target_link_libraries(${target} PRIVATE strata::strata ${ARG_LINK})
-  else()
-    target_link_libraries(${target} PRIVATE strata ${ARG_LINK})
-  endif()
+  target_link_libraries(${target} PRIVATE strata::sdk ${ARG_LINK})
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     OUTPUT_NAME "strata_plugin_${target}"
@@ -28,11 +26,11 @@ function(strata_add_plugin target)
 endfunction()
 
 # strata_add_test(<target> SOURCES ... [LINK ...] [LABELS ...])
-# A GoogleTest program run by ctest with the build tree's plugins and the corpus (if present).
+# A GoogleTest program (linked with the runtime, domain and evaluation libraries) run by ctest with the build tree's plugins and the corpus (if present).
 function(strata_add_test target)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK;LABELS;PLUGINS" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE strata GTest::gtest GTest::gtest_main Threads::Threads ${ARG_LINK})
+  target_link_libraries(${target} PRIVATE strata::runtime strata::domain strata::evaluation GTest::gtest GTest::gtest_main Threads::Threads ${ARG_LINK})
   # Shared test helpers (strata_testing/...), for the runtime's tests and the plugins' alike.
   if(EXISTS "${PROJECT_SOURCE_DIR}/tests/support")
     target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")

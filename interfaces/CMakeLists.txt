@@ -12,7 +12,7 @@ target_include_directories(strata_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(strata_sdk PUBLIC cxx_std_20)
-set_target_properties(strata_sdk PROPERTIES OUTPUT_NAME strata_sdk VERSION ${PROJECT_VERSION}
+set_target_properties(strata_sdk PROPERTIES OUTPUT_NAME strata_sdk EXPORT_NAME sdk VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 install(TARGETS strata_sdk EXPORT strataTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/domain/cleanup_domain.hpp"
 
 #ifdef STRATA_HAVE_OPENCV
 #include <opencv2/imgcodecs.hpp>

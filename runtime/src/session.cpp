@@ -5,9 +5,9 @@
 #include <iostream>
 #include <mutex>
 
-#include "strata/runtime/binder.hpp"
-#include "strata/runtime/cleanup_domain.hpp"
-#include "strata/runtime/corpus.hpp"
+#include "strata/domain/binder.hpp"
+#include "strata/domain/cleanup_domain.hpp"
+#include "strata/evaluation/corpus.hpp"
 #include "strata/runtime/executor.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/stopwatch.hpp"

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <vector>
 
-#include "cleanup_map_check.hpp"
+#include "strata/domain/cleanup_map_check.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 
 namespace strata {

@@ -1,5 +1,5 @@
 // The binder: lifted attributes to the rooms of a world, and back.
-#include "strata/runtime/binder.hpp"
+#include "strata/domain/binder.hpp"
 
 #include <gtest/gtest.h>
 

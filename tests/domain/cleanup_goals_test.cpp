@@ -9,7 +9,7 @@
 #include <unordered_set>
 
 #include "domain_test_support.hpp"
-#include "strata/runtime/binder.hpp"
+#include "strata/domain/binder.hpp"
 
 namespace strata {
 namespace {

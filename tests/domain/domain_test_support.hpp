@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/world_config.hpp"
 
 namespace strata::testing {

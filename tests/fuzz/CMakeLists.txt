@@ -12,19 +12,21 @@ endif()
 
 set(strata_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 set(strata_runtime_src "${PROJECT_SOURCE_DIR}/runtime/src")
+set(strata_domain_src "${PROJECT_SOURCE_DIR}/domain/src")
 set(strata_cleanup_sources
-  ${strata_runtime_src}/cleanup_geometry.cpp
-  ${strata_runtime_src}/cleanup_goal.cpp
-  ${strata_runtime_src}/cleanup_hierarchy.cpp
-  ${strata_runtime_src}/cleanup_level_mdps.cpp
-  ${strata_runtime_src}/cleanup_map_check.cpp
-  ${strata_runtime_src}/cleanup_state.cpp
-  ${strata_runtime_src}/binder.cpp
+  ${strata_domain_src}/cleanup_geometry.cpp
+  ${strata_domain_src}/cleanup_goal.cpp
+  ${strata_domain_src}/cleanup_hierarchy.cpp
+  ${strata_domain_src}/cleanup_level_mdps.cpp
+  ${strata_domain_src}/cleanup_map_check.cpp
+  ${strata_domain_src}/cleanup_state.cpp
+  ${strata_domain_src}/binder.cpp
   ${PROJECT_SOURCE_DIR}/interfaces/src/goal.cpp)
 
 function(strata_add_fuzzer target)
   add_executable(${target} ${ARGN} ${strata_cleanup_sources})
-  target_include_directories(${target} PRIVATE ${strata_runtime_src} ${PROJECT_SOURCE_DIR}/runtime/include)
+  target_include_directories(${target} PRIVATE ${strata_domain_src} ${PROJECT_SOURCE_DIR}/domain/include
+                             ${PROJECT_SOURCE_DIR}/runtime/include)
   target_compile_options(${target} PRIVATE ${strata_fuzz_flags})
   target_link_options(${target} PRIVATE ${strata_fuzz_flags})
   target_link_libraries(${target} PRIVATE strata_sdk yaml-cpp ${CMAKE_DL_LIBS})

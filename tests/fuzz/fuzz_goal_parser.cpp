@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "strata/runtime/binder.hpp"
-#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/domain/binder.hpp"
+#include "strata/domain/cleanup_domain.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/world_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

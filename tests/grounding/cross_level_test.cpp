@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "grounding_test_support.hpp"
-#include "strata/runtime/evaluation.hpp"
+#include "strata/evaluation/evaluation.hpp"
 
 namespace strata {
 namespace {

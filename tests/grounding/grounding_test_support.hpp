@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "strata/evaluation/corpus.hpp"
 #include "strata/grounder.hpp"
-#include "strata/runtime/corpus.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 
 namespace strata::testing {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grounding_test_support.hpp"
-#include "strata/runtime/evaluation.hpp"
+#include "strata/evaluation/evaluation.hpp"
 
 namespace strata {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/session.hpp"
 
 namespace strata {

@@ -1,4 +1,4 @@
-#include "strata/runtime/box_plot.hpp"
+#include "strata/evaluation/box_plot.hpp"
 
 #include <gtest/gtest.h>
 

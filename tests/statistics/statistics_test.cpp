@@ -1,4 +1,4 @@
-#include "strata/runtime/statistics.hpp"
+#include "strata/evaluation/statistics.hpp"
 
 #include <gtest/gtest.h>
 

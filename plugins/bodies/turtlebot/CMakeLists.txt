@@ -23,7 +23,7 @@ add_library(turtlebot_body_core STATIC
   src/top_down_renderer.cpp
   src/urdf_to_bullet.cpp)
 target_include_directories(turtlebot_body_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(turtlebot_body_core PUBLIC strata PkgConfig::BULLET urdfdom::urdfdom_model Eigen3::Eigen
+target_link_libraries(turtlebot_body_core PUBLIC strata::sdk PkgConfig::BULLET urdfdom::urdfdom_model Eigen3::Eigen
   opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE yaml-cpp)
 set_target_properties(turtlebot_body_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

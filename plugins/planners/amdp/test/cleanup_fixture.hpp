@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "strata/domain/binder.hpp"
+#include "strata/domain/cleanup_domain.hpp"
 #include "strata/planner.hpp"
-#include "strata/runtime/binder.hpp"
-#include "strata/runtime/cleanup_domain.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/runtime/world_config.hpp"
 

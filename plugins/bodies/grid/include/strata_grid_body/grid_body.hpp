@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "strata/body.hpp"
-#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/domain/cleanup_domain.hpp"
 
 namespace strata::grid_body {
 

@@ -1,0 +1,234 @@
+// `strata eval`: the paper's grounding evaluations (Fig. 5 cross-validation, Fig. 4 levels).
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_command.hpp"
+#include "grounder_cli.hpp"
+#include "strata/evaluation/eval_chart.hpp"
+#include "strata/evaluation/paper_figures.hpp"
+#include "strata/runtime/progress_bar.hpp"
+
+namespace strata::cli {
+
+namespace {
+
+const char* const kEvalUsage =
+    "usage: strata eval --grounder NAME|all [--corpus DIR] [--protocol paper|cross-level]\n"
+    "                   [--trials N] [--folds N] [--threads N] [--seed N] [--params k=v,...]\n"
+    "                   [--arrangement ibm2|single-rnn] [--json] [--png FILE] [--quiet]\n"
+    "\n"
+    "--protocol paper (default): the paper's 10-fold cross-validation with its exact folds\n"
+    "  (cv_order.json; a seeded shuffle for corpora without one), level and reward (exact\n"
+    "  level + goal) accuracy per fold, per trial (default 3) and their mean (Fig. 5).\n"
+    "--protocol cross-level: train on level X, evaluate on level Y (Fig. 4; default 5 runs).\n"
+    "  --arrangement: how the paper split the levels for its IBM2 runs (reshuffled training,\n"
+    "  all of Y tested) or its Single-RNN runs (training in file order, the last 10 % of Y\n"
+    "  tested); default single-rnn for the single_rnn grounder, ibm2 for the others.\n"
+    "Each grounder runs with the paper's settings for the protocol (whitespace tokens; ibm2:\n"
+    "additive scorer for Fig. 5, sampled scorer without level tag for Fig. 4); --params\n"
+    "overrides them. --grounder all = ibm2, multi_nn, multi_rnn, single_rnn (those installed).\n"
+    "--json prints one object per grounder (an array for several); accuracies in percent.\n"
+    "--png FILE draws a chart with the paper's numbers as markers.";
+
+double percent(double fraction) {
+  return fraction * 100.0;
+}
+
+nlohmann::json to_json(const EvaluationResult& result,
+                       const std::map<std::string, ParameterValue>& parameters,
+                       const std::filesystem::path& corpus_dir, const std::string& folds_from) {
+  nlohmann::json json;
+  json["grounder"] = result.grounder;
+  json["protocol"] = result.protocol;
+  json["corpus"] = corpus_dir.string();
+  json["folds_from"] = folds_from;
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [key, value] : parameters) params[key] = to_string(value);
+  json["parameters"] = params;
+  json["unit"] = "percent";
+  json["level_accuracy"] = percent(result.level_accuracy);
+  json["reward_accuracy"] = percent(result.reward_accuracy);
+  json["wall_s"] = result.wall_s;
+  nlohmann::json trials = nlohmann::json::array();
+  for (const TrialResult& trial : result.trials) {
+    nlohmann::json folds = nlohmann::json::array();
+    for (const FoldResult& fold : trial.folds) {
+      nlohmann::json entry = {{"fold", fold.fold},
+                              {"items", fold.items},
+                              {"level_accuracy", percent(fold.level_accuracy)},
+                              {"reward_accuracy", percent(fold.reward_accuracy)},
+                              {"train_s", fold.train_s},
+                              {"ground_s", fold.ground_s}};
+      if (fold.train_level >= 0) {
+        entry["train_level"] = "L" + std::to_string(fold.train_level);
+        entry["eval_level"] = "L" + std::to_string(fold.eval_level);
+      }
+      folds.push_back(entry);
+    }
+    trials.push_back({{"trial", trial.trial},
+                      {"level_accuracy", percent(trial.level_accuracy)},
+                      {"reward_accuracy", percent(trial.reward_accuracy)},
+                      {"folds", folds}});
+  }
+  json["trials"] = trials;
+  if (result.protocol == "cross-level") {
+    json["arrangement"] = result.arrangement;
+    nlohmann::json matrix = nlohmann::json::array();
+    for (const std::vector<double>& row : result.cross_level) {
+      nlohmann::json values = nlohmann::json::array();
+      for (const double value : row) values.push_back(percent(value));
+      matrix.push_back(values);
+    }
+    json["cross_level"] = matrix;
+    if (const auto paper = paper_fig4(result.grounder)) json["paper_cross_level"] = *paper;
+  } else if (const auto paper = paper_fig5(result.grounder)) {
+    json["paper"] = {{"level_accuracy", paper->level}, {"reward_accuracy", paper->reward}};
+  }
+  return json;
+}
+
+void print_paper_result(const EvaluationResult& result) {
+  for (const TrialResult& trial : result.trials) {
+    std::printf("  trial %d  folds (level / reward %%):", trial.trial);
+    for (std::size_t index = 0; index < trial.folds.size(); ++index) {
+      std::printf("%s %.2f/%.2f", index % 5 == 0 ? "\n   " : "",
+                  percent(trial.folds[index].level_accuracy),
+                  percent(trial.folds[index].reward_accuracy));
+    }
+    std::printf("\n  trial %d  mean  level %.2f %%  reward %.2f %%\n", trial.trial,
+                percent(trial.level_accuracy), percent(trial.reward_accuracy));
+  }
+  std::printf("  MEAN over %zu trial(s): level %.2f %%  reward %.2f %%", result.trials.size(),
+              percent(result.level_accuracy), percent(result.reward_accuracy));
+  if (const auto paper = paper_fig5(result.grounder))
+    std::printf("   (paper: %.2f / %.2f)", paper->level, paper->reward);
+  std::printf("   wall %.2f s\n", result.wall_s);
+}
+
+void print_cross_level_result(const EvaluationResult& result) {
+  const auto paper = paper_fig4(result.grounder);
+  std::printf(
+      "  reward accuracy %%, mean of %zu run(s); rows = trained on, columns = evaluated on%s\n",
+      result.trials.size(), paper ? " (paper in brackets)" : "");
+  std::printf("            eval L0          eval L1          eval L2\n");
+  for (int row = 0; row < 3; ++row) {
+    std::printf("  train L%d", row);
+    for (int column = 0; column < 3; ++column) {
+      if (paper) {
+        std::printf("  %6.2f [%6.2f]", percent(result.cross_level[row][column]),
+                    (*paper)[row][column]);
+      } else {
+        std::printf("  %6.2f         ", percent(result.cross_level[row][column]));
+      }
+    }
+    std::printf("\n");
+  }
+  std::printf("  wall %.2f s\n", result.wall_s);
+}
+
+int run_eval(const std::vector<std::string>& args) {
+  const Arguments arguments(args,
+                            {"--grounder", "--corpus", "--protocol", "--trials", "--folds",
+                             "--threads", "--seed", "--params", "--png", "--arrangement"},
+                            {"--json", "--quiet"});
+  if (!arguments.positionals().empty())
+    throw UsageError{"unexpected argument '" + arguments.positionals()[0] + "'"};
+  const std::string protocol = arguments.value("--protocol", "paper");
+  if (protocol != "paper" && protocol != "cross-level") {
+    throw UsageError{"--protocol must be paper or cross-level, got '" + protocol + "'"};
+  }
+  const std::string arrangement = arguments.value("--arrangement");
+  if (!arrangement.empty() && arrangement != "ibm2" && arrangement != "single-rnn") {
+    throw UsageError{"--arrangement must be ibm2 or single-rnn, got '" + arrangement + "'"};
+  }
+  if (!arrangement.empty() && protocol != "cross-level") {
+    throw UsageError{"--arrangement applies to --protocol cross-level only"};
+  }
+  EvaluationOptions options;
+  options.trials = static_cast<int>(arguments.integer("--trials", protocol == "paper" ? 3 : 5));
+  options.folds = static_cast<int>(arguments.integer("--folds", 10));
+  options.threads = static_cast<int>(arguments.integer("--threads", 0));
+  const long long seed = arguments.integer("--seed", 1);
+  if (options.trials < 1 || options.trials > 100) throw UsageError{"--trials must be in 1..100"};
+  if (options.folds < 1 || options.folds > 10) throw UsageError{"--folds must be in 1..10"};
+  if (options.threads < 0) throw UsageError{"--threads must be >= 0"};
+  if (seed < 0) throw UsageError{"--seed must be >= 0"};
+  options.seed = static_cast<std::uint64_t>(seed);
+  const bool json_output = arguments.has("--json");
+  const bool quiet = arguments.has("--quiet");
+
+  const std::filesystem::path corpus_dir = resolve_corpus_dir(arguments.value("--corpus"));
+  const Corpus corpus = read_corpus(corpus_dir);
+  std::optional<CvOrder> order = read_cv_order(corpus_dir);
+  std::string folds_from = "cv_order.json";
+  if (!order) {
+    order = make_shuffled_cv_order(corpus, options.seed);
+    folds_from = "seeded shuffle (seed " + std::to_string(options.seed) + ")";
+    if (!quiet)
+      std::cerr << "note: no cv_order.json in " << corpus_dir.string() << ": folds from a "
+                << folds_from << "\n";
+  }
+
+  PluginLoader loader;
+  const std::vector<std::string> names =
+      resolve_grounder_names(&loader, arguments.value("--grounder"));
+  std::vector<EvaluationResult> results;
+  nlohmann::json json_results = nlohmann::json::array();
+  for (const std::string& name : names) {
+    const PluginInfo info = loader.find(PluginKind::kGrounder, name);
+    std::map<std::string, ParameterValue> parameters = protocol_parameters(info, protocol);
+    for (const auto& [key, value] : parse_parameter_list(info, arguments.value("--params")))
+      parameters[key] = value;
+    // The paper split the levels one way for IBM2 and another for Single-RNN (spec §2.9).
+    const bool single_rnn_split =
+        arrangement.empty() ? name == "single_rnn" : arrangement == "single-rnn";
+    const CrossLevelArrangement cross_level_arrangement =
+        single_rnn_split ? CrossLevelArrangement::kSingleRnn : CrossLevelArrangement::kIbm2;
+    if (!json_output) {
+      const std::string protocol_text =
+          protocol == "paper"
+              ? protocol
+              : protocol + " (" + to_string(cross_level_arrangement) + " arrangement)";
+      std::printf("%s (%s): %s protocol, %d fold(s) x %d trial(s), corpus %s, folds from %s\n",
+                  name.c_str(), describe_parameters(parameters).c_str(), protocol_text.c_str(),
+                  protocol == "paper" ? options.folds : 9, options.trials,
+                  corpus_dir.string().c_str(),
+                  protocol == "paper" || !single_rnn_split ? folds_from.c_str() : "file order");
+      std::fflush(stdout);
+    }
+    ProgressBar bar("evaluating " + name, !quiet);
+    EvaluationOptions run_options = options;
+    run_options.progress = bar.callback();
+    run_options.cross_level_arrangement = cross_level_arrangement;
+    const GrounderFactory factory = make_grounder_factory(&loader, name, parameters);
+    EvaluationResult result =
+        protocol == "paper" ? evaluate_paper_protocol(corpus, *order, name, factory, run_options)
+                            : evaluate_cross_level(corpus, *order, name, factory, run_options);
+    bar.finish();
+    if (json_output) {
+      json_results.push_back(to_json(result, parameters, corpus_dir, folds_from));
+    } else if (protocol == "paper") {
+      print_paper_result(result);
+    } else {
+      print_cross_level_result(result);
+    }
+    results.push_back(std::move(result));
+  }
+  if (json_output)
+    std::cout << (json_results.size() == 1 ? json_results[0] : json_results).dump(2) << "\n";
+  if (arguments.has("--png")) {
+    write_evaluation_chart(results, arguments.value("--png"));
+    if (!json_output) std::cout << "wrote " << arguments.value("--png") << "\n";
+  }
+  return 0;
+}
+
+const Registration registration("eval",
+                                Command{
+                                    "the paper's grounding evaluations (Fig. 5 CV, Fig. 4 levels)",
+                                    kEvalUsage, run_eval});
+
+}  // namespace
+
+}  // namespace strata::cli

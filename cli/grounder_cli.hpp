@@ -1,0 +1,44 @@
+#pragma once
+// Shared by `strata train`, `strata eval` and `strata bench grounding`: finding the corpus,
+// loading grounders by name with --params, and the paper's per-protocol settings.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "strata/evaluation/corpus.hpp"
+#include "strata/evaluation/evaluation.hpp"
+#include "strata/parameters.hpp"
+#include "strata/runtime/plugin_loader.hpp"
+
+namespace strata::cli {
+
+/// The grounders `--grounder all` means, in the paper's Fig. 5 order.
+inline const std::vector<std::string> kPaperGrounders = {"ibm2", "multi_nn", "multi_rnn",
+                                                         "single_rnn"};
+
+/// The corpus folder: --corpus, else $STRATA_CORPUS, else the paper's corpus beside the tree,
+/// else the project's own corpus/ (cwd or the source tree). Throws UsageError if none exists.
+std::filesystem::path resolve_corpus_dir(const std::string& flag_value);
+
+/// "key=value,key=value" parsed against the plugin's schema. Throws UsageError naming the key.
+std::map<std::string, ParameterValue> parse_parameter_list(const PluginInfo& info,
+                                                           const std::string& list);
+
+/// `name` or, for "all", every paper grounder that is installed (UsageError if none).
+std::vector<std::string> resolve_grounder_names(PluginLoader* loader, const std::string& name);
+
+/// The parameters the paper's protocol implies for this plugin, if it declares them:
+/// whitespace tokens; ibm2: additive scorer (Fig. 5) or sampled scorer without level tag (Fig. 4).
+std::map<std::string, ParameterValue> protocol_parameters(const PluginInfo& info,
+                                                          const std::string& protocol);
+
+/// A thread-safe factory of configured grounders.
+GrounderFactory make_grounder_factory(PluginLoader* loader, const std::string& name,
+                                      const std::map<std::string, ParameterValue>& parameters);
+
+/// "key=value, ..." for printing.
+std::string describe_parameters(const std::map<std::string, ParameterValue>& parameters);
+
+}  // namespace strata::cli

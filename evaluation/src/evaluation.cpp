@@ -1,0 +1,429 @@
+// The paper's grounder evaluations: 10-fold CV with the exact folds (Fig. 5) and the
+// train-on-level-X / evaluate-on-level-Y matrices (Fig. 4). Spec grounders-and-data.md §2.
+#include "strata/evaluation/evaluation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <thread>
+
+namespace strata {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Every level's order must be a permutation of that level's rows, or the folds mean nothing.
+void check_order_matches(const Corpus& corpus,
+                         const std::array<std::vector<std::size_t>, kNumLevels>& order,
+                         const std::string& what) {
+  for (int level = 0; level < kNumLevels; ++level) {
+    const std::size_t rows = corpus.levels[level].examples.size();
+    const std::string name = to_string(static_cast<Level>(level));
+    if (order[level].size() != rows) {
+      throw CorpusError(what + " " + name + " has " + std::to_string(order[level].size()) +
+                        " entries but the corpus " + corpus.directory.string() + " has " +
+                        std::to_string(rows) + " " + name + " rows");
+    }
+    std::vector<char> seen(rows, 0);
+    for (const std::size_t row : order[level]) {
+      if (row >= rows || seen[row] != 0) {
+        throw CorpusError(what + " " + name + ": entry " + std::to_string(row) +
+                          (row >= rows ? " is out of range" : " is repeated") + " (the level has " +
+                          std::to_string(rows) + " rows)");
+      }
+      seen[row] = 1;
+    }
+  }
+}
+
+// Runs `count` jobs on `threads` threads; rethrows the first failure after all have stopped.
+void run_parallel(int count, int threads, const std::function<void(int)>& job) {
+  const int workers =
+      std::max(1, std::min(count, threads > 0 ? threads
+                                              : static_cast<int>(std::max(
+                                                    1U, std::thread::hardware_concurrency()))));
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto worker = [&]() {
+    for (int index = next++; index < count; index = next++) {
+      try {
+        job(index);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = count;  // stop handing out work
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < workers; ++i) pool.emplace_back(worker);
+  worker();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+struct ValidationItem {
+  const TrainingExample* example = nullptr;
+  std::size_t row = 0;
+  std::string gold_label;  ///< what counts as right (mapped, for cross-level)
+};
+
+// Grounds every item with top-1 and scores it (§2.5); `compare_level` is off for cross-level.
+void score_items(const Grounder& grounder, const std::vector<ValidationItem>& items,
+                 bool compare_level, bool keep, FoldResult* fold) {
+  const auto start = Clock::now();
+  int level_hits = 0;
+  int reward_hits = 0;
+  for (const ValidationItem& item : items) {
+    const std::vector<GroundingHypothesis> best = grounder.ground(item.example->text, 1);
+    const bool level_ok =
+        !best.empty() && (!compare_level || best.front().level == item.example->level);
+    const bool reward_ok = level_ok && best.front().label == item.gold_label;
+    level_hits += level_ok ? 1 : 0;
+    reward_hits += reward_ok ? 1 : 0;
+    if (keep) {
+      ItemPrediction prediction;
+      prediction.gold_level = item.example->level;
+      prediction.row = item.row;
+      prediction.text = item.example->text;
+      prediction.gold_label = item.gold_label;
+      if (!best.empty()) {
+        prediction.predicted_level = best.front().level;
+        prediction.predicted_label = best.front().label;
+        prediction.probability = best.front().probability;
+      }
+      prediction.level_correct = level_ok;
+      prediction.reward_correct = reward_ok;
+      fold->predictions.push_back(std::move(prediction));
+    }
+  }
+  fold->items = static_cast<int>(items.size());
+  fold->level_accuracy = items.empty() ? 0.0 : static_cast<double>(level_hits) / items.size();
+  fold->reward_accuracy = items.empty() ? 0.0 : static_cast<double>(reward_hits) / items.size();
+  fold->ground_s = seconds_since(start);
+}
+
+void summarise_trials(EvaluationResult* result) {
+  double level_sum = 0.0;
+  double reward_sum = 0.0;
+  for (TrialResult& trial : result->trials) {
+    double trial_level = 0.0;
+    double trial_reward = 0.0;
+    for (const FoldResult& fold : trial.folds) {
+      trial_level += fold.level_accuracy;
+      trial_reward += fold.reward_accuracy;
+    }
+    const double folds = std::max<std::size_t>(1, trial.folds.size());
+    trial.level_accuracy = trial_level / folds;
+    trial.reward_accuracy = trial_reward / folds;
+    level_sum += trial.level_accuracy;
+    reward_sum += trial.reward_accuracy;
+  }
+  const double trials = std::max<std::size_t>(1, result->trials.size());
+  result->level_accuracy = level_sum / trials;
+  result->reward_accuracy = reward_sum / trials;
+}
+
+// Progress reporting from worker threads, serialised.
+class ProgressCounter {
+ public:
+  ProgressCounter(const std::function<void(std::int64_t, std::int64_t)>& report, std::int64_t total)
+      : report_(report), total_(total) {
+    if (report_) report_(0, total_);
+  }
+  void step() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    if (report_) report_(done_, total_);
+  }
+
+ private:
+  const std::function<void(std::int64_t, std::int64_t)>& report_;
+  std::int64_t total_;
+  std::int64_t done_ = 0;
+  std::mutex mutex_;
+};
+
+void check_options(const EvaluationOptions& options) {
+  if (options.trials < 1)
+    throw std::invalid_argument("evaluation: trials must be >= 1, got " +
+                                std::to_string(options.trials));
+  if (options.folds < 1 || options.folds > 10) {
+    throw std::invalid_argument("evaluation: folds must be in 1..10, got " +
+                                std::to_string(options.folds));
+  }
+}
+
+// --- cross-level helpers -------------------------------------------------------------------
+
+bool is_step_label(const std::string& label) {
+  return label.rfind("go", 0) == 0;
+}
+
+// The label with its predicates rewritten for `target` (agentInRoom <-> agentInRegion, ...);
+// empty when it has no equivalent there (single steps, doors outside L1).
+std::string map_label_to_level(const std::string& label, Level target) {
+  if (is_step_label(label)) return target == Level::kL0 ? label : std::string();
+  std::istringstream in(label);
+  std::string token;
+  std::string out;
+  while (in >> token) {
+    if (token.rfind("door", 0) == 0 && target != Level::kL1) return {};
+    if (target == Level::kL0) {
+      if (token == "agentInRegion") token = "agentInRoom";
+      if (token == "blockInRegion") token = "blockInRoom";
+    } else {
+      if (token == "agentInRoom") token = "agentInRegion";
+      if (token == "blockInRoom") token = "blockInRegion";
+    }
+    if (!out.empty()) out += ' ';
+    out += token;
+  }
+  return out;
+}
+
+// The Single-RNN arrangement of Fig. 4 (spec §2.9): same level, a shuffled 90 / 10 split;
+// across levels, all of X in file order and the last 10 % of Y. The test rows are shuffled and
+// the last one skipped, as the paper's evaluation loop did.
+void single_rnn_split(const std::vector<TrainingExample>& train_level_examples,
+                      const std::vector<std::size_t>& train_level_rows,
+                      const std::vector<std::size_t>& eval_level_rows, bool same_level,
+                      std::mt19937_64* generator, std::vector<TrainingExample>* training,
+                      std::vector<std::size_t>* eval_rows) {
+  std::vector<std::size_t> train_rows;
+  if (same_level) {
+    std::vector<std::size_t> shuffled = train_level_rows;
+    std::shuffle(shuffled.begin(), shuffled.end(), *generator);
+    const std::size_t cut = shuffled.size() * 9 / 10;
+    train_rows.assign(shuffled.begin(), shuffled.begin() + static_cast<std::ptrdiff_t>(cut));
+    eval_rows->assign(shuffled.begin() + static_cast<std::ptrdiff_t>(cut), shuffled.end());
+  } else {
+    train_rows = train_level_rows;
+    const std::size_t test_size = eval_level_rows.size() / 10;
+    eval_rows->assign(eval_level_rows.end() - static_cast<std::ptrdiff_t>(test_size),
+                      eval_level_rows.end());
+  }
+  for (const std::size_t row : train_rows) training->push_back(train_level_examples[row]);
+  std::shuffle(eval_rows->begin(), eval_rows->end(), *generator);
+  if (!eval_rows->empty()) eval_rows->pop_back();
+}
+
+}  // namespace
+
+std::string to_string(CrossLevelArrangement arrangement) {
+  return arrangement == CrossLevelArrangement::kSingleRnn ? "single-rnn" : "ibm2";
+}
+
+CvOrder make_shuffled_cv_order(const Corpus& corpus, std::uint64_t seed) {
+  CvOrder order;
+  std::mt19937_64 generator(seed);
+  for (int level = 0; level < kNumLevels; ++level) {
+    std::vector<std::size_t> rows(corpus.levels[level].examples.size());
+    std::iota(rows.begin(), rows.end(), 0);
+    std::shuffle(rows.begin(), rows.end(), generator);
+    order.fig5[level] = rows;
+  }
+  return order;
+}
+
+EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& order,
+                                         const std::string& grounder_name,
+                                         const GrounderFactory& make_grounder,
+                                         const EvaluationOptions& options) {
+  check_options(options);
+  check_order_matches(corpus, order.fig5, "cv_order fig5_cross_val");
+  constexpr int kFolds = 10;  // the fold size is always n / 10, even when fewer folds are run
+  std::array<std::size_t, kNumLevels> fold_size{};
+  std::size_t validated = 0;
+  for (int level = 0; level < kNumLevels; ++level) {
+    fold_size[level] = corpus.levels[level].examples.size() / kFolds;
+    validated += fold_size[level];
+  }
+  if (validated == 0) {
+    throw CorpusError("corpus " + corpus.directory.string() +
+                      " is too small for 10-fold cross-validation (" +
+                      std::to_string(corpus.size()) + " rows; each level needs at least 10)");
+  }
+  const LabelInventory inventory = corpus.inventory();
+  const auto start = Clock::now();
+  EvaluationResult result;
+  result.grounder = grounder_name;
+  result.protocol = "paper";
+  result.trials.resize(options.trials);
+  for (int trial = 0; trial < options.trials; ++trial) {
+    result.trials[trial].trial = trial;
+    result.trials[trial].folds.resize(options.folds);
+  }
+  ProgressCounter progress(options.progress,
+                           static_cast<std::int64_t>(options.trials) * options.folds);
+  run_parallel(options.trials * options.folds, options.threads, [&](int job) {
+    const int trial = job / options.folds;
+    const int fold_index = job % options.folds;
+    TrainingData data;
+    data.inventory = inventory;
+    std::vector<ValidationItem> items;
+    for (int level = 0; level < kNumLevels; ++level) {
+      const std::vector<TrainingExample>& rows = corpus.levels[level].examples;
+      const std::size_t begin = fold_index * fold_size[level];
+      const std::size_t end = begin + fold_size[level];
+      for (std::size_t position = 0; position < order.fig5[level].size(); ++position) {
+        const std::size_t row = order.fig5[level][position];
+        if (position >= begin && position < end) {
+          items.push_back(ValidationItem{&rows[row], row, rows[row].label});
+        } else {
+          data.examples.push_back(rows[row]);
+        }
+      }
+    }
+    FoldResult& fold = result.trials[trial].folds[fold_index];
+    fold.fold = fold_index;
+    PluginPtr<Grounder> grounder = make_grounder();
+    if (!grounder) throw std::runtime_error("evaluation: the grounder factory returned nothing");
+    TrainOptions train_options;
+    train_options.seed = options.seed + static_cast<std::uint64_t>(trial);
+    train_options.threads = 1;  // the folds are the parallel unit
+    const auto train_start = Clock::now();
+    grounder->train(data, train_options);
+    fold.train_s = seconds_since(train_start);
+    score_items(*grounder, items, true, options.keep_predictions, &fold);
+    progress.step();
+  });
+  summarise_trials(&result);
+  result.wall_s = seconds_since(start);
+  return result;
+}
+
+EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order,
+                                      const std::string& grounder_name,
+                                      const GrounderFactory& make_grounder,
+                                      const EvaluationOptions& options) {
+  check_options(options);
+  const bool single_rnn = options.cross_level_arrangement == CrossLevelArrangement::kSingleRnn;
+  // Fig. 4 order where it fits the corpus; it lists condensed L0 rows only, so check it loosely.
+  bool use_fig4 = true;
+  for (int level = 0; level < kNumLevels; ++level) {
+    const std::size_t rows = corpus.levels[level].examples.size();
+    use_fig4 = use_fig4 && !order.fig4_ibm2[level].empty() && order.fig4_ibm2[level].size() <= rows;
+    for (const std::size_t row : order.fig4_ibm2[level]) use_fig4 = use_fig4 && row < rows;
+  }
+  if (!use_fig4 && !single_rnn) check_order_matches(corpus, order.fig5, "cv_order fig5_cross_val");
+  std::array<std::vector<std::size_t>, kNumLevels> file_order;
+  for (int level = 0; level < kNumLevels; ++level) {
+    file_order[level].resize(corpus.levels[level].examples.size());
+    std::iota(file_order[level].begin(), file_order[level].end(), 0);
+  }
+  const auto& level_order = single_rnn ? file_order : use_fig4 ? order.fig4_ibm2 : order.fig5;
+
+  // Per level: the rows in order (single steps and doors dropped: no equivalent elsewhere),
+  // and the level's candidate inventory without single steps (L0 condensed to 15).
+  std::array<std::vector<std::size_t>, kNumLevels> rows_in_order;
+  std::array<LabelInventory, kNumLevels> inventories;
+  for (int level = 0; level < kNumLevels; ++level) {
+    const CorpusLevel& data = corpus.levels[level];
+    for (const std::size_t row : level_order[level]) {
+      const std::string& label = data.examples[row].label;
+      bool everywhere = true;
+      for (int target = 0; target < kNumLevels; ++target) {
+        everywhere = everywhere && !map_label_to_level(label, static_cast<Level>(target)).empty();
+      }
+      if (everywhere && !is_step_label(label)) rows_in_order[level].push_back(row);
+    }
+    for (const std::string& command : data.commands) {
+      if (!is_step_label(command))
+        inventories[level].classes.emplace_back(static_cast<Level>(level), command);
+    }
+    if (rows_in_order[level].size() < 10) {
+      throw CorpusError(
+          "corpus " + corpus.directory.string() + ": level " +
+          to_string(static_cast<Level>(level)) + " has " +
+          std::to_string(rows_in_order[level].size()) +
+          " rows usable across levels; the cross-level protocol needs at least 10 per level");
+    }
+  }
+
+  const auto start = Clock::now();
+  EvaluationResult result;
+  result.grounder = grounder_name;
+  result.protocol = "cross-level";
+  result.arrangement = to_string(options.cross_level_arrangement);
+  result.trials.resize(options.trials);
+  constexpr int kCells = kNumLevels * kNumLevels;
+  for (int trial = 0; trial < options.trials; ++trial) {
+    result.trials[trial].trial = trial;
+    result.trials[trial].folds.resize(kCells);
+  }
+  ProgressCounter progress(options.progress, static_cast<std::int64_t>(options.trials) * kCells);
+  run_parallel(options.trials * kCells, options.threads, [&](int job) {
+    const int trial = job / kCells;
+    const int train_level = (job % kCells) / kNumLevels;
+    const int eval_level = job % kNumLevels;
+    TrainingData data;
+    data.inventory = inventories[train_level];
+    std::vector<std::size_t> eval_rows;
+    // The paper reshuffled before every run; runs differ by training order (online EM).
+    std::mt19937_64 generator(options.seed + static_cast<std::uint64_t>(trial) * 7919U +
+                              static_cast<std::uint64_t>(job % kCells));
+    if (single_rnn) {
+      single_rnn_split(corpus.levels[train_level].examples, rows_in_order[train_level],
+                       rows_in_order[eval_level], train_level == eval_level, &generator,
+                       &data.examples, &eval_rows);
+    } else {
+      const std::vector<std::size_t>& train_rows_all = rows_in_order[train_level];
+      const std::size_t train_count =
+          train_level == eval_level ? train_rows_all.size() * 9 / 10 : train_rows_all.size();
+      for (std::size_t position = 0; position < train_count; ++position) {
+        data.examples.push_back(corpus.levels[train_level].examples[train_rows_all[position]]);
+      }
+      std::shuffle(data.examples.begin(), data.examples.end(), generator);
+      const std::vector<std::size_t>& all_eval_rows = rows_in_order[eval_level];
+      const std::size_t eval_begin = train_level == eval_level ? train_count : 0;
+      eval_rows.assign(all_eval_rows.begin() + static_cast<std::ptrdiff_t>(eval_begin),
+                       all_eval_rows.end());
+    }
+    std::vector<ValidationItem> items;
+    for (const std::size_t row : eval_rows) {
+      const TrainingExample& example = corpus.levels[eval_level].examples[row];
+      items.push_back(ValidationItem{
+          &example, row, map_label_to_level(example.label, static_cast<Level>(train_level))});
+    }
+    FoldResult& fold = result.trials[trial].folds[job % kCells];
+    fold.fold = job % kCells;
+    fold.train_level = train_level;
+    fold.eval_level = eval_level;
+    PluginPtr<Grounder> grounder = make_grounder();
+    if (!grounder) throw std::runtime_error("evaluation: the grounder factory returned nothing");
+    TrainOptions train_options;
+    train_options.seed = options.seed + static_cast<std::uint64_t>(trial);
+    train_options.threads = 1;
+    const auto train_start = Clock::now();
+    grounder->train(data, train_options);
+    fold.train_s = seconds_since(train_start);
+    score_items(*grounder, items, false, options.keep_predictions, &fold);
+    progress.step();
+  });
+  summarise_trials(&result);
+  result.level_accuracy = 0.0;  // one level per run: not meaningful here
+  result.cross_level.assign(kNumLevels, std::vector<double>(kNumLevels, 0.0));
+  for (TrialResult& trial : result.trials) {
+    trial.level_accuracy = 0.0;
+    for (const FoldResult& fold : trial.folds) {
+      result.cross_level[fold.train_level][fold.eval_level] +=
+          fold.reward_accuracy / options.trials;
+    }
+  }
+  result.wall_s = seconds_since(start);
+  return result;
+}
+
+}  // namespace strata
