@@ -6,9 +6,9 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <random>
+
+#include "strata/input_file.hpp"
 
 namespace strata {
 
@@ -96,7 +96,8 @@ std::string BinaryReader::str() {
 }
 std::vector<float> BinaryReader::f32s() {
   const std::uint64_t count = u64();
-  need(count * 4);
+  // Checked by division: count * 4 can wrap for a corrupt count.
+  if (count > (bytes_.size() - offset_) / 4) need(bytes_.size() - offset_ + 1);
   std::vector<float> values(count);
   for (float& value : values) {
     const std::uint32_t bits = u32();
@@ -106,7 +107,7 @@ std::vector<float> BinaryReader::f32s() {
 }
 std::vector<double> BinaryReader::f64s() {
   const std::uint64_t count = u64();
-  need(count * 8);
+  if (count > (bytes_.size() - offset_) / 8) need(bytes_.size() - offset_ + 1);
   std::vector<double> values(count);
   for (double& value : values) value = f64();
   return values;
@@ -157,9 +158,12 @@ void write_model_file(const std::filesystem::path& file, const std::string& plug
 
 std::string read_model_file(const std::filesystem::path& file, const std::string& expected_plugin,
                             std::uint32_t expected_format_version) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ModelFileError("cannot open model file " + file.string());
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  try {
+    bytes = read_bounded_file(file, kMaxModelFileBytes, "model file");
+  } catch (const InputFileError& error) {
+    throw ModelFileError(error.what());
+  }
   const std::string where = "model file " + file.string() + ": ";
   if (bytes.size() < sizeof kMagic + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     throw ModelFileError(where + "not a Strata model file (bad magic)");
@@ -187,8 +191,9 @@ std::string read_model_file(const std::filesystem::path& file, const std::string
   }
   const std::size_t header_size = 4 + 8 + plugin.size() + 4 + 8;
   if (header_size + payload_size != body.size()) {
-    throw ModelFileError(where + "truncated or padded: payload says " + std::to_string(payload_size) +
-                         " bytes, file holds " + std::to_string(body.size() - std::min(body.size(), header_size)));
+    throw ModelFileError(where + "truncated or padded: payload says " +
+                         std::to_string(payload_size) + " bytes, file holds " +
+                         std::to_string(body.size() - std::min(body.size(), header_size)));
   }
   BinaryReader tail_reader(tail);
   const std::uint64_t stored = tail_reader.u64();

@@ -2,11 +2,11 @@
 #include "strata/runtime/corpus.hpp"
 
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "strata/goal.hpp"
+#include "strata/input_file.hpp"
 
 namespace strata {
 
@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kPaperRooms[][2] = {{"room0", "roomIsRed"}, {"room1", "roomIsGreen"}, {"room2", "roomIsBlue"}};
+const char* const kPaperRooms[][2] = {
+    {"room0", "roomIsRed"}, {"room1", "roomIsGreen"}, {"room2", "roomIsBlue"}};
 
 std::string map_tokens(const std::string& label, bool to_lifted) {
   std::istringstream in(label);
@@ -33,9 +34,16 @@ std::string map_tokens(const std::string& label, bool to_lifted) {
   return out;
 }
 
+std::string read_corpus_file(const fs::path& file) {
+  try {
+    return read_bounded_file(file, kMaxCorpusFileBytes, "corpus file");
+  } catch (const InputFileError& error) {
+    throw CorpusError(error.what());
+  }
+}
+
 std::vector<std::string> read_lines(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw CorpusError("cannot open " + file.string());
+  std::istringstream in(read_corpus_file(file));
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) {
@@ -47,12 +55,18 @@ std::vector<std::string> read_lines(const fs::path& file) {
   return lines;
 }
 
-std::string normalise_label(const std::string& label) { return map_tokens(label, true); }
+std::string normalise_label(const std::string& label) {
+  return map_tokens(label, true);
+}
 
 }  // namespace
 
-std::string lift_paper_label(const std::string& grounded_label) { return map_tokens(grounded_label, true); }
-std::string ground_paper_label(const std::string& lifted_label) { return map_tokens(lifted_label, false); }
+std::string lift_paper_label(const std::string& grounded_label) {
+  return map_tokens(grounded_label, true);
+}
+std::string ground_paper_label(const std::string& lifted_label) {
+  return map_tokens(lifted_label, false);
+}
 
 LabelInventory Corpus::inventory() const {
   LabelInventory inventory;
@@ -66,7 +80,8 @@ LabelInventory Corpus::inventory() const {
 
 std::vector<TrainingExample> Corpus::all_examples() const {
   std::vector<TrainingExample> all;
-  for (const CorpusLevel& level : levels) all.insert(all.end(), level.examples.begin(), level.examples.end());
+  for (const CorpusLevel& level : levels)
+    all.insert(all.end(), level.examples.begin(), level.examples.end());
   return all;
 }
 
@@ -79,7 +94,8 @@ std::size_t Corpus::size() const {
 Corpus read_corpus(const fs::path& directory) {
   Corpus corpus;
   corpus.directory = directory;
-  if (!fs::is_directory(directory)) throw CorpusError("corpus directory " + directory.string() + " does not exist");
+  if (!fs::is_directory(directory))
+    throw CorpusError("corpus directory " + directory.string() + " does not exist");
   bool any = false;
   for (int index = 0; index < kNumLevels; ++index) {
     const Level level = static_cast<Level>(index);
@@ -96,8 +112,9 @@ Corpus read_corpus(const fs::path& directory) {
     const std::vector<std::string> texts = read_lines(en);
     const std::vector<std::string> labels = read_lines(ml);
     if (texts.size() != labels.size()) {
-      throw CorpusError(en.string() + " has " + std::to_string(texts.size()) + " lines but " + ml.string() +
-                        " has " + std::to_string(labels.size()) + "; they must be line-aligned");
+      throw CorpusError(en.string() + " has " + std::to_string(texts.size()) + " lines but " +
+                        ml.string() + " has " + std::to_string(labels.size()) +
+                        "; they must be line-aligned");
     }
     CorpusLevel& data = corpus.levels[index];
     for (std::size_t line = 0; line < labels.size(); ++line) {
@@ -105,8 +122,8 @@ Corpus read_corpus(const fs::path& directory) {
       try {
         (void)parse_goal_label(level, label);
       } catch (const GoalSyntaxError& error) {
-        throw CorpusError(ml.string() + ":" + std::to_string(line + 1) + ": bad label '" + labels[line] +
-                          "': " + error.what());
+        throw CorpusError(ml.string() + ":" + std::to_string(line + 1) + ": bad label '" +
+                          labels[line] + "': " + error.what());
       }
       data.examples.push_back(TrainingExample{texts[line], level, label});
     }
@@ -133,27 +150,30 @@ Corpus read_corpus(const fs::path& directory) {
     }
     for (std::size_t line = 0; line < data.examples.size(); ++line) {
       bool listed = false;
-      for (const std::string& command : data.commands) listed = listed || command == data.examples[line].label;
+      for (const std::string& command : data.commands)
+        listed = listed || command == data.examples[line].label;
       if (!listed) {
-        throw CorpusError(ml.string() + ":" + std::to_string(line + 1) + ": label '" + data.examples[line].label +
-                          "' is not in " + commands.string());
+        throw CorpusError(ml.string() + ":" + std::to_string(line + 1) + ": label '" +
+                          data.examples[line].label + "' is not in " + commands.string());
       }
     }
   }
-  if (!any) throw CorpusError("corpus directory " + directory.string() + " has no L0/L1/L2 .en/.ml files");
+  if (!any)
+    throw CorpusError("corpus directory " + directory.string() + " has no L0/L1/L2 .en/.ml files");
   return corpus;
 }
 
 std::optional<CvOrder> read_cv_order(const fs::path& directory) {
   const fs::path file = directory / "cv_order.json";
   if (!fs::exists(file)) return std::nullopt;
-  std::ifstream in(file);
+  const std::string text = read_corpus_file(file);
   CvOrder order;
   try {
-    const nlohmann::json json = nlohmann::json::parse(in);
+    const nlohmann::json json = nlohmann::json::parse(text);
     for (int level = 0; level < kNumLevels; ++level) {
       const std::string key = "L" + std::to_string(level);
-      for (const auto& value : json.at("fig5_cross_val").at(key)) order.fig5[level].push_back(value.get<std::size_t>());
+      for (const auto& value : json.at("fig5_cross_val").at(key))
+        order.fig5[level].push_back(value.get<std::size_t>());
       if (json.contains("fig4_ibm2_mix")) {
         for (const auto& value : json.at("fig4_ibm2_mix").at(key)) {
           order.fig4_ibm2[level].push_back(value.get<std::size_t>());
@@ -169,7 +189,8 @@ std::optional<CvOrder> read_cv_order(const fs::path& directory) {
 fs::path locate_paper_corpus(const fs::path& explicit_dir) {
   if (!explicit_dir.empty()) return explicit_dir;
   if (const char* env = std::getenv("STRATA_CORPUS"); env != nullptr && *env != '\0') return env;
-  const fs::path candidates[] = {fs::path("../shared/data/glamdp"), fs::path(STRATA_SOURCE_DIR_DEFINE) / "../shared/data/glamdp"};
+  const fs::path candidates[] = {fs::path("../shared/data/glamdp"),
+                                 fs::path(STRATA_SOURCE_DIR_DEFINE) / "../shared/data/glamdp"};
   for (const fs::path& candidate : candidates) {
     if (fs::exists(candidate / "L0.en")) return fs::weakly_canonical(candidate);
   }

@@ -2,18 +2,19 @@
 // "file:line: key: what (expected ...)". Lines come from yaml-cpp marks (0-based there).
 #include "strata/runtime/world_config.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <vector>
 
 #include "cleanup_map_check.hpp"
+#include "strata/input_file.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 
 namespace strata {
@@ -409,6 +410,11 @@ WorldConfig parse(const std::string& yaml_text, const std::string& name,
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp says only "bad file" here.
+    reader.fail(error.mark.line < 0 ? 0 : error.mark.line + 1, "",
+                "YAML nesting deeper than " + std::to_string(error.depth()) +
+                    " levels (a world file nests 3 or 4: expected mappings and lists of values)");
   } catch (const YAML::Exception& error) {
     reader.fail(error.mark.line < 0 ? 0 : error.mark.line + 1, "",
                 "YAML syntax error: " + error.msg);
@@ -518,13 +524,13 @@ WorldConfig parse_world_config(const std::string& yaml_text, const std::string& 
 }
 
 WorldConfig load_world_config(const std::filesystem::path& file, PluginLoader* loader) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw ConfigError(file.string() + ": cannot read the world file (" + std::strerror(errno) +
-                      ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file.string(), file.parent_path(), loader);
+  std::string text;
+  try {
+    text = read_bounded_file(file, kMaxConfigFileBytes, "world file");
+  } catch (const InputFileError& error) {
+    throw ConfigError(error.what());
+  }
+  return parse(text, file.string(), file.parent_path(), loader);
 }
 
 std::map<std::string, ParameterValue> require_validated(const WorldConfig& config,

@@ -9,7 +9,7 @@ foreach(name wrong_abi no_entry throwing_factory failing_configure undefined_sym
   list(APPEND broken_targets broken_${name})
 endforeach()
 
-strata_add_test(loader_test SOURCES plugin_loader_test.cpp parameters_test.cpp model_file_test.cpp
+strata_add_test(loader_test SOURCES plugin_loader_test.cpp parameters_test.cpp model_file_test.cpp input_file_test.cpp
                 sdk_values_test.cpp)
 add_dependencies(loader_test ${broken_targets})
 target_compile_definitions(loader_test PRIVATE STRATA_BROKEN_PLUGIN_DIR="${broken_dir}")

@@ -1,6 +1,7 @@
 // Model files: round trip, and every way a file can be wrong gives a clear error.
-#include <gtest/gtest.h>
+#include "strata/model_file.hpp"
 
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,8 +11,6 @@
 #include <fstream>
 #include <thread>
 
-#include "strata/model_file.hpp"
-
 namespace strata {
 namespace {
 
@@ -20,11 +19,13 @@ namespace fs = std::filesystem;
 class ModelFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() / ("strata_model_file_test_" + std::to_string(::getpid()));
+    directory_ =
+        fs::temp_directory_path() / ("strata_model_file_test_" + std::to_string(::getpid()));
     fs::create_directories(directory_);
   }
   void TearDown() override { fs::remove_all(directory_); }
-  std::string error_reading(const fs::path& file, const std::string& plugin, std::uint32_t version) {
+  std::string error_reading(const fs::path& file, const std::string& plugin,
+                            std::uint32_t version) {
     try {
       (void)read_model_file(file, plugin, version);
     } catch (const ModelFileError& error) {
@@ -34,6 +35,21 @@ class ModelFileTest : public ::testing::Test {
   }
   fs::path directory_;
 };
+
+TEST_F(ModelFileTest, Issue11Item8ArrayCountsThatWrapAroundAreTruncationNotAllocation) {
+  // count * 4 (or * 8) wrapped to a small number, passed the size check and allocated 2^62
+  // values (std::length_error / bad_alloc with no file).
+  for (const std::uint64_t count :
+       {std::uint64_t{1} << 62, std::uint64_t{1} << 61, ~std::uint64_t{0}}) {
+    BinaryWriter writer;
+    writer.u64(count);
+    writer.u64(0);
+    BinaryReader floats(writer.bytes());
+    EXPECT_THROW(floats.f32s(), ModelFileError) << count;
+    BinaryReader doubles(writer.bytes());
+    EXPECT_THROW(doubles.f64s(), ModelFileError) << count;
+  }
+}
 
 TEST_F(ModelFileTest, RoundTripsPayloadAndValues) {
   BinaryWriter writer;
@@ -56,7 +72,8 @@ TEST_F(ModelFileTest, RoundTripsPayloadAndValues) {
 TEST_F(ModelFileTest, WrongPluginWrongVersionCorruptAndTruncatedAreRefused) {
   const fs::path file = directory_ / "m.model";
   write_model_file(file, "single_rnn", 2, std::string(1000, 'x'));
-  EXPECT_NE(error_reading(file, "ibm2", 2).find("written by grounder 'single_rnn', not 'ibm2'"), std::string::npos);
+  EXPECT_NE(error_reading(file, "ibm2", 2).find("written by grounder 'single_rnn', not 'ibm2'"),
+            std::string::npos);
   EXPECT_NE(error_reading(file, "single_rnn", 3).find("format version 2"), std::string::npos);
 
   std::string bytes;
@@ -79,7 +96,8 @@ TEST_F(ModelFileTest, WrongPluginWrongVersionCorruptAndTruncatedAreRefused) {
   const fs::path text = directory_ / "text.model";
   std::ofstream(text) << "not a model at all";
   EXPECT_NE(error_reading(text, "single_rnn", 2).find("bad magic"), std::string::npos);
-  EXPECT_NE(error_reading(directory_ / "missing.model", "x", 1).find("cannot open"), std::string::npos);
+  EXPECT_EQ(error_reading(directory_ / "missing.model", "x", 1),
+            (directory_ / "missing.model").string() + ": cannot read the model file: no such file");
 }
 
 TEST_F(ModelFileTest, FailedWriteLeavesTheOldFileAndNoTemporaries) {
@@ -87,7 +105,9 @@ TEST_F(ModelFileTest, FailedWriteLeavesTheOldFileAndNoTemporaries) {
   write_model_file(file, "ibm2", 1, "old payload");
   // Writing into a directory that cannot hold a file fails before the rename.
   fs::create_directories(directory_ / "blocked.model");
-  EXPECT_THROW(write_model_file(directory_ / "blocked.model" / "sub" / "x" / "..", "ibm2", 1, "new"), std::exception);
+  EXPECT_THROW(
+      write_model_file(directory_ / "blocked.model" / "sub" / "x" / "..", "ibm2", 1, "new"),
+      std::exception);
   EXPECT_EQ(read_model_file(file, "ibm2", 1), "old payload");
   for (const auto& entry : fs::directory_iterator(directory_)) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();

@@ -21,8 +21,9 @@ class STRATA_EXPORT ModelFileError : public std::runtime_error {
 };
 
 /// Writes to a temporary file beside `file`, fsyncs, then renames: a crash leaves the old file.
-STRATA_EXPORT void write_model_file(const std::filesystem::path& file, const std::string& plugin_name,
-                                    std::uint32_t format_version, const std::string& payload);
+STRATA_EXPORT void write_model_file(const std::filesystem::path& file,
+                                    const std::string& plugin_name, std::uint32_t format_version,
+                                    const std::string& payload);
 
 /// Reads and checks a model file: magic, checksum, truncation, plugin name, format version.
 /// Throws ModelFileError naming the file and what was wrong.
@@ -56,6 +57,8 @@ class STRATA_EXPORT BinaryReader {
   std::vector<float> f32s();
   std::vector<double> f64s();
   bool at_end() const { return offset_ == bytes_.size(); }
+  /// Bytes not read yet (bounds what a payload can still describe).
+  std::size_t remaining() const { return bytes_.size() - offset_; }
 
  private:
   void need(std::size_t count) const;

@@ -1,9 +1,12 @@
 #include "turtlebot_body/controller_config.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <map>
 #include <set>
+
+#include "strata/input_file.hpp"
 
 namespace strata::turtlebot {
 
@@ -71,11 +74,19 @@ class SectionReader {
 
 ControllerConfig load_controller_config(const std::filesystem::path& file) {
   const std::string name = file.string();
+  std::string text;
+  try {
+    text = read_bounded_file(file, kMaxConfigFileBytes, "controller file");
+  } catch (const InputFileError& error) {
+    throw ControllerConfigError(error.what());
+  }
   YAML::Node root;
   try {
-    root = YAML::LoadFile(name);
-  } catch (const YAML::BadFile&) {
-    throw ControllerConfigError("controller file '" + name + "' cannot be read (missing?)");
+    root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& error) {
+    throw ControllerConfigError(name + ":" + std::to_string(error.mark.line + 1) +
+                                ": YAML nesting deeper than " + std::to_string(error.depth()) +
+                                " levels (expected sections of values)");
   } catch (const YAML::Exception& error) {
     throw ControllerConfigError(name + ":" + std::to_string(error.mark.line + 1) + ": " +
                                 error.msg);
