@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
 
 namespace strata::cleanup {
 namespace {
@@ -61,6 +62,90 @@ int bits_for(long long count) {
   int bits = 1;
   while ((1LL << bits) < count) ++bits;
   return bits;
+}
+
+// Index of the room whose interior holds (x, y), or -1.
+int room_with_interior(const WorldMap& map, int x, int y) {
+  for (std::size_t i = 0; i < map.rooms.size(); ++i) {
+    if (map.rooms[i].bounds.strictly_contains(x, y)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool is_corner_of(const Rect& room, int x, int y) {
+  return (x == room.left || x == room.right) && (y == room.bottom || y == room.top);
+}
+
+// The two rooms a door joins, or {-1, -1}: a door is a passage through a wall, so the cells
+// just beyond its two ends (across x, or across y) must be inside two different rooms, the
+// same two for every row (or column) of the door.
+std::pair<int, int> rooms_joined_by(const WorldMap& map, const Rect& door) {
+  const auto across = [&](bool along_x) -> std::pair<int, int> {
+    std::pair<int, int> joined{-1, -1};
+    const int first = along_x ? door.bottom : door.left;
+    const int last = along_x ? door.top : door.right;
+    for (int line = first; line <= last; ++line) {
+      const int a = along_x ? room_with_interior(map, door.left - 1, line)
+                            : room_with_interior(map, line, door.bottom - 1);
+      const int b = along_x ? room_with_interior(map, door.right + 1, line)
+                            : room_with_interior(map, line, door.top + 1);
+      if (a < 0 || b < 0 || a == b) return {-1, -1};
+      if (line != first && (a != joined.first || b != joined.second)) return {-1, -1};
+      joined = {a, b};
+    }
+    return joined;
+  };
+  const std::pair<int, int> horizontal = across(true);
+  return horizontal.first >= 0 ? horizontal : across(false);
+}
+
+// Doors on a corner or the outer wall, rooms sharing a colour, rooms no door leads to. Runs
+// once rooms and doors are each well-formed.
+void check_rooms_are_joined(const WorldMap& map, std::vector<MapProblem>* problems) {
+  const auto add = [&](const std::string& section, int index, const std::string& message) {
+    problems->push_back(MapProblem{section, index, message});
+  };
+  std::vector<int> doors_of_room(map.rooms.size(), 0);
+  for (std::size_t i = 0; i < map.doors.size(); ++i) {
+    const Rect& door = map.doors[i].bounds;
+    std::string corner;
+    for (const RoomSpec& room : map.rooms) {
+      for (int y = door.bottom; y <= door.top && corner.empty(); ++y) {
+        for (int x = door.left; x <= door.right && corner.empty(); ++x) {
+          if (is_corner_of(room.bounds, x, y))
+            corner = "cell " + cell_text(x, y) + " is a corner of room '" + room.name + "'";
+        }
+      }
+    }
+    const std::pair<int, int> joined = rooms_joined_by(map, door);
+    if (!corner.empty()) {
+      add("doors", static_cast<int>(i),
+          corner + " (a door must sit in a wall between two rooms, not on a corner)");
+    } else if (joined.first < 0) {
+      add("doors", static_cast<int>(i),
+          rect_text(door) +
+              " does not join two rooms (expected a room's interior on both sides; a door in "
+              "an outer wall leads nowhere)");
+    } else {
+      ++doors_of_room[joined.first];
+      ++doors_of_room[joined.second];
+    }
+  }
+  for (std::size_t i = 0; i < map.rooms.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (map.rooms[j].colour == map.rooms[i].colour) {
+        add("rooms", static_cast<int>(i),
+            "colour '" + map.rooms[i].colour + "' is also room '" + map.rooms[j].name +
+                "''s (goals name rooms by colour, so each room needs its own colour)");
+        break;
+      }
+    }
+    if (map.rooms.size() > 1 && doors_of_room[i] == 0) {
+      add("rooms", static_cast<int>(i),
+          "no door joins this room to another (with more than one room, every room needs a "
+          "door)");
+    }
+  }
 }
 
 }  // namespace
@@ -154,6 +239,7 @@ std::vector<MapProblem> check_world_map(const WorldMap& map) {
     }
   }
 
+  bool doors_ok = true;
   for (std::size_t i = 0; i < map.doors.size(); ++i) {
     const DoorSpec& door = map.doors[i];
     const int index = static_cast<int>(i);
@@ -161,10 +247,12 @@ std::vector<MapProblem> check_world_map(const WorldMap& map) {
     const Rect& r = door.bounds;
     if (r.top < r.bottom || r.right < r.left) {
       add("doors", index, rect_text(r) + ": expected top >= bottom and right >= left");
+      doors_ok = false;
       continue;
     }
     if (!rect_in_grid(r, map)) {
       add("doors", index, rect_text(r) + " is outside the grid");
+      doors_ok = false;
       continue;
     }
     if (!rooms_ok) continue;
@@ -193,7 +281,9 @@ std::vector<MapProblem> check_world_map(const WorldMap& map) {
         door_ok = false;
       }
     }
+    doors_ok = doors_ok && door_ok;
   }
+  if (rooms_ok && doors_ok) check_rooms_are_joined(map, &problems);
 
   check_name("agent", -1, map.agent.name);
   if (!rooms_ok) return problems;

@@ -74,9 +74,9 @@ TEST(CleanupMapTest, OneRoomWithoutDoorsHasNoAbstractMoves) {
   EXPECT_EQ(box.step(box.step(moved, PrimitiveAction::kEast), PrimitiveAction::kEast).agent.x, 3);
 }
 
-TEST(CleanupMapTest, WideDoorsAndDoorsOnTheGridEdge) {
-  // Two rooms side by side sharing the wall x = 4, joined by a two-cell door at (4,2)-(4,3),
-  // and a door in the outer wall at (0,2) that leads nowhere (a niche).
+TEST(CleanupMapTest, WideDoorsJoinTheRoomsOnBothSides) {
+  // Two rooms side by side sharing the wall x = 4, joined by a two-cell door at (4,2)-(4,3).
+  // (A door in the outer wall, a niche leading nowhere, is refused since issue 11 item 17.)
   WorldMap map;
   map.name = "wide";
   map.width = 9;
@@ -84,21 +84,16 @@ TEST(CleanupMapTest, WideDoorsAndDoorsOnTheGridEdge) {
   map.rooms.push_back(RoomSpec{"room0", "red", Rect{5, 0, 0, 4}});
   map.rooms.push_back(RoomSpec{"room1", "blue", Rect{5, 4, 0, 8}});
   map.doors.push_back(DoorSpec{"door0", Rect{3, 4, 2, 4}, false});
-  map.doors.push_back(DoorSpec{"door1", Rect{2, 0, 2, 0}, false});
   map.blocks.push_back(BlockSpec{"block0", "box", "red", 2, 2});
   map.agent = AgentSpec{"agent0", 6, 3, Facing::kWest};
   const CleanupHierarchy wide(map, ActionSet::kCardinal);
   EXPECT_EQ(wide.rooms_of_door(0), (std::vector<int>{0, 1}));
-  EXPECT_EQ(wide.rooms_of_door(1), (std::vector<int>{0}));
   EXPECT_FALSE(wide.is_wall(4, 2));
   EXPECT_FALSE(wide.is_wall(4, 3));
   EXPECT_TRUE(wide.is_wall(4, 4));
-  EXPECT_FALSE(wide.is_wall(0, 2));
-  // Walking west from the niche would leave the grid: the move is blocked, the facing set.
-  WorldState niche = initial_state(map);
-  niche.agent = AgentState{0, 2, Facing::kEast};
-  const WorldState after = wide.step(niche, PrimitiveAction::kWest);
-  EXPECT_EQ(after.agent, (AgentState{0, 2, Facing::kWest}));
+  map.doors.push_back(DoorSpec{"door1", Rect{2, 0, 2, 0}, false});
+  EXPECT_THROW(CleanupHierarchy(map, ActionSet::kCardinal), std::invalid_argument);
+  map.doors.pop_back();
   // Through the wide door: west twice from (6,3) reaches the door column, then room0.
   WorldState state = initial_state(map);
   for (int i = 0; i < 3; ++i) state = wide.step(state, PrimitiveAction::kWest);

@@ -269,6 +269,63 @@ INSTANTIATE_TEST_SUITE_P(
                 "[0, 1]"},
         BadCase{21, "run: {max_steps: 10", "worlds/test.yaml:", "YAML syntax error"}));
 
+// Issue 11 item 17: maps that loaded before and failed later (or never worked) are refused at
+// load, naming the line of the room or door.
+INSTANTIATE_TEST_SUITE_P(
+    Issue11Item17UnjoinedRooms, WorldConfigErrorTest,
+    ::testing::Values(
+        // A door in room0's bottom wall, the outside of the map.
+        BadCase{8, "  - {name: door0, top: 0, left: 6, bottom: 0, right: 6}",
+                "worlds/test.yaml:8: doors[0] (door0): top 0, left 6, bottom 0, right 6 does not "
+                "join two rooms",
+                "outer wall"},
+        // A door in room0's right wall: a room's interior on one side only.
+        BadCase{8, "  - {name: door0, top: 2, left: 8, bottom: 2, right: 8}",
+                "worlds/test.yaml:8: doors[0] (door0): ", "does not join two rooms"},
+        BadCase{8, "  - {name: door0, top: 4, left: 4, bottom: 4, right: 4}",
+                "worlds/test.yaml:8: doors[0] (door0): cell (4,4) is a corner of room 'room1'",
+                "not on a corner"},
+        BadCase{6, "  - {name: room2, colour: red,  top: 8, left: 4, bottom: 4, right: 8}",
+                "worlds/test.yaml:6: rooms[2] (room2): colour 'red' is also room 'room0''s",
+                "its own colour"},
+        BadCase{8, "", "worlds/test.yaml:6: rooms[2] (room2): no door joins this room",
+                "every room needs a door"}));
+
+TEST(WorldConfigTest, Issue11Item17OneRoomNeedsNoDoorAndWideDoorsJoinRooms) {
+  // A single room has nothing to join; a two-cell door in a shared wall joins both rooms.
+  const std::string single = R"(name: one
+grid: {width: 5, height: 5}
+rooms:
+  - {name: room0, colour: red, top: 4, left: 0, bottom: 0, right: 4}
+agent: {name: agent0, x: 2, y: 2}
+planners: {amdp: {plugin: amdp}}
+bodies: {grid: {plugin: grid}}
+defaults: {planner: amdp, body: grid}
+)";
+  EXPECT_EQ(error_of(single), "no error");
+  EXPECT_EQ(error_of(with_line(8, "  - {name: door0, top: 4, left: 5, bottom: 4, right: 6}")),
+            "no error");
+}
+
+TEST(WorldConfigTest, Issue11Item16DeeplyNestedYamlSaysNestingNotBadFile) {
+  for (const std::string& deep : {std::string(5000, '['), "name: " + std::string(5000, '{')}) {
+    const std::string message = error_of(deep);
+    EXPECT_STARTS_WITH(message, "worlds/test.yaml:1: YAML nesting deeper than");
+    EXPECT_EQ(message.find("bad file"), std::string::npos) << message;
+  }
+}
+
+TEST(WorldConfigTest, Issue11Item9DevZeroIsRefusedAsNotARegularFile) {
+  try {
+    load_world_config("/dev/zero", nullptr);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "/dev/zero: cannot read the world file: it is a character device, expected a "
+              "regular file");
+  }
+}
+
 TEST(WorldConfigTest, NonMappingDocumentsAreErrors) {
   EXPECT_STARTS_WITH(error_of(""), "worlds/test.yaml:1: expected a YAML mapping");
   EXPECT_STARTS_WITH(error_of("- a\n- b\n"), "worlds/test.yaml:1: expected a YAML mapping");
