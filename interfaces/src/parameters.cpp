@@ -32,7 +32,10 @@ namespace {
 std::string describe_expected(const ParameterSpec& spec) {
   std::ostringstream out;
   out << to_string(spec.type);
-  if (spec.minimum || spec.maximum) {
+  if (spec.type == ParameterType::kString) {
+    if (spec.minimum)
+      out << " of at least " << static_cast<long long>(*spec.minimum) << " characters";
+  } else if (spec.minimum || spec.maximum) {
     out << " in [" << (spec.minimum ? std::to_string(*spec.minimum) : "-inf") << ", "
         << (spec.maximum ? std::to_string(*spec.maximum) : "inf") << "]";
   }
@@ -72,6 +75,8 @@ ParameterValue coerce(const ParameterSpec& spec, const ParameterValue& value) {
       break;
     case ParameterType::kString:
       if (!std::holds_alternative<std::string>(value)) return fail();
+      if (spec.minimum && static_cast<double>(std::get<std::string>(value).size()) < *spec.minimum)
+        return fail();
       result = value;
       break;
   }

@@ -26,7 +26,7 @@ struct ParameterSpec {
   ParameterType type = ParameterType::kString;
   std::string description;
   std::optional<ParameterValue> default_value;  ///< none = required
-  std::optional<double> minimum;                ///< kInt / kDouble
+  std::optional<double> minimum;                ///< kInt / kDouble; kString: least length
   std::optional<double> maximum;
   std::vector<std::string> choices;  ///< kString; empty = any
 };

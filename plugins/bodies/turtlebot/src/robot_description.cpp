@@ -4,9 +4,13 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
-#include <fstream>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <mutex>
 #include <sstream>
+
+#include "strata/input_file.hpp"
 
 namespace strata::turtlebot {
 
@@ -19,16 +23,90 @@ class CollectingOutputHandler : public console_bridge::OutputHandler {
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
       messages_ += (messages_.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) any_error_ = true;
   }
   const std::string& messages() const { return messages_; }
+  bool any_error() const { return any_error_; }
 
  private:
   std::string messages_;
+  bool any_error_ = false;
 };
 
 std::mutex& console_bridge_mutex() {
   static std::mutex mutex;
   return mutex;
+}
+
+// Limits checked by a linear scan before urdfdom sees the text: its XML parser recurses once
+// per nesting level (50,000 levels overflow the stack) and the builder below recurses once per
+// link. Real robot descriptions nest fewer than 10 levels and have tens of links.
+constexpr std::size_t kMaxXmlDepth = 64;
+constexpr std::size_t kMaxXmlElements = 100000;
+constexpr std::size_t kMaxLinks = 1000;
+
+std::size_t line_at(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<std::size_t>(std::count(
+                 text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+// Refuses XML that nests too deeply or has too many elements or links, naming the line.
+void check_xml_shape(const std::string& xml, const std::string& name) {
+  std::size_t depth = 0;
+  std::size_t elements = 0;
+  std::size_t links = 0;
+  const auto fail_at = [&](std::size_t offset, const std::string& what) {
+    throw UrdfError(name + ":" + std::to_string(line_at(xml, offset)) + ": " + what);
+  };
+  const auto skip_past = [&](std::size_t from, const char* end) {
+    const std::size_t found = xml.find(end, from);
+    return found == std::string::npos ? xml.size() : found + std::strlen(end);
+  };
+  std::size_t at = 0;
+  while ((at = xml.find('<', at)) != std::string::npos) {
+    if (xml.compare(at, 4, "<!--") == 0) {
+      at = skip_past(at + 4, "-->");
+    } else if (xml.compare(at, 9, "<![CDATA[") == 0) {
+      at = skip_past(at + 9, "]]>");
+    } else if (xml.compare(at, 2, "<?") == 0) {
+      at = skip_past(at + 2, "?>");
+    } else if (xml.compare(at, 2, "<!") == 0) {  // DOCTYPE, maybe with an internal [subset]
+      const std::size_t bracket = xml.find_first_of("[>", at);
+      at = bracket != std::string::npos && xml[bracket] == '['
+               ? skip_past(skip_past(bracket, "]"), ">")
+               : skip_past(at, ">");
+    } else if (xml.compare(at, 2, "</") == 0) {
+      if (depth > 0) --depth;
+      at = skip_past(at, ">");
+    } else {
+      const std::size_t start = at;
+      const std::size_t name_end = xml.find_first_of(" \t\r\n/>", at + 1);
+      if (xml.compare(at + 1, name_end == std::string::npos ? 0 : name_end - at - 1, "link") == 0 &&
+          ++links > kMaxLinks) {
+        fail_at(start, "more than " + std::to_string(kMaxLinks) + " links (a robot has tens)");
+      }
+      if (++elements > kMaxXmlElements) {
+        fail_at(start, "more than " + std::to_string(kMaxXmlElements) + " XML elements");
+      }
+      // Find the tag's end, stepping over quoted attribute values (they may hold '>').
+      char quote = 0;
+      for (++at; at < xml.size(); ++at) {
+        const char c = xml[at];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      const bool self_closing = at < xml.size() && xml[at - 1] == '/';
+      if (!self_closing && ++depth > kMaxXmlDepth) {
+        fail_at(start, "XML elements nest more than " + std::to_string(kMaxXmlDepth) +
+                           " levels deep (a URDF needs fewer than 10)");
+      }
+    }
+  }
 }
 
 urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& xml, std::string* messages) {
@@ -46,7 +124,16 @@ urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& xml, std::strin
   }
   console_bridge::useOutputHandler(previous);
   *messages = handler.messages();
+  // urdfdom logs an error and still returns a model when an element fails to parse (a mass
+  // "heavy" or "nan" becomes an <inertial> of zeros): an error is a refusal.
+  if (handler.any_error()) return nullptr;
   return model;
+}
+
+std::string number_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
 }
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
@@ -151,14 +238,26 @@ class DescriptionBuilder {
     if (body.links.empty() || body.links.back() != link.name) body.links.push_back(link.name);
     if (link.inertial) {
       const urdf::Inertial& inertial = *link.inertial;
-      if (!(inertial.mass >= 0.0)) {
-        fail("link '" + link.name + "' has a negative mass (" + std::to_string(inertial.mass) +
-             ")");
+      // A written <inertial> with mass 0 is a mistake, not a massless link (leave it out for
+      // that): accepting it lets a robot with a weightless base drive, and drift, later.
+      if (!std::isfinite(inertial.mass) || !(inertial.mass > 0.0)) {
+        fail("link '" + link.name + "': <mass value> is " + number_text(inertial.mass) +
+             " (expected a positive, finite mass in kg; leave <inertial> out for a massless "
+             "link)");
+      }
+      const std::pair<const char*, double> moments[] = {
+          {"ixx", inertial.ixx}, {"ixy", inertial.ixy}, {"ixz", inertial.ixz},
+          {"iyy", inertial.iyy}, {"iyz", inertial.iyz}, {"izz", inertial.izz}};
+      for (const auto& [key, value] : moments) {
+        if (!std::isfinite(value)) {
+          fail("link '" + link.name + "': <inertia " + key + "> is " + number_text(value) +
+               " (expected a finite number in kg m^2)");
+        }
       }
       Eigen::Matrix3d inertia;
       inertia << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz,
           inertial.ixz, inertial.iyz, inertial.izz;
-      if (inertial.mass > 0.0) check_inertia(link.name, inertia);
+      check_inertia(link.name, inertia);
       const Eigen::Isometry3d body_link_to_inertial =
           body_link_to_link * to_isometry(inertial.origin);
       const Eigen::Matrix3d rotation = body_link_to_inertial.linear();
@@ -300,6 +399,10 @@ int RobotDescription::body_of_link(const std::string& link) const {
 }
 
 RobotDescription parse_robot_description(const std::string& urdf_xml, const std::string& name) {
+  if (urdf_xml.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw UrdfError(name + ": the URDF is empty (expected a <robot> description)");
+  }
+  check_xml_shape(urdf_xml, name);
   std::string messages;
   const urdf::ModelInterfaceSharedPtr model = parse_urdf_text(urdf_xml, &messages);
   if (!model) {
@@ -311,11 +414,13 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
 }
 
 RobotDescription load_robot_description(const std::filesystem::path& urdf_file) {
-  std::ifstream stream(urdf_file);
-  if (!stream) throw UrdfError("URDF file '" + urdf_file.string() + "' cannot be read (missing?)");
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return parse_robot_description(text.str(), urdf_file.string());
+  std::string text;
+  try {
+    text = read_bounded_file(urdf_file, kMaxUrdfFileBytes, "URDF file");
+  } catch (const InputFileError& error) {
+    throw UrdfError(error.what());
+  }
+  return parse_robot_description(text, urdf_file.string());
 }
 
 }  // namespace strata::turtlebot

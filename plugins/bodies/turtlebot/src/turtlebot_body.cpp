@@ -99,7 +99,7 @@ ParameterSchema TurtlebotBody::parameter_schema() {
        "robot URDF; relative paths resolve against the world file's folder, the source tree "
        "and the installed share folder",
        ParameterValue(std::string(kDefaultUrdf)),
-       std::nullopt,
+       1.0,  // a path: "" would resolve to a folder
        std::nullopt,
        {}});
   schema.push_back({"controller",

@@ -73,6 +73,106 @@ const char* kWheel = R"(
   <joint name="wheel_joint" type="continuous"><parent link="base"/><child link="wheel"/>
     <origin xyz="0 0.1 0" rpy="-1.5708 0 0"/><axis xyz="0 0 1"/></joint>)";
 
+std::string repeated(const std::string& text, int count) {
+  std::string out;
+  out.reserve(text.size() * static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) out += text;
+  return out;
+}
+
+const char* kInertial =
+    R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
+
+TEST(RobotDescription, Issue11Item7DeepNestingIsRefusedBeforeTheXmlParserRecurses) {
+  // 50,000 nested elements overflowed the stack inside urdfdom's XML parser (SIGSEGV).
+  const std::string xml =
+      "<robot name='r'>\n" + repeated("<a>\n", 50000) + repeated("</a>", 50000) + "</robot>";
+  const std::string message = error_of(xml);
+  // <robot> is level 1 on line 1; the 64th <a> (line 65) is level 65.
+  EXPECT_EQ(message.rfind("bad.urdf:65: XML elements nest more than 64 levels deep", 0), 0u)
+      << message;
+}
+
+TEST(RobotDescription, Issue11Item7ElementAndLinkCountsAreBounded) {
+  std::string message = error_of("<robot name='r'>" + repeated("<a/>", 100001) + "</robot>");
+  EXPECT_NE(message.find("more than 100000 XML elements"), std::string::npos) << message;
+  // A chain of 2000 links would recurse 2000 deep in the body builder.
+  std::string chain = "<robot name='r'>";
+  for (int i = 0; i < 2000; ++i) {
+    chain += "<link name='l" + std::to_string(i) + "'>" + kInertial + "</link>";
+    if (i > 0) {
+      chain += "<joint name='j" + std::to_string(i) + "' type='fixed'><parent link='l" +
+               std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) + "'/></joint>";
+    }
+  }
+  message = error_of(chain + "</robot>");
+  EXPECT_NE(message.find("more than 1000 links"), std::string::npos) << message;
+}
+
+TEST(RobotDescription, Issue11Item7TheScanSkipsCommentsQuotesAndDeclarations) {
+  // '>' and '<' inside comments, CDATA-free attribute values and the declaration count nothing.
+  const std::string xml = "<?xml version='1.0'?>\n<!-- <a><a><a> -->\n<robot name='a > b'>" +
+                          repeated("<!-- <x><x> -->", 100) + "<link name='base'>" + kInertial +
+                          "</link></robot>";
+  EXPECT_EQ(error_of(xml), "no error");
+}
+
+TEST(RobotDescription, Issue11Item16EmptyUrdfSaysEmptyNotTinyXmlsMessage) {
+  for (const std::string& empty : {std::string(), std::string(" \n\t")}) {
+    const std::string message = error_of(empty);
+    EXPECT_EQ(message, "bad.urdf: the URDF is empty (expected a <robot> description)");
+  }
+}
+
+TEST(RobotDescription, Issue11Item16MassThatIsNotANumberIsRefusedNamingLinkAndValue) {
+  // urdfdom logged "not a float" and returned the link with mass 0: the robot ran, then drifted.
+  for (const char* mass : {"heavy", "nan", "inf"}) {
+    const std::string message = error_of(
+        std::string("<robot name='r'><link name='base_link'><inertial><mass value='") + mass +
+        "'/><inertia ixx='0.01' iyy='0.01' izz='0.01' ixy='0' ixz='0' iyz='0'/></inertial>"
+        "</link></robot>");
+    EXPECT_NE(message.find("bad.urdf: not a valid URDF"), std::string::npos) << message;
+    EXPECT_NE(message.find(std::string("mass [") + mass + "]"), std::string::npos) << message;
+    EXPECT_NE(message.find("base_link"), std::string::npos) << message;
+  }
+}
+
+TEST(RobotDescription, Issue11Item16NanOrInfInertiaIsRefusedNamingTheEntry) {
+  for (const char* value : {"nan", "inf", "-inf"}) {
+    const std::string message = error_of(
+        std::string("<robot name='r'><link name='base_link'><inertial><mass value='1'/>"
+                    "<inertia ixx='") +
+        value + "' iyy='0.01' izz='0.01' ixy='0' ixz='0' iyz='0'/></inertial></link></robot>");
+    EXPECT_NE(message.find("base_link"), std::string::npos) << message;
+    EXPECT_NE(message.find("bad.urdf: not a valid URDF"), std::string::npos) << message;
+    EXPECT_NE(message.find("ixx is not a valid double"), std::string::npos) << message;
+    EXPECT_EQ(message.find("moments 0, 0, 0"), std::string::npos) << message;
+  }
+}
+
+TEST(RobotDescription, Issue11Item16ZeroMassBaseLinkIsRefusedEvenWithHeavyFixedParts) {
+  // base_link weighs 0 but a fixed lidar gives the root body mass: accepted before.
+  const std::string message = error_of(std::string(R"(<robot name='r'>
+    <link name="base_link"><inertial><mass value="0"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <link name="lidar">)") + kInertial +
+                                       R"(</link>
+    <joint name="lidar_joint" type="fixed"><parent link="base_link"/><child link="lidar"/></joint></robot>)");
+  EXPECT_EQ(message,
+            "bad.urdf: link 'base_link': <mass value> is 0 (expected a positive, finite mass in "
+            "kg; leave <inertial> out for a massless link)");
+}
+
+TEST(RobotDescription, Issue11Item9DevZeroAsUrdfIsRefusedAtOnce) {
+  try {
+    load_robot_description("/dev/zero");
+    FAIL() << "no error";
+  } catch (const UrdfError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "/dev/zero: cannot read the URDF file: it is a character device, expected a "
+              "regular file");
+  }
+}
+
 TEST(RobotDescription, MissingFileIsNamed) {
   try {
     load_robot_description("/nonexistent/robot.urdf");
