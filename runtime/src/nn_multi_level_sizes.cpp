@@ -31,6 +31,23 @@ MultiLevelHeadSizes MultiLevelSizes::head_sizes(int encoding_size) const {
   return heads;
 }
 
+std::vector<LayerPair> MultiLevelSizes::weight_layers(std::vector<LayerPair> encoder,
+                                                      const char* encoding_field,
+                                                      int encoding) const {
+  const auto size = [](int value) { return static_cast<std::uint64_t>(value); };
+  std::vector<LayerPair> pairs = {{"vocabulary", size(vocabulary), "embedding", size(embedding)}};
+  pairs.insert(pairs.end(), encoder.begin(), encoder.end());
+  pairs.push_back({encoding_field, size(encoding), "hidden1", size(hidden1)});
+  pairs.push_back({"hidden1", size(hidden1), "level_hidden", size(level_hidden)});
+  pairs.push_back({"level_hidden", size(level_hidden), "levels", size(kNumLevels)});
+  static const char* const kClassFields[] = {"classes[0]", "classes[1]", "classes[2]"};
+  for (int level = 0; level < kNumLevels; ++level) {
+    pairs.push_back({"hidden1", size(hidden1), "hidden2", size(hidden2)});
+    pairs.push_back({"hidden2", size(hidden2), kClassFields[level], size(classes[level])});
+  }
+  return pairs;
+}
+
 void MultiLevelSizes::write_with_encoder_sizes(BinaryWriter* writer,
                                                std::initializer_list<int> encoder_sizes) const {
   std::vector<int> layer_sizes = {vocabulary, embedding};

@@ -1,5 +1,7 @@
 // Parameters <-> model payload, with name and shape checks on reading.
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "strata/nn/parameter_io.hpp"
 
@@ -13,6 +15,25 @@ void write_parameters(BinaryWriter* writer, const ParameterList<float>& paramete
     writer->u64(static_cast<std::uint64_t>(parameter->value.cols()));
     writer->f32s(std::vector<float>(parameter->value.data(),
                                     parameter->value.data() + parameter->value.size()));
+  }
+}
+
+void check_layer_sizes_fit(const BinaryReader& reader, std::uint64_t members,
+                           const std::vector<LayerPair>& pairs) {
+  // Every product is bounded (sizes are at most 2^24, members at most 64): no overflow.
+  const std::uint64_t available = reader.remaining();
+  std::uint64_t needed = 0;
+  for (const LayerPair& pair : pairs) {
+    const std::uint64_t bytes = pair.rows * pair.cols * 4 * members;
+    needed += bytes;
+    if (bytes > available || needed > available) {
+      throw ModelFileError(
+          "layer sizes " + std::string(pair.rows_field) + " = " + std::to_string(pair.rows) +
+          " and " + pair.cols_field + " = " + std::to_string(pair.cols) + " need " +
+          std::to_string(needed) + " bytes of float32 weights (" + std::to_string(members) +
+          " member(s)), but only " + std::to_string(available) +
+          " bytes follow in the file (expected sizes whose weights the file holds)");
+    }
   }
 }
 
@@ -41,6 +62,12 @@ void read_parameters(BinaryReader* reader, const ParameterList<float>& parameter
     if (values.size() != rows * cols) {
       throw ModelFileError("model parameter '" + name + "' has " + std::to_string(values.size()) +
                            " values, expected " + std::to_string(rows * cols));
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!std::isfinite(values[i])) {
+        throw ModelFileError("model parameter '" + name + "' holds " + std::to_string(values[i]) +
+                             " at index " + std::to_string(i) + " (expected finite weights)");
+      }
     }
     std::copy(values.begin(), values.end(), parameter->value.data());
   }

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 
@@ -98,10 +99,68 @@ TEST(ModelFileErrors, EveryGrounderRefusesBadFiles) {
     const std::string plugin = load_error(reader.get(), bad);
     EXPECT_NE(plugin.find("was written by grounder"), std::string::npos) << plugin;
 
-    EXPECT_NE(load_error(reader.get(), dir.path() / "missing.model").find("cannot open"),
-              std::string::npos);
+    const std::string missing = load_error(reader.get(), dir.path() / "missing.model");
+    EXPECT_NE(missing.find((dir.path() / "missing.model").string() +
+                           ": cannot read the model file: no such file"),
+              std::string::npos)
+        << missing;
+    // Issue 11 item 16: a folder given as the model path is named, with what it is.
+    const std::string folder = load_error(reader.get(), dir.path());
+    EXPECT_NE(folder.find(dir.path().string() + ": cannot read the model file: it is a directory"),
+              std::string::npos)
+        << folder;
     // After all the failures the reader still holds the good model it loaded first.
     EXPECT_TRUE(reader->trained());
+  }
+}
+
+// The container's plugin name and format version, to rewrite a payload with a valid checksum.
+std::pair<std::string, std::uint32_t> container_of(const std::string& bytes) {
+  const std::string header = bytes.substr(8);  // BinaryReader keeps a reference
+  BinaryReader reader(header);
+  reader.u32();
+  std::string plugin = reader.str();
+  return {plugin, reader.u32()};
+}
+
+TEST(ModelFileErrors, Issue11Item8HugeLayerSizeWithAValidChecksumIsRefusedBeforeAllocating) {
+  PluginLoader loader;
+  const TempDir dir;
+  for (const std::string& name : installed_grounders(&loader)) {
+    if (name == "ibm2" || name == "keyword") continue;  // no layer sizes in their payloads
+    SCOPED_TRACE("grounder " + name);
+    const fs::path good = dir.path() / (name + ".model");
+    PluginPtr<Grounder> trained = make_grounder(&loader, name);
+    trained->train(small_data(), TrainOptions{});
+    trained->save(good);
+    const auto [plugin, version] = container_of(read_bytes(good));
+    std::string payload = read_model_file(good, plugin, version);
+    // u32 tokenizer, u32 max_length, then u32 layer sizes: vocabulary, embedding, and third
+    // gru (Single-RNN, Multi-RNN) or hidden1 (Multi-NN). 2^24 passes the plausibility bound and
+    // made the network allocate gigabytes before the parameters were read.
+    const std::size_t third_size = 16;
+    const std::uint32_t huge = 1u << 24;
+    for (int i = 0; i < 4; ++i)
+      payload[third_size + i] = static_cast<char>((huge >> (8 * i)) & 0xff);
+    const fs::path bad = dir.path() / (name + "_huge.model");
+    write_model_file(bad, plugin, version, payload);
+    const std::string field = name == "multi_nn" ? "hidden1" : "gru";
+    // In a child with a bounded address space, so a regression fails with bad_alloc instead of
+    // taking the machine's memory.
+    EXPECT_EXIT(
+        {
+          struct rlimit limit {};
+          limit.rlim_cur = limit.rlim_max = rlim_t{3} << 30;
+          setrlimit(RLIMIT_AS, &limit);
+          PluginPtr<Grounder> reader = make_grounder(&loader, name);
+          const std::string message = load_error(reader.get(), bad);
+          std::fprintf(stderr, "%s\n", message.c_str());
+          std::_Exit(message.rfind(bad.string() + ": ", 0) == 0 ? 0 : 1);
+        },
+        ::testing::ExitedWithCode(0),
+        field +
+            " = 16777216 need [0-9]+ bytes of float32 weights .*, but only [0-9]+ bytes follow "
+            "in the file");
   }
 }
 

@@ -162,6 +162,14 @@ void SingleRnnGrounder::load(const std::filesystem::path& file) {
     if (labels.size() != sizes.classes) fail("class count disagrees with the network");
     const std::uint32_t members = reader.u32();
     if (members == 0 || members > 64) fail("implausible ensemble size " + std::to_string(members));
+    const auto size = [](int value) { return static_cast<std::uint64_t>(value); };
+    nn::check_layer_sizes_fit(
+        reader, members,
+        {{"vocabulary", size(sizes.vocabulary), "embedding", size(sizes.embedding)},
+         {"embedding", size(sizes.embedding), "gru", size(sizes.gru)},
+         {"gru", size(sizes.gru), "hidden1", size(sizes.hidden1)},
+         {"hidden1", size(sizes.hidden1), "hidden2", size(sizes.hidden2)},
+         {"hidden2", size(sizes.hidden2), "classes", size(sizes.classes)}});
     std::vector<std::unique_ptr<SingleRnnNetwork<float>>> networks;
     for (std::uint32_t m = 0; m < members; ++m) {
       networks.push_back(std::make_unique<SingleRnnNetwork<float>>(sizes));

@@ -164,6 +164,7 @@ class MultiLevelGrounder : public Grounder {
       const std::uint32_t members = reader.u32();
       if (members == 0 || members > 64)
         fail("implausible ensemble size " + std::to_string(members));
+      check_layer_sizes_fit(reader, members, sizes.weight_layers());
       std::vector<std::unique_ptr<Network>> networks;
       for (std::uint32_t m = 0; m < members; ++m) {
         networks.push_back(std::make_unique<Network>(sizes));

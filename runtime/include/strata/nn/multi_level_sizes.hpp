@@ -5,12 +5,14 @@
 
 #include <array>
 #include <initializer_list>
+#include <vector>
 
 #include "strata/export.hpp"
 #include "strata/level.hpp"
 #include "strata/model_file.hpp"
 #include "strata/nn/grounder_options.hpp"
 #include "strata/nn/multi_level_heads.hpp"
+#include "strata/nn/parameter_io.hpp"
 
 namespace strata::nn {
 
@@ -28,6 +30,11 @@ struct STRATA_EXPORT MultiLevelSizes {
                                       const std::array<int, kNumLevels>& classes);
   /// MultiLevelHeads on top of an encoding with `encoding_size` rows.
   MultiLevelHeadSizes head_sizes(int encoding_size) const;
+  /// The weight matrices of a network of these sizes (for check_layer_sizes_fit): the
+  /// embedding, then `encoder` (the encoder's own matrices), then the heads on an encoding of
+  /// size `encoding` (size field `encoding_field`).
+  std::vector<LayerPair> weight_layers(std::vector<LayerPair> encoder, const char* encoding_field,
+                                       int encoding) const;
 
  protected:
   /// Model-file layout: u32 vocabulary, embedding, each of `encoder_sizes`, hidden1, hidden2,

@@ -16,6 +16,10 @@ struct MultiNnSizes : nn::MultiLevelSizes {
   void write(BinaryWriter* writer) const;
   /// Throws ModelFileError on implausible sizes.
   static MultiNnSizes read(BinaryReader* reader);
+  /// The network's weight matrices, for nn::check_layer_sizes_fit.
+  std::vector<nn::LayerPair> weight_layers() const {
+    return MultiLevelSizes::weight_layers({}, "embedding", embedding);
+  }
 };
 
 template <class Scalar>

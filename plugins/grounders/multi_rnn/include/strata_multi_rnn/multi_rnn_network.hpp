@@ -18,6 +18,12 @@ struct MultiRnnSizes : nn::MultiLevelSizes {
   void write(BinaryWriter* writer) const;
   /// Throws ModelFileError on implausible sizes.
   static MultiRnnSizes read(BinaryReader* reader);
+  /// The network's weight matrices, for nn::check_layer_sizes_fit.
+  std::vector<nn::LayerPair> weight_layers() const {
+    const auto size = [](int value) { return static_cast<std::uint64_t>(value); };
+    return MultiLevelSizes::weight_layers({{"embedding", size(embedding), "gru", size(gru)}}, "gru",
+                                          gru);
+  }
 };
 
 template <class Scalar>
