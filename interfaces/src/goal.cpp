@@ -141,4 +141,6 @@ Goal parse_goal(const std::string& text) {
   return parse_goal_label(*level, rest);
 }
 
+GoalSyntaxError::~GoalSyntaxError() = default;
+
 }  // namespace strata

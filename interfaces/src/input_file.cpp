@@ -94,4 +94,6 @@ std::string read_bounded_file(const std::filesystem::path& file, std::size_t lim
   return bytes;
 }
 
+InputFileError::~InputFileError() = default;
+
 }  // namespace strata

@@ -213,4 +213,6 @@ std::string read_model_file(const std::filesystem::path& file, const std::string
   return body.substr(header_size, payload_size);
 }
 
+ModelFileError::~ModelFileError() = default;
+
 }  // namespace strata

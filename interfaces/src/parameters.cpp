@@ -192,4 +192,6 @@ const std::string& ParameterValues::get_string(const std::string& name) const {
   return typed<std::string>(values_, name);
 }
 
+ParameterError::~ParameterError() = default;
+
 }  // namespace strata

@@ -123,27 +123,33 @@ std::pair<std::string, std::uint32_t> container_of(const std::string& bytes) {
   return {plugin, reader.u32()};
 }
 
+// A trained `name` model with its third layer size (u32 tokenizer, u32 max_length, then
+// vocabulary, embedding, and gru for Single-RNN / Multi-RNN or hidden1 for Multi-NN) set to 2^24,
+// rewritten with a valid checksum. 2^24 passes the plausibility bound and made the network
+// allocate gigabytes before the parameters were read.
+fs::path write_huge_layer_model(PluginLoader* loader, const std::string& name,
+                                const fs::path& directory) {
+  const fs::path good = directory / (name + ".model");
+  PluginPtr<Grounder> trained = make_grounder(loader, name);
+  trained->train(small_data(), TrainOptions{});
+  trained->save(good);
+  const auto [plugin, version] = container_of(read_bytes(good));
+  std::string payload = read_model_file(good, plugin, version);
+  const std::size_t third_size = 16;
+  const std::uint32_t huge = 1u << 24;
+  for (int i = 0; i < 4; ++i) payload[third_size + i] = static_cast<char>((huge >> (8 * i)) & 0xff);
+  const fs::path bad = directory / (name + "_huge.model");
+  write_model_file(bad, plugin, version, payload);
+  return bad;
+}
+
 TEST(ModelFileErrors, Issue11Item8HugeLayerSizeWithAValidChecksumIsRefusedBeforeAllocating) {
   PluginLoader loader;
   const TempDir dir;
   for (const std::string& name : installed_grounders(&loader)) {
     if (name == "ibm2" || name == "keyword") continue;  // no layer sizes in their payloads
     SCOPED_TRACE("grounder " + name);
-    const fs::path good = dir.path() / (name + ".model");
-    PluginPtr<Grounder> trained = make_grounder(&loader, name);
-    trained->train(small_data(), TrainOptions{});
-    trained->save(good);
-    const auto [plugin, version] = container_of(read_bytes(good));
-    std::string payload = read_model_file(good, plugin, version);
-    // u32 tokenizer, u32 max_length, then u32 layer sizes: vocabulary, embedding, and third
-    // gru (Single-RNN, Multi-RNN) or hidden1 (Multi-NN). 2^24 passes the plausibility bound and
-    // made the network allocate gigabytes before the parameters were read.
-    const std::size_t third_size = 16;
-    const std::uint32_t huge = 1u << 24;
-    for (int i = 0; i < 4; ++i)
-      payload[third_size + i] = static_cast<char>((huge >> (8 * i)) & 0xff);
-    const fs::path bad = dir.path() / (name + "_huge.model");
-    write_model_file(bad, plugin, version, payload);
+    const fs::path bad = write_huge_layer_model(&loader, name, dir.path());
     const std::string field = name == "multi_nn" ? "hidden1" : "gru";
     // In a child with a bounded address space, so a regression fails with bad_alloc instead of
     // taking the machine's memory.
@@ -162,6 +168,38 @@ TEST(ModelFileErrors, Issue11Item8HugeLayerSizeWithAValidChecksumIsRefusedBefore
             " = 16777216 need [0-9]+ bytes of float32 weights .*, but only [0-9]+ bytes follow "
             "in the file");
   }
+}
+
+TEST(ModelFileErrors, Issue11Item8AnErrorAPluginThrewOutlivesThePlugin) {
+  // `strata run` printed the huge-layer error, then crashed (SIGSEGV) destroying it: the
+  // plugin whose code constructed it was unloaded by then, and with it the error's destructor.
+  {
+    PluginLoader probe;
+    if (!testing::grounder_is_built(&probe, "single_rnn")) GTEST_SKIP() << "no single_rnn";
+  }
+  const TempDir dir;
+  EXPECT_EXIT(
+      {
+        std::exception_ptr error;
+        {
+          PluginLoader loader;
+          const fs::path bad = write_huge_layer_model(&loader, "single_rnn", dir.path());
+          PluginPtr<Grounder> reader = make_grounder(&loader, "single_rnn");
+          try {
+            reader->load(bad);
+          } catch (...) {
+            error = std::current_exception();
+          }
+        }  // the grounder and the loader (and its libraries) are gone
+        try {
+          std::rethrow_exception(error);
+        } catch (const ModelFileError& caught) {
+          std::fprintf(stderr, "%s\n", caught.what());
+        }
+        error = nullptr;  // destroys the error
+        std::_Exit(0);
+      },
+      ::testing::ExitedWithCode(0), "layer sizes embedding = 30 and gru = 16777216");
 }
 
 TEST(ModelFileErrors, FailedWriteLeavesTheOldFile) {

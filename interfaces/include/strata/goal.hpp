@@ -54,6 +54,9 @@ STRATA_EXPORT std::string to_string(const Goal& goal);
 class STRATA_EXPORT GoalSyntaxError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  // Out of line: the vtable and destructor live in the SDK, so an error a plugin threw
+  // can be destroyed after the plugin is unloaded.
+  ~GoalSyntaxError() override;
 };
 
 /// Parses a label (no level tag) at a level: "agentInRegion agent0 roomIsGreen",

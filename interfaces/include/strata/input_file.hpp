@@ -23,6 +23,9 @@ inline constexpr std::size_t kMaxModelFileBytes = 1u << 30;     ///< trained gro
 class STRATA_EXPORT InputFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  // Out of line: the vtable and destructor live in the SDK, so an error a plugin threw
+  // can be destroyed after the plugin is unloaded.
+  ~InputFileError() override;
 };
 
 /// The whole content of `file`, which must be a regular file (or a symlink to one) of at most

@@ -18,6 +18,9 @@ namespace strata {
 class STRATA_EXPORT ModelFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  // Out of line: the vtable and destructor live in the SDK, so an error a plugin threw
+  // can be destroyed after the plugin is unloaded.
+  ~ModelFileError() override;
 };
 
 /// Writes to a temporary file beside `file`, fsyncs, then renames: a crash leaves the old file.

@@ -37,6 +37,9 @@ using ParameterSchema = std::vector<ParameterSpec>;
 class STRATA_EXPORT ParameterError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  // Out of line: the vtable and destructor live in the SDK, so an error a plugin threw
+  // can be destroyed after the plugin is unloaded.
+  ~ParameterError() override;
 };
 
 /// Validated parameter values: every schema entry present (defaults filled in).
