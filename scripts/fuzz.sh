@@ -15,12 +15,25 @@ status=0
 for target in "$build_dir"/tests/fuzz/fuzz_*; do
   [ -x "$target" ] || continue
   name=$(basename "$target")
-  seeds="$root/tests/fuzz/seeds/${name#fuzz_}"
   work="$build_dir/fuzz_corpus/$name"
   mkdir -p "$work"
+  # Seeds: the checked-in ones, the shipped files of the target's kind, and for model files a
+  # tiny model the target trains and saves with the real code (STRATA_FUZZ_SEED_DIR).
+  seed_dirs=()
+  [ -d "$root/tests/fuzz/seeds/${name#fuzz_}" ] && seed_dirs+=("$root/tests/fuzz/seeds/${name#fuzz_}")
+  case "$name" in
+    fuzz_world_config) seed_dirs+=("$root/worlds") ;;
+    fuzz_urdf) seed_dirs+=("$root/robots/turtlebot") ;;
+  esac
+  seed_env=()
+  if [[ "$name" == fuzz_model_* ]]; then
+    mkdir -p "$build_dir/fuzz_seeds/$name"
+    seed_env=(env "STRATA_FUZZ_SEED_DIR=$build_dir/fuzz_seeds/$name")
+    seed_dirs+=("$build_dir/fuzz_seeds/$name")
+  fi
   echo "== $name for ${seconds}s"
-  if ! "$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \
-      -print_final_stats=1 "$work" $( [ -d "$seeds" ] && echo "$seeds" ) > "$build_dir/$name.log" 2>&1; then
+  if ! "${seed_env[@]}" "$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \
+      -print_final_stats=1 "$work" "${seed_dirs[@]}" > "$build_dir/$name.log" 2>&1; then
     tail -50 "$build_dir/$name.log"
     echo "FAIL: $name found a crash (log: $build_dir/$name.log)"
     status=1

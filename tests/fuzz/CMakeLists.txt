@@ -1,4 +1,5 @@
-# libFuzzer targets for the world config and goal parsers (configure with clang and
+# libFuzzer targets for the files users hand us (world config, URDF, every grounder's model
+# file) and the goal parser and tokenizer (configure with clang and
 # -DSTRATA_FUZZ=ON). Each target compiles its own instrumented copy of the parsing sources and
 # links only the SDK, so a fuzz build does not need the rest of the runtime.
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
@@ -59,4 +60,67 @@ if(STRATA_WITH_TESTS)
   add_test(NAME fuzz_tokenize_ground_smoke
            COMMAND sh -c "rm -rf '${work}' && cp -r '${CMAKE_CURRENT_SOURCE_DIR}/seeds/tokenize_ground' '${work}' && exec '$<TARGET_FILE:fuzz_tokenize_ground>' -runs=20000 '${work}'")
   set_tests_properties(fuzz_tokenize_ground_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+endif()
+
+# Robot descriptions: the URDF reader and drive geometry with urdfdom (needs urdfdom; the
+# simulator itself is not built).
+find_package(urdfdom QUIET)
+if(urdfdom_FOUND)
+  set(strata_turtlebot_dir "${PROJECT_SOURCE_DIR}/plugins/bodies/turtlebot")
+  add_executable(fuzz_urdf fuzz_urdf.cpp ${strata_turtlebot_dir}/src/robot_description.cpp
+                 ${strata_turtlebot_dir}/src/drive_geometry.cpp)
+  target_include_directories(fuzz_urdf PRIVATE ${strata_turtlebot_dir}/include)
+  target_compile_options(fuzz_urdf PRIVATE ${strata_fuzz_flags})
+  target_link_options(fuzz_urdf PRIVATE ${strata_fuzz_flags})
+  target_link_libraries(fuzz_urdf PRIVATE strata_sdk urdfdom::urdfdom_model Eigen3::Eigen)
+else()
+  message(WARNING "urdfdom not found: fuzz_urdf skipped")
+endif()
+
+# Model files: each grounder's real class with its loader, on an instrumented copy of the
+# network code (runtime/src/nn_*.cpp) built once.
+file(GLOB strata_fuzz_nn_sources "${strata_runtime_src}/nn_*.cpp")
+add_library(strata_fuzz_nn STATIC ${strata_fuzz_nn_sources})
+target_include_directories(strata_fuzz_nn PUBLIC ${PROJECT_SOURCE_DIR}/runtime/include)
+target_compile_options(strata_fuzz_nn PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+target_link_libraries(strata_fuzz_nn PUBLIC strata_sdk Eigen3::Eigen Threads::Threads)
+
+function(strata_add_model_fuzzer grounder header class namespace)
+  set(dir "${PROJECT_SOURCE_DIR}/plugins/grounders/${grounder}")
+  file(GLOB sources "${dir}/src/*.cpp")
+  set(target fuzz_model_${grounder})
+  add_executable(${target} fuzz_model_file.cpp ${sources})
+  target_include_directories(${target} PRIVATE ${dir}/include)
+  target_compile_definitions(${target} PRIVATE "STRATA_FUZZ_GROUNDER_HEADER=\"${header}\""
+                             STRATA_FUZZ_GROUNDER_CLASS=${class}
+                             STRATA_FUZZ_GROUNDER_NAMESPACE=${namespace} ${ARGN})
+  target_compile_options(${target} PRIVATE ${strata_fuzz_flags})
+  target_link_options(${target} PRIVATE ${strata_fuzz_flags})
+  target_link_libraries(${target} PRIVATE strata_fuzz_nn)
+endfunction()
+strata_add_model_fuzzer(single_rnn strata_single_rnn/single_rnn_grounder.hpp
+                        strata::single_rnn::SingleRnnGrounder strata::single_rnn)
+strata_add_model_fuzzer(multi_nn strata_multi_nn/multi_nn_grounder.hpp
+                        strata::multi_nn::MultiNnGrounder strata::multi_nn)
+strata_add_model_fuzzer(multi_rnn strata_multi_rnn/multi_rnn_grounder.hpp
+                        strata::multi_rnn::MultiRnnGrounder strata::multi_rnn)
+strata_add_model_fuzzer(ibm2 strata_ibm2/ibm2_grounder.hpp strata::ibm2::Ibm2Grounder strata::ibm2
+                        "STRATA_FUZZ_GROUNDER_HEADER2=\"strata_ibm2/ibm2_model_file.hpp\"")
+
+# Smoke runs: each from seeds it writes itself with the real train() and save() (model files)
+# or from the shipped robot descriptions.
+if(STRATA_WITH_TESTS)
+  foreach(name single_rnn multi_nn multi_rnn ibm2)
+    set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_model_${name}")
+    add_test(NAME fuzz_model_${name}_smoke
+             COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && STRATA_FUZZ_SEED_DIR='${work}' exec '$<TARGET_FILE:fuzz_model_${name}>' -runs=5000 '${work}'")
+    set_tests_properties(fuzz_model_${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+  endforeach()
+  if(TARGET fuzz_urdf)
+    set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_urdf")
+    add_test(NAME fuzz_urdf_smoke
+             COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && cp '${PROJECT_SOURCE_DIR}'/robots/turtlebot/*.urdf '${work}' && exec '$<TARGET_FILE:fuzz_urdf>' -runs=20000 '${work}'")
+    set_tests_properties(fuzz_urdf_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+  endif()
 endif()
