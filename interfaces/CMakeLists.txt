@@ -2,6 +2,7 @@
 add_library(strata_sdk SHARED
   src/failure.cpp
   src/goal.cpp
+  src/input_file.cpp
   src/interfaces.cpp
   src/model_file.cpp
   src/parameters.cpp

@@ -80,7 +80,10 @@ namespace {
 std::string describe_expected(const ParameterSpec& spec) {
   std::ostringstream out;
   out << to_string(spec.type);
-  if (spec.minimum || spec.maximum) {
+  if (spec.type == ParameterType::kString) {
+    if (spec.minimum)
+      out << " of at least " << static_cast<long long>(*spec.minimum) << " characters";
+  } else if (spec.minimum || spec.maximum) {
     out << " in [" << (spec.minimum ? std::to_string(*spec.minimum) : "-inf") << ", "
         << (spec.maximum ? std::to_string(*spec.maximum) : "inf") << "]";
   }
@@ -120,6 +123,8 @@ ParameterValue coerce(const ParameterSpec& spec, const ParameterValue& value) {
       break;
     case ParameterType::kString:
       if (!std::holds_alternative<std::string>(value)) return fail();
+      if (spec.minimum && static_cast<double>(std::get<std::string>(value).size()) < *spec.minimum)
+        return fail();
       result = value;
       break;
   }
@@ -241,5 +246,7 @@ double ParameterValues::get_double(const std::string& name) const {
 const std::string& ParameterValues::get_string(const std::string& name) const {
   return typed<std::string>(values_, name);
 }
+
+ParameterError::~ParameterError() = default;
 
 }  // namespace strata

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 
@@ -98,11 +99,107 @@ TEST(ModelFileErrors, EveryGrounderRefusesBadFiles) {
     const std::string plugin = load_error(reader.get(), bad);
     EXPECT_NE(plugin.find("was written by grounder"), std::string::npos) << plugin;
 
-    EXPECT_NE(load_error(reader.get(), dir.path() / "missing.model").find("cannot open"),
-              std::string::npos);
+    const std::string missing = load_error(reader.get(), dir.path() / "missing.model");
+    EXPECT_NE(missing.find((dir.path() / "missing.model").string() +
+                           ": cannot read the model file: no such file"),
+              std::string::npos)
+        << missing;
+    // Issue 11 item 16: a folder given as the model path is named, with what it is.
+    const std::string folder = load_error(reader.get(), dir.path());
+    EXPECT_NE(folder.find(dir.path().string() + ": cannot read the model file: it is a directory"),
+              std::string::npos)
+        << folder;
     // After all the failures the reader still holds the good model it loaded first.
     EXPECT_TRUE(reader->trained());
   }
+}
+
+// The container's plugin name and format version, to rewrite a payload with a valid checksum.
+std::pair<std::string, std::uint32_t> container_of(const std::string& bytes) {
+  const std::string header = bytes.substr(8);  // BinaryReader keeps a reference
+  BinaryReader reader(header);
+  reader.u32();
+  std::string plugin = reader.str();
+  return {plugin, reader.u32()};
+}
+
+// A trained `name` model with its third layer size (u32 tokenizer, u32 max_length, then
+// vocabulary, embedding, and gru for Single-RNN / Multi-RNN or hidden1 for Multi-NN) set to 2^24,
+// rewritten with a valid checksum. 2^24 passes the plausibility bound and made the network
+// allocate gigabytes before the parameters were read.
+fs::path write_huge_layer_model(PluginLoader* loader, const std::string& name,
+                                const fs::path& directory) {
+  const fs::path good = directory / (name + ".model");
+  PluginPtr<Grounder> trained = make_grounder(loader, name);
+  trained->train(small_data(), TrainOptions{});
+  trained->save(good);
+  const auto [plugin, version] = container_of(read_bytes(good));
+  std::string payload = read_model_file(good, plugin, version);
+  const std::size_t third_size = 16;
+  const std::uint32_t huge = 1u << 24;
+  for (int i = 0; i < 4; ++i) payload[third_size + i] = static_cast<char>((huge >> (8 * i)) & 0xff);
+  const fs::path bad = directory / (name + "_huge.model");
+  write_model_file(bad, plugin, version, payload);
+  return bad;
+}
+
+TEST(ModelFileErrors, Issue11Item8HugeLayerSizeWithAValidChecksumIsRefusedBeforeAllocating) {
+  PluginLoader loader;
+  const TempDir dir;
+  for (const std::string& name : installed_grounders(&loader)) {
+    if (name == "ibm2" || name == "keyword") continue;  // no layer sizes in their payloads
+    SCOPED_TRACE("grounder " + name);
+    const fs::path bad = write_huge_layer_model(&loader, name, dir.path());
+    const std::string field = name == "multi_nn" ? "hidden1" : "gru";
+    // In a child with a bounded address space, so a regression fails with bad_alloc instead of
+    // taking the machine's memory.
+    EXPECT_EXIT(
+        {
+          struct rlimit limit {};
+          limit.rlim_cur = limit.rlim_max = rlim_t{3} << 30;
+          setrlimit(RLIMIT_AS, &limit);
+          PluginPtr<Grounder> reader = make_grounder(&loader, name);
+          const std::string message = load_error(reader.get(), bad);
+          std::fprintf(stderr, "%s\n", message.c_str());
+          std::_Exit(message.rfind(bad.string() + ": ", 0) == 0 ? 0 : 1);
+        },
+        ::testing::ExitedWithCode(0),
+        field +
+            " = 16777216 need [0-9]+ bytes of float32 weights .*, but only [0-9]+ bytes follow "
+            "in the file");
+  }
+}
+
+TEST(ModelFileErrors, Issue11Item8AnErrorAPluginThrewOutlivesThePlugin) {
+  // `strata run` printed the huge-layer error, then crashed (SIGSEGV) destroying it: the
+  // plugin whose code constructed it was unloaded by then, and with it the error's destructor.
+  {
+    PluginLoader probe;
+    if (!testing::grounder_is_built(&probe, "single_rnn")) GTEST_SKIP() << "no single_rnn";
+  }
+  const TempDir dir;
+  EXPECT_EXIT(
+      {
+        std::exception_ptr error;
+        {
+          PluginLoader loader;
+          const fs::path bad = write_huge_layer_model(&loader, "single_rnn", dir.path());
+          PluginPtr<Grounder> reader = make_grounder(&loader, "single_rnn");
+          try {
+            reader->load(bad);
+          } catch (...) {
+            error = std::current_exception();
+          }
+        }  // the grounder and the loader (and its libraries) are gone
+        try {
+          std::rethrow_exception(error);
+        } catch (const ModelFileError& caught) {
+          std::fprintf(stderr, "%s\n", caught.what());
+        }
+        error = nullptr;  // destroys the error
+        std::_Exit(0);
+      },
+      ::testing::ExitedWithCode(0), "layer sizes embedding = 30 and gru = 16777216");
 }
 
 TEST(ModelFileErrors, FailedWriteLeavesTheOldFile) {

@@ -26,7 +26,7 @@ struct ParameterSpec {
   ParameterType type = ParameterType::kString;
   std::string description;
   std::optional<ParameterValue> default_value;  ///< none = required
-  std::optional<double> minimum;                ///< kInt / kDouble
+  std::optional<double> minimum;                ///< kInt / kDouble; kString: least length
   std::optional<double> maximum;
   std::vector<std::string> choices;  ///< kString; empty = any
 
@@ -58,6 +58,9 @@ using ParameterSchema = std::vector<ParameterSpec>;
 class STRATA_EXPORT ParameterError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  // Out of line: the vtable and destructor live in the SDK, so an error a plugin threw
+  // can be destroyed after the plugin is unloaded.
+  ~ParameterError() override;
 };
 
 /// Validated parameter values: every schema entry present (defaults filled in).
