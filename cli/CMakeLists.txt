@@ -14,10 +14,4 @@ if(STRATA_WITH_BENCHMARKS)
   find_package(benchmark REQUIRED)
   target_link_libraries(strata_cli PRIVATE benchmark::benchmark)
 endif()
-if(STRATA_WITH_DDS)
-  # `strata send/watch/bench bridge` talk DDS directly through the bridge's client library
-  # (plugins/bridges/dds); `strata serve` only loads the bridge plugin.
-  target_link_libraries(strata_cli PRIVATE strata_dds_client)
-  target_compile_definitions(strata_cli PRIVATE STRATA_HAVE_DDS=1)
-endif()
 install(TARGETS strata_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

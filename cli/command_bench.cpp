@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli_command.hpp"
+#include "external_commands.hpp"
 
 namespace strata::cli {
 
@@ -21,14 +22,25 @@ std::string bench_usage() {
   for (const auto& [name, command] : bench_registry()) {
     usage += "  " + name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') + command.summary + "\n";
   }
+  // External benchmarks: `strata-bench-NAME` programs (e.g. the DDS bridge's `bridge`).
+  for (const auto& [program_name, program] : external_commands()) {
+    if (program_name.rfind("bench-", 0) != 0) continue;
+    const std::string name = program_name.substr(6);
+    if (bench_registry().count(name)) continue;
+    usage += "  " + name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') + "(" +
+             program.string() + ")\n";
+  }
   return usage + "\n`strata bench <benchmark> --help` shows its options.";
 }
 
 int run_bench(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError{"which benchmark?"};
-  const auto it = bench_registry().find(args[0]);
-  if (it == bench_registry().end()) throw UsageError{"unknown benchmark '" + args[0] + "'"};
+  if (args.empty()) throw UsageError{"which benchmark?\n\n" + bench_usage()};
   const std::vector<std::string> rest(args.begin() + 1, args.end());
+  const auto it = bench_registry().find(args[0]);
+  if (it == bench_registry().end()) {
+    if (const auto program = find_external_command("bench-" + args[0])) return run_external(*program, rest);
+    throw UsageError{"unknown benchmark '" + args[0] + "'\n\n" + bench_usage()};
+  }
   if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
     std::cout << it->second.usage << "\n";
     return 0;

@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli_command.hpp"
+#include "strata/evaluation/statistics.hpp"
 #include "strata/runtime/session.hpp"
 
 namespace strata::cli {
@@ -73,39 +75,47 @@ struct TaskResult {
   BodyPose final_pose;
 };
 
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double position = fraction * (values.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(position);
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (position - below) * (values[above] - values[below]);
-}
+struct SimBenchOptions {
+  std::string world;
+  long long trials = 1;
+  bool json_output = false;
+  std::string body_id;
+  std::string planner_id;
+  std::optional<double> noise;
+};
 
-int run_bench_sim(const std::vector<std::string>& args) {
+SimBenchOptions parse_options(const std::vector<std::string>& args) {
   const Arguments arguments(args, {"--trials", "--noise", "--planner", "--body"}, {"--json"});
   if (arguments.positionals().size() > 1) throw UsageError{"at most one world file"};
-  const std::string world = arguments.positionals().empty() ? "worlds/cleanup_turtlebot.yaml"
-                                                            : arguments.positionals()[0];
-  const long long trials = arguments.integer("--trials", 1);
-  if (trials < 1) throw UsageError{"--trials must be at least 1"};
-  const bool json_output = arguments.has("--json");
+  SimBenchOptions options;
+  options.world = arguments.positionals().empty() ? "worlds/cleanup_turtlebot.yaml"
+                                                  : arguments.positionals()[0];
+  options.trials = arguments.integer("--trials", 1);
+  if (options.trials < 1) throw UsageError{"--trials must be at least 1"};
+  options.json_output = arguments.has("--json");
+  options.body_id = arguments.value("--body");
+  options.planner_id = arguments.value("--planner");
+  if (arguments.has("--noise")) options.noise = arguments.number("--noise", 0.0);
+  return options;
+}
 
+// Runs every attested goal once per trial (trial t with body seed t); prints a line per task
+// unless the output is JSON. `body_id` is set to the body instance that ran.
+std::vector<TaskResult> run_tasks(const SimBenchOptions& options, std::string* body_id) {
   std::vector<TaskResult> results;
-  std::string body_id;
-  for (long long trial = 0; trial < trials; ++trial) {
-    SessionOptions options;
-    options.body_id = arguments.value("--body");
-    options.train_missing_model = false;  // goals only: no grounder needed
-    options.body_overrides["seed"] = ParameterValue(static_cast<std::int64_t>(trial));
-    if (arguments.has("--noise"))
-      options.body_overrides["odometry_noise"] = ParameterValue(arguments.number("--noise", 0.0));
-    const std::unique_ptr<Session> session = Session::open(world, options);
+  for (long long trial = 0; trial < options.trials; ++trial) {
+    SessionOptions session_options;
+    session_options.body_id = options.body_id;
+    session_options.train_missing_model = false;  // goals only: no grounder needed
+    session_options.body_overrides["seed"] = ParameterValue(static_cast<std::int64_t>(trial));
+    if (options.noise)
+      session_options.body_overrides["odometry_noise"] = ParameterValue(*options.noise);
+    const std::unique_ptr<Session> session = Session::open(options.world, session_options);
     for (const std::string& goal : kAttestedGoals) {
       session->reset();
       RunRequest request;
       request.goal = goal;
-      request.planner_id = arguments.value("--planner");
+      request.planner_id = options.planner_id;
       const auto start = std::chrono::steady_clock::now();
       const RunReport report = session->run(request);
       TaskResult result;
@@ -119,9 +129,9 @@ int run_bench_sim(const std::vector<std::string>& args) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       result.telemetry = report.telemetry;
       result.final_pose = report.final_pose;
-      body_id = report.body_id;
+      *body_id = report.body_id;
       results.push_back(result);
-      if (!json_output) {
+      if (!options.json_output) {
         std::printf("%-66s %-3s steps %3d  sim %6.1f s  wall %6.3f s  prim %3.0f/%3.0f%s%s\n",
                     goal.c_str(), result.reached ? "ok" : "NO", result.steps,
                     value_or(result.telemetry, "sim_s"), result.wall_s,
@@ -132,112 +142,161 @@ int run_bench_sim(const std::vector<std::string>& args) {
       }
     }
   }
+  return results;
+}
 
+// The figures over all tasks, and whether they meet the floors.
+struct SimSummary {
+  double sim_s = 0.0;
+  double body_wall_s = 0.0;
   double body_cpu_s = 0.0;
-  double sim_s = 0.0, body_wall_s = 0.0, primitives = 0.0, within = 0.0, error_sum = 0.0,
-         error_max = 0.0;
-  double heading_max = 0.0, succeeded_total = 0.0;
-  int navigation = 0, navigation_reached = 0, blocks = 0, blocks_reached = 0;
+  double primitives = 0.0;
+  double within = 0.0;
+  double mean_error = 0.0;
+  double error_max = 0.0;
+  double heading_max = 0.0;
+  int navigation = 0;
+  int navigation_reached = 0;
+  int blocks = 0;
+  int blocks_reached = 0;
+  double task_wall_p50 = 0.0;
+  double task_wall_max = 0.0;
+  double headline_wall = 0.0;  // worst trial of kHeadlineGoal
+  double real_time_factor = 0.0;
+  double primitive_rate = 0.0;
+  double navigation_rate = 0.0;
+  double block_rate = 0.0;
+  bool floors_met = false;
+};
+
+SimSummary summarise(const std::vector<TaskResult>& results) {
+  SimSummary summary;
+  double error_sum = 0.0;
+  double succeeded_total = 0.0;
   std::vector<double> walls, headline_walls;
   for (const TaskResult& result : results) {
-    sim_s += value_or(result.telemetry, "sim_s");
-    body_wall_s += value_or(result.telemetry, "wall_s");
-    body_cpu_s += value_or(result.telemetry, "cpu_s");
+    summary.sim_s += value_or(result.telemetry, "sim_s");
+    summary.body_wall_s += value_or(result.telemetry, "wall_s");
+    summary.body_cpu_s += value_or(result.telemetry, "cpu_s");
     const double task_primitives = value_or(result.telemetry, "primitives");
-    primitives += task_primitives;
-    within += value_or(result.telemetry, "primitives_within_tolerance");
+    summary.primitives += task_primitives;
+    summary.within += value_or(result.telemetry, "primitives_within_tolerance");
     const double succeeded = task_primitives - value_or(result.telemetry, "primitive_failures");
     error_sum += value_or(result.telemetry, "end_position_error_mean_m") * succeeded;
     succeeded_total += succeeded;
-    error_max = std::max(error_max, value_or(result.telemetry, "end_position_error_max_m"));
-    heading_max = std::max(heading_max, value_or(result.telemetry, "end_heading_error_max_rad"));
+    summary.error_max =
+        std::max(summary.error_max, value_or(result.telemetry, "end_position_error_max_m"));
+    summary.heading_max =
+        std::max(summary.heading_max, value_or(result.telemetry, "end_heading_error_max_rad"));
     walls.push_back(result.wall_s);
     if (result.goal == kHeadlineGoal) headline_walls.push_back(result.wall_s);
     if (is_block_goal(result.goal)) {
-      ++blocks;
-      blocks_reached += result.reached ? 1 : 0;
+      ++summary.blocks;
+      summary.blocks_reached += result.reached ? 1 : 0;
     } else {
-      ++navigation;
-      navigation_reached += result.reached ? 1 : 0;
+      ++summary.navigation;
+      summary.navigation_reached += result.reached ? 1 : 0;
     }
   }
-  const double mean_error = succeeded_total > 0.0 ? error_sum / succeeded_total : 0.0;
-  const double real_time_factor = body_wall_s > 0.0 ? sim_s / body_wall_s : 0.0;
-  const double primitive_rate = primitives > 0.0 ? within / primitives : 0.0;
-  const double navigation_rate =
-      navigation > 0 ? static_cast<double>(navigation_reached) / navigation : 0.0;
-  const double block_rate = blocks > 0 ? static_cast<double>(blocks_reached) / blocks : 0.0;
-  const double headline_wall = headline_walls.empty() ? 0.0 : percentile(headline_walls, 1.0);
-  const bool floors_met = real_time_factor >= 100.0 && !headline_walls.empty() &&
-                          headline_wall <= 5.0 && primitive_rate >= 0.99 &&
-                          navigation_rate == 1.0 && block_rate >= 0.95;
+  summary.mean_error = succeeded_total > 0.0 ? error_sum / succeeded_total : 0.0;
+  summary.real_time_factor = summary.body_wall_s > 0.0 ? summary.sim_s / summary.body_wall_s : 0.0;
+  summary.primitive_rate = summary.primitives > 0.0 ? summary.within / summary.primitives : 0.0;
+  summary.navigation_rate =
+      summary.navigation > 0 ? static_cast<double>(summary.navigation_reached) / summary.navigation
+                             : 0.0;
+  summary.block_rate =
+      summary.blocks > 0 ? static_cast<double>(summary.blocks_reached) / summary.blocks : 0.0;
+  summary.task_wall_p50 = walls.empty() ? 0.0 : percentile(walls, 50);
+  summary.task_wall_max = walls.empty() ? 0.0 : percentile(walls, 100);
+  summary.headline_wall = headline_walls.empty() ? 0.0 : percentile(headline_walls, 100);
+  summary.floors_met = summary.real_time_factor >= 100.0 && !headline_walls.empty() &&
+                       summary.headline_wall <= 5.0 && summary.primitive_rate >= 0.99 &&
+                       summary.navigation_rate == 1.0 && summary.block_rate >= 0.95;
+  return summary;
+}
 
-  if (json_output) {
-    nlohmann::json json;
-    json["world"] = world;
-    json["body"] = body_id;
-    json["trials"] = trials;
-    json["tasks"] = nlohmann::json::array();
-    for (const TaskResult& result : results) {
-      json["tasks"].push_back({{"goal", result.goal},
-                               {"trial", result.trial},
-                               {"reached", result.reached},
-                               {"failure", result.failure},
-                               {"steps", result.steps},
-                               {"replans", result.replans},
-                               {"wall_s", result.wall_s},
-                               {"telemetry", result.telemetry},
-                               {"final_pose",
-                                {{"x_m", result.final_pose.x_m},
-                                 {"y_m", result.final_pose.y_m},
-                                 {"yaw_rad", result.final_pose.yaw_rad}}}});
-    }
-    json["summary"] = {{"sim_s", sim_s},
-                       {"body_wall_s", body_wall_s},
-                       {"real_time_factor", real_time_factor},
-                       {"body_cpu_s", body_cpu_s},
-                       {"cpu_real_time_factor", body_cpu_s > 0.0 ? sim_s / body_cpu_s : 0.0},
-                       {"task_wall_s_p50", percentile(walls, 0.5)},
-                       {"task_wall_s_max", percentile(walls, 1.0)},
-                       {"headline_goal", kHeadlineGoal},
-                       {"headline_wall_s_max", headline_wall},
-                       {"primitives", primitives},
-                       {"primitive_within_tolerance_rate", primitive_rate},
-                       {"end_position_error_mean_m", mean_error},
-                       {"end_position_error_max_m", error_max},
-                       {"end_heading_error_max_rad", heading_max},
-                       {"navigation_reached_rate", navigation_rate},
-                       {"block_reached_rate", block_rate},
-                       {"floors_met", floors_met}};
-    std::cout << json.dump(2) << "\n";
-  } else {
-    std::printf("\nbody %s, %lld trial(s) of %zu goals\n", body_id.c_str(), trials,
-                kAttestedGoals.size());
-    std::printf(
-        "  simulated %.1f s in %.3f s of body wall time: real-time factor %.0fx   (floor >= "
-        "100x)\n",
-        sim_s, body_wall_s, real_time_factor);
-    if (body_cpu_s > 0.0) {
-      std::printf(
-          "  CPU time of the body's thread %.3f s: %.0fx real time (wall time also counts other "
-          "processes' load)\n",
-          body_cpu_s, sim_s / body_cpu_s);
-    }
-    std::printf("  wall time per task (plan + execute): p50 %.3f s, max %.3f s\n",
-                percentile(walls, 0.5), percentile(walls, 1.0));
-    std::printf("  '%s': %.3f s wall (worst trial)   (floor <= 5 s)\n", kHeadlineGoal.c_str(),
-                headline_wall);
-    std::printf("  primitives within tolerance: %.0f / %.0f = %.2f %%   (floor >= 99 %%)\n", within,
-                primitives, 100.0 * primitive_rate);
-    std::printf("  end-pose error: mean %.4f m, max %.4f m, max heading %.4f rad\n", mean_error,
-                error_max, heading_max);
-    std::printf("  navigation goals reached: %d / %d = %.0f %%   (floor 100 %%)\n",
-                navigation_reached, navigation, 100.0 * navigation_rate);
-    std::printf("  block goals reached: %d / %d = %.1f %%   (floor >= 95 %%)\n", blocks_reached,
-                blocks, 100.0 * block_rate);
-    std::printf("  floors %s\n", floors_met ? "met" : "NOT met");
+nlohmann::json sim_json(const SimBenchOptions& options, const std::string& body_id,
+                        const std::vector<TaskResult>& results, const SimSummary& summary) {
+  nlohmann::json json;
+  json["world"] = options.world;
+  json["body"] = body_id;
+  json["trials"] = options.trials;
+  json["tasks"] = nlohmann::json::array();
+  for (const TaskResult& result : results) {
+    json["tasks"].push_back({{"goal", result.goal},
+                             {"trial", result.trial},
+                             {"reached", result.reached},
+                             {"failure", result.failure},
+                             {"steps", result.steps},
+                             {"replans", result.replans},
+                             {"wall_s", result.wall_s},
+                             {"telemetry", result.telemetry},
+                             {"final_pose",
+                              {{"x_m", result.final_pose.x_m},
+                               {"y_m", result.final_pose.y_m},
+                               {"yaw_rad", result.final_pose.yaw_rad}}}});
   }
-  return floors_met ? 0 : 1;
+  json["summary"] = {
+      {"sim_s", summary.sim_s},
+      {"body_wall_s", summary.body_wall_s},
+      {"real_time_factor", summary.real_time_factor},
+      {"body_cpu_s", summary.body_cpu_s},
+      {"cpu_real_time_factor", summary.body_cpu_s > 0.0 ? summary.sim_s / summary.body_cpu_s : 0.0},
+      {"task_wall_s_p50", summary.task_wall_p50},
+      {"task_wall_s_max", summary.task_wall_max},
+      {"headline_goal", kHeadlineGoal},
+      {"headline_wall_s_max", summary.headline_wall},
+      {"primitives", summary.primitives},
+      {"primitive_within_tolerance_rate", summary.primitive_rate},
+      {"end_position_error_mean_m", summary.mean_error},
+      {"end_position_error_max_m", summary.error_max},
+      {"end_heading_error_max_rad", summary.heading_max},
+      {"navigation_reached_rate", summary.navigation_rate},
+      {"block_reached_rate", summary.block_rate},
+      {"floors_met", summary.floors_met}};
+  return json;
+}
+
+void print_summary(const SimBenchOptions& options, const std::string& body_id,
+                   const SimSummary& summary) {
+  std::printf("\nbody %s, %lld trial(s) of %zu goals\n", body_id.c_str(), options.trials,
+              kAttestedGoals.size());
+  std::printf(
+      "  simulated %.1f s in %.3f s of body wall time: real-time factor %.0fx   (floor >= "
+      "100x)\n",
+      summary.sim_s, summary.body_wall_s, summary.real_time_factor);
+  if (summary.body_cpu_s > 0.0) {
+    std::printf(
+        "  CPU time of the body's thread %.3f s: %.0fx real time (wall time also counts other "
+        "processes' load)\n",
+        summary.body_cpu_s, summary.sim_s / summary.body_cpu_s);
+  }
+  std::printf("  wall time per task (plan + execute): p50 %.3f s, max %.3f s\n",
+              summary.task_wall_p50, summary.task_wall_max);
+  std::printf("  '%s': %.3f s wall (worst trial)   (floor <= 5 s)\n", kHeadlineGoal.c_str(),
+              summary.headline_wall);
+  std::printf("  primitives within tolerance: %.0f / %.0f = %.2f %%   (floor >= 99 %%)\n",
+              summary.within, summary.primitives, 100.0 * summary.primitive_rate);
+  std::printf("  end-pose error: mean %.4f m, max %.4f m, max heading %.4f rad\n",
+              summary.mean_error, summary.error_max, summary.heading_max);
+  std::printf("  navigation goals reached: %d / %d = %.0f %%   (floor 100 %%)\n",
+              summary.navigation_reached, summary.navigation, 100.0 * summary.navigation_rate);
+  std::printf("  block goals reached: %d / %d = %.1f %%   (floor >= 95 %%)\n",
+              summary.blocks_reached, summary.blocks, 100.0 * summary.block_rate);
+  std::printf("  floors %s\n", summary.floors_met ? "met" : "NOT met");
+}
+
+int run_bench_sim(const std::vector<std::string>& args) {
+  const SimBenchOptions options = parse_options(args);
+  std::string body_id;
+  const std::vector<TaskResult> results = run_tasks(options, &body_id);
+  const SimSummary summary = summarise(results);
+  if (options.json_output) {
+    std::cout << sim_json(options, body_id, results, summary).dump(2) << "\n";
+  } else {
+    print_summary(options, body_id, summary);
+  }
+  return summary.floors_met ? 0 : 1;
 }
 
 const BenchRegistration registration(

@@ -9,6 +9,7 @@
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/runtime/session.hpp"
 #include "strata/runtime/world_config.hpp"
+#include "strata/velocity_commands.hpp"
 
 namespace strata::cli {
 namespace {
@@ -18,7 +19,7 @@ constexpr const char* kUsage =
     "  Runs the world with its bridge until stopped (Ctrl-C / SIGTERM). Commands arrive as\n"
     "  ROS 2 std_msgs/String on /strata/command (DDS rt/strata/command) or as\n"
     "  strata_msgs/CommandRequest on /strata/request; results, statuses and poses go out on\n"
-    "  /strata/result, /strata/status and /strata/pose (and /cmd_vel for the Turtlebot).\n"
+    "  /strata/result, /strata/status and /strata/pose (and /cmd_vel for a body driving a base).\n"
     "\n"
     "  --bridge ID          a bridge ID of the world (default: the world's default, else plugin "
     "dds)\n"
@@ -108,17 +109,6 @@ int run_serve(const std::vector<std::string>& args) {
       begin = end + 1;
     }
   }
-  // The Turtlebot's velocity commands go out on /cmd_vel unless the world says otherwise.
-  const std::string body_id =
-      session_options.body_id.empty() ? config.default_body : session_options.body_id;
-  const bool turtlebot =
-      config.bodies.count(body_id) && config.bodies.at(body_id).plugin == "turtlebot";
-  const bool has_cmd_vel =
-      std::any_of(info.schema.begin(), info.schema.end(),
-                  [](const ParameterSpec& spec) { return spec.name == "publish_cmd_vel"; });
-  if (turtlebot && has_cmd_vel && !parameters.count("publish_cmd_vel"))
-    parameters["publish_cmd_vel"] = true;
-
   const ParameterValues values = ParameterValues::validate(info.schema, parameters);
   PluginContext context;
   context.instance_id = bridge_config.id;
@@ -127,6 +117,10 @@ int run_serve(const std::vector<std::string>& args) {
   context.map = &config.map;
   PluginPtr<Bridge> bridge = session->loader().instantiate_as<Bridge>(
       PluginKind::kBridge, bridge_config.plugin, parameters, context);
+  // A body that drives a base by velocity has its commands forwarded by a bridge that can.
+  if (auto* forwarding = dynamic_cast<ForwardsBaseVelocity*>(bridge.get());
+      forwarding != nullptr && commands_base_velocity(session->body()))
+    forwarding->forward_base_velocity();
 
   CommandServerOptions options;
   if (values.has("queue_depth"))

@@ -1,98 +1,28 @@
-// The `strata` program: dispatches to the registered subcommands.
-#include <exception>
+// The `strata` program: dispatches to the built-in subcommands, else to a `strata-<name>`
+// program (external_commands.hpp).
 #include <iostream>
 
 #include "cli_command.hpp"
-
-namespace strata::cli {
-
-std::map<std::string, Command>& registry() {
-  static std::map<std::string, Command> commands;
-  return commands;
-}
-
-Registration::Registration(const std::string& name, Command command) {
-  registry()[name] = std::move(command);
-}
-
-Arguments::Arguments(const std::vector<std::string>& args, const std::vector<std::string>& value_flags,
-                     const std::vector<std::string>& bool_flags) {
-  const auto contains = [](const std::vector<std::string>& list, const std::string& item) {
-    for (const std::string& entry : list) {
-      if (entry == item) return true;
-    }
-    return false;
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg.size() > 2 && arg.rfind("--", 0) == 0) {
-      std::string name = arg;
-      std::string inline_value;
-      bool has_inline = false;
-      if (const std::size_t eq = arg.find('='); eq != std::string::npos) {
-        name = arg.substr(0, eq);
-        inline_value = arg.substr(eq + 1);
-        has_inline = true;
-      }
-      if (contains(value_flags, name)) {
-        if (has_inline) {
-          values_[name] = inline_value;
-        } else if (i + 1 < args.size()) {
-          values_[name] = args[++i];
-        } else {
-          throw UsageError{name + " needs a value"};
-        }
-      } else if (contains(bool_flags, name) && !has_inline) {
-        values_[name] = "true";
-      } else {
-        throw UsageError{"unknown option " + name};
-      }
-    } else {
-      positionals_.push_back(arg);
-    }
-  }
-}
-
-bool Arguments::has(const std::string& flag) const { return values_.count(flag) != 0; }
-
-std::string Arguments::value(const std::string& flag, const std::string& fallback) const {
-  const auto it = values_.find(flag);
-  return it == values_.end() ? fallback : it->second;
-}
-
-long long Arguments::integer(const std::string& flag, long long fallback) const {
-  if (!has(flag)) return fallback;
-  const std::string text = value(flag);
-  try {
-    std::size_t used = 0;
-    const long long parsed = std::stoll(text, &used);
-    if (used == text.size()) return parsed;
-  } catch (const std::exception&) {
-  }
-  throw UsageError{flag + ": expected an integer, got '" + text + "'"};
-}
-
-double Arguments::number(const std::string& flag, double fallback) const {
-  if (!has(flag)) return fallback;
-  const std::string text = value(flag);
-  try {
-    std::size_t used = 0;
-    const double parsed = std::stod(text, &used);
-    if (used == text.size()) return parsed;
-  } catch (const std::exception&) {
-  }
-  throw UsageError{flag + ": expected a number, got '" + text + "'"};
-}
-
-}  // namespace strata::cli
+#include "external_commands.hpp"
 
 namespace {
+
+std::string padded(const std::string& name) {
+  return name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ');
+}
 
 int print_help() {
   std::cout << "usage: strata <command> [options]\n\ncommands:\n";
   for (const auto& [name, command] : strata::cli::registry()) {
-    std::cout << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') << command.summary
-              << "\n";
+    std::cout << "  " << padded(name) << command.summary << "\n";
+  }
+  bool first = true;
+  for (const auto& [name, program] : strata::cli::external_commands()) {
+    // `strata-bench-NAME` programs are benchmarks: `strata bench` lists them.
+    if (strata::cli::registry().count(name) || name.rfind("bench-", 0) == 0) continue;
+    if (first) std::cout << "\nexternal commands (strata-<name> programs):\n";
+    first = false;
+    std::cout << "  " << padded(name) << program.string() << "\n";
   }
   std::cout << "\n`strata help <command>` shows a command's options.\n";
   return 0;
@@ -109,23 +39,19 @@ int main(int argc, char** argv) {
         std::cout << it->second.usage << "\n";
         return 0;
       }
+      if (const auto program = strata::cli::find_external_command(args[1]))
+        return strata::cli::run_external(*program, {"--help"});
     }
     return args.empty() ? (print_help(), 2) : print_help();
   }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
   const auto it = strata::cli::registry().find(args[0]);
   if (it == strata::cli::registry().end()) {
+    if (const auto program = strata::cli::find_external_command(args[0]))
+      return strata::cli::run_external(*program, rest);
     std::cerr << "strata: unknown command '" << args[0] << "'\n";
     print_help();
     return 2;
   }
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  try {
-    return it->second.run(rest);
-  } catch (const strata::cli::UsageError& error) {
-    std::cerr << "strata " << args[0] << ": " << error.message << "\n\n" << it->second.usage << "\n";
-    return 2;
-  } catch (const std::exception& error) {
-    std::cerr << "strata " << args[0] << ": error: " << error.what() << "\n";
-    return 1;
-  }
+  return strata::cli::run_command(args[0], it->second, rest);
 }

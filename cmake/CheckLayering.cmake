@@ -42,8 +42,6 @@ foreach(dir ${plugin_include_dirs})
 endforeach()
 
 set(violations 0)
-# Known offenders, moving out (the DDS client commands go into the DDS plugin folder).
-set(known_exceptions cli/command_send.cpp cli/command_watch.cpp cli/command_bench_bridge.cpp)
 
 # Reports one include of <file> unless allowed; the line number is looked up only then.
 function(report file include reason)
@@ -53,9 +51,6 @@ function(report file include reason)
   list(LENGTH newlines line)
   math(EXPR line "${line} + 1")
   file(RELATIVE_PATH shown "${SOURCE_DIR}" "${file}")
-  if(shown IN_LIST known_exceptions)
-    return()
-  endif()
   message("${shown}:${line}: #include \"${include}\": ${reason}")
   math(EXPR count "${violations} + 1")
   set(violations ${count} PARENT_SCOPE)

@@ -1,12 +1,16 @@
 # The SDK: plugin interfaces, core value types and the helpers every plugin may use.
 add_library(strata_sdk SHARED
+  src/command_line.cpp
+  src/executable_dir.cpp
   src/goal.cpp
   src/interfaces.cpp
   src/model_file.cpp
+  src/parallel_for.cpp
   src/parameters.cpp
   src/py_random.cpp
   src/text.cpp
-  src/value_types.cpp)
+  src/value_types.cpp
+  src/velocity_commands.cpp)
 add_library(strata::sdk ALIAS strata_sdk)
 target_include_directories(strata_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

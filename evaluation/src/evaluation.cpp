@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include "strata/parallel_for.hpp"
+
 namespace strata {
 
 namespace {
@@ -44,33 +46,6 @@ void check_order_matches(const Corpus& corpus,
       seen[row] = 1;
     }
   }
-}
-
-// Runs `count` jobs on `threads` threads; rethrows the first failure after all have stopped.
-void run_parallel(int count, int threads, const std::function<void(int)>& job) {
-  const int workers =
-      std::max(1, std::min(count, threads > 0 ? threads
-                                              : static_cast<int>(std::max(
-                                                    1U, std::thread::hardware_concurrency()))));
-  std::atomic<int> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto worker = [&]() {
-    for (int index = next++; index < count; index = next++) {
-      try {
-        job(index);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = count;  // stop handing out work
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < workers; ++i) pool.emplace_back(worker);
-  worker();
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
 }
 
 struct ValidationItem {
@@ -112,6 +87,22 @@ void score_items(const Grounder& grounder, const std::vector<ValidationItem>& it
   fold->level_accuracy = items.empty() ? 0.0 : static_cast<double>(level_hits) / items.size();
   fold->reward_accuracy = items.empty() ? 0.0 : static_cast<double>(reward_hits) / items.size();
   fold->ground_s = seconds_since(start);
+}
+
+// One run of a protocol: a fresh grounder trained on `data` (seeded by the trial, one thread:
+// the runs are the parallel unit), then scored on `items`.
+void train_and_score(const GrounderFactory& make_grounder, const TrainingData& data,
+                     const std::vector<ValidationItem>& items, const EvaluationOptions& options,
+                     const int trial, const bool compare_level, FoldResult* fold) {
+  PluginPtr<Grounder> grounder = make_grounder();
+  if (!grounder) throw std::runtime_error("evaluation: the grounder factory returned nothing");
+  TrainOptions train_options;
+  train_options.seed = options.seed + static_cast<std::uint64_t>(trial);
+  train_options.threads = 1;
+  const auto train_start = Clock::now();
+  grounder->train(data, train_options);
+  fold->train_s = seconds_since(train_start);
+  score_items(*grounder, items, compare_level, options.keep_predictions, fold);
 }
 
 void summarise_trials(EvaluationResult* result) {
@@ -219,6 +210,37 @@ void single_rnn_split(const std::vector<TrainingExample>& train_level_examples,
   if (!eval_rows->empty()) eval_rows->pop_back();
 }
 
+// Per level: the rows in `level_order` usable across levels (single steps and doors dropped: no
+// equivalent elsewhere), and the level's candidate inventory without single steps (L0 condensed
+// to 15). A level with fewer than 10 usable rows is a CorpusError.
+void cross_level_rows(const Corpus& corpus,
+                      const std::array<std::vector<std::size_t>, kNumLevels>& level_order,
+                      std::array<std::vector<std::size_t>, kNumLevels>* rows_in_order,
+                      std::array<LabelInventory, kNumLevels>* inventories) {
+  for (int level = 0; level < kNumLevels; ++level) {
+    const CorpusLevel& data = corpus.levels[level];
+    for (const std::size_t row : level_order[level]) {
+      const std::string& label = data.examples[row].label;
+      bool everywhere = true;
+      for (int target = 0; target < kNumLevels; ++target) {
+        everywhere = everywhere && !map_label_to_level(label, static_cast<Level>(target)).empty();
+      }
+      if (everywhere && !is_step_label(label)) (*rows_in_order)[level].push_back(row);
+    }
+    for (const std::string& command : data.commands) {
+      if (!is_step_label(command))
+        (*inventories)[level].classes.emplace_back(static_cast<Level>(level), command);
+    }
+    if ((*rows_in_order)[level].size() < 10) {
+      throw CorpusError(
+          "corpus " + corpus.directory.string() + ": level " +
+          to_string(static_cast<Level>(level)) + " has " +
+          std::to_string((*rows_in_order)[level].size()) +
+          " rows usable across levels; the cross-level protocol needs at least 10 per level");
+    }
+  }
+}
+
 }  // namespace
 
 std::string to_string(CrossLevelArrangement arrangement) {
@@ -267,7 +289,7 @@ EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& or
   }
   ProgressCounter progress(options.progress,
                            static_cast<std::int64_t>(options.trials) * options.folds);
-  run_parallel(options.trials * options.folds, options.threads, [&](int job) {
+  parallel_for(options.trials * options.folds, options.threads, [&](int job) {
     const int trial = job / options.folds;
     const int fold_index = job % options.folds;
     TrainingData data;
@@ -288,15 +310,7 @@ EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& or
     }
     FoldResult& fold = result.trials[trial].folds[fold_index];
     fold.fold = fold_index;
-    PluginPtr<Grounder> grounder = make_grounder();
-    if (!grounder) throw std::runtime_error("evaluation: the grounder factory returned nothing");
-    TrainOptions train_options;
-    train_options.seed = options.seed + static_cast<std::uint64_t>(trial);
-    train_options.threads = 1;  // the folds are the parallel unit
-    const auto train_start = Clock::now();
-    grounder->train(data, train_options);
-    fold.train_s = seconds_since(train_start);
-    score_items(*grounder, items, true, options.keep_predictions, &fold);
+    train_and_score(make_grounder, data, items, options, trial, true, &fold);
     progress.step();
   });
   summarise_trials(&result);
@@ -325,32 +339,9 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
   }
   const auto& level_order = single_rnn ? file_order : use_fig4 ? order.fig4_ibm2 : order.fig5;
 
-  // Per level: the rows in order (single steps and doors dropped: no equivalent elsewhere),
-  // and the level's candidate inventory without single steps (L0 condensed to 15).
   std::array<std::vector<std::size_t>, kNumLevels> rows_in_order;
   std::array<LabelInventory, kNumLevels> inventories;
-  for (int level = 0; level < kNumLevels; ++level) {
-    const CorpusLevel& data = corpus.levels[level];
-    for (const std::size_t row : level_order[level]) {
-      const std::string& label = data.examples[row].label;
-      bool everywhere = true;
-      for (int target = 0; target < kNumLevels; ++target) {
-        everywhere = everywhere && !map_label_to_level(label, static_cast<Level>(target)).empty();
-      }
-      if (everywhere && !is_step_label(label)) rows_in_order[level].push_back(row);
-    }
-    for (const std::string& command : data.commands) {
-      if (!is_step_label(command))
-        inventories[level].classes.emplace_back(static_cast<Level>(level), command);
-    }
-    if (rows_in_order[level].size() < 10) {
-      throw CorpusError(
-          "corpus " + corpus.directory.string() + ": level " +
-          to_string(static_cast<Level>(level)) + " has " +
-          std::to_string(rows_in_order[level].size()) +
-          " rows usable across levels; the cross-level protocol needs at least 10 per level");
-    }
-  }
+  cross_level_rows(corpus, level_order, &rows_in_order, &inventories);
 
   const auto start = Clock::now();
   EvaluationResult result;
@@ -364,7 +355,7 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
     result.trials[trial].folds.resize(kCells);
   }
   ProgressCounter progress(options.progress, static_cast<std::int64_t>(options.trials) * kCells);
-  run_parallel(options.trials * kCells, options.threads, [&](int job) {
+  parallel_for(options.trials * kCells, options.threads, [&](int job) {
     const int trial = job / kCells;
     const int train_level = (job % kCells) / kNumLevels;
     const int eval_level = job % kNumLevels;
@@ -401,15 +392,7 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
     fold.fold = job % kCells;
     fold.train_level = train_level;
     fold.eval_level = eval_level;
-    PluginPtr<Grounder> grounder = make_grounder();
-    if (!grounder) throw std::runtime_error("evaluation: the grounder factory returned nothing");
-    TrainOptions train_options;
-    train_options.seed = options.seed + static_cast<std::uint64_t>(trial);
-    train_options.threads = 1;
-    const auto train_start = Clock::now();
-    grounder->train(data, train_options);
-    fold.train_s = seconds_since(train_start);
-    score_items(*grounder, items, false, options.keep_predictions, &fold);
+    train_and_score(make_grounder, data, items, options, trial, false, &fold);
     progress.step();
   });
   summarise_trials(&result);

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "strata/executable_dir.hpp"
+
 namespace strata {
 
 namespace fs = std::filesystem;
@@ -22,12 +24,6 @@ struct PluginLoader::Library {
 };
 
 namespace {
-
-fs::path executable_dir() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? fs::path() : exe.parent_path();
-}
 
 bool is_plugin_file(const fs::path& path) {
   const std::string name = path.filename().string();

@@ -8,6 +8,7 @@
 #include "strata/domain/binder.hpp"
 #include "strata/domain/cleanup_domain.hpp"
 #include "strata/evaluation/corpus.hpp"
+#include "strata/executable_dir.hpp"
 #include "strata/runtime/executor.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/stopwatch.hpp"
@@ -17,12 +18,6 @@ namespace strata {
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path executable_dir() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? fs::path() : exe.parent_path();
-}
 
 // The project's own corpus: in the source tree, or installed beside the program.
 fs::path project_corpus_dir() {

@@ -8,27 +8,17 @@
 #include <nlohmann/json.hpp>
 
 #include "strata/plugin.hpp"
+#include "strata_testing/run_cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
+using Result = strata::testing::CliResult;
 
 Result run(const std::string& arguments) {
-  const std::string command =
-      std::string(std::getenv("STRATA_CLI")) + " " + arguments + " 2>/dev/null";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return strata::testing::run_command_line(std::string(std::getenv("STRATA_CLI")) + " " +
+                                           arguments + " 2>/dev/null");
 }
 
 std::string world(const std::string& name) {

@@ -63,6 +63,12 @@ ParameterSchema DdsBridge::parameter_schema() {
   pose_rate.default_value = 30.0;
   pose_rate.minimum = 0.0;
   pose_rate.maximum = 10000.0;
+  ParameterSpec cmd_vel = text(
+      "publish_cmd_vel",
+      "publish the commanded velocity as geometry_msgs/Twist on rt/cmd_vel: true, false, or auto "
+      "(when the served body drives a base by velocity)",
+      "auto");
+  cmd_vel.choices = {"auto", "true", "false"};
   return {
       integer("domain_id", "DDS domain id; -1 = ROS_DOMAIN_ID, or 0 when unset", -1, -1, 232),
       text("interfaces", "network interfaces, comma-separated (loopback only by default)", "lo"),
@@ -77,8 +83,7 @@ ParameterSchema DdsBridge::parameter_schema() {
       integer("remembered_ids", "request ids whose answers are kept for resending clients", 4096,
               16, 1 << 20),
       pose_rate,
-      flag("publish_cmd_vel", "publish the commanded velocity as geometry_msgs/Twist on rt/cmd_vel",
-           false),
+      cmd_vel,
       text("frame_id", "frame of the published poses", "map"),
       flag("security", "DDS Security: authentication, access control and encryption", false),
       text("identity_ca", "security: identity CA certificate (PEM)", ""),
@@ -130,7 +135,6 @@ void DdsBridge::configure(const PluginContext& context, const ParameterValues& p
   const auto commands_qos = reliable_keep_all_qos(kReaderMaxSamples);
   const auto results_qos = reliable_keep_all_qos(DDS_LENGTH_UNLIMITED);
   const auto pose_qos = sensor_data_qos();
-  const auto default_qos = ros_default_qos();
   command_reader_ = check_dds(
       dds_create_reader(pp, participant_->topic(std_msgs_msg_dds__String__desc, kCommandTopic),
                         commands_qos->get(), nullptr),
@@ -155,18 +159,28 @@ void DdsBridge::configure(const PluginContext& context, const ParameterValues& p
                     pp, participant_->topic(geometry_msgs_msg_dds__PoseStamped__desc, kPoseTopic),
                     pose_qos->get(), nullptr),
                 "creating the writer of " + std::string(kPoseTopic));
-  if (parameters.get_bool("publish_cmd_vel")) {
-    cmd_vel_writer_ = check_dds(
-        dds_create_writer(pp, participant_->topic(geometry_msgs_msg_dds__Twist__desc, kCmdVelTopic),
-                          default_qos->get(), nullptr),
-        "creating the writer of " + std::string(kCmdVelTopic));
-  }
+  cmd_vel_mode_ = parameters.get_string("publish_cmd_vel");
+  if (cmd_vel_mode_ == "true") create_cmd_vel_writer();
   waitset_ = check_dds(dds_create_waitset(pp), "creating a DDS waitset");
   for (const dds_entity_t reader : {command_reader_, request_reader_}) {
     const dds_entity_t condition =
         check_dds(dds_create_readcondition(reader, DDS_ANY_STATE), "creating a DDS read condition");
     check_dds(dds_waitset_attach(waitset_, condition, reader), "attaching to the DDS waitset");
   }
+}
+
+void DdsBridge::create_cmd_vel_writer() {
+  const auto default_qos = ros_default_qos();
+  cmd_vel_writer_ = check_dds(
+      dds_create_writer(participant_->handle(),
+                        participant_->topic(geometry_msgs_msg_dds__Twist__desc, kCmdVelTopic),
+                        default_qos->get(), nullptr),
+      "creating the writer of " + std::string(kCmdVelTopic));
+}
+
+void DdsBridge::forward_base_velocity() {
+  if (participant_ != nullptr && cmd_vel_mode_ == "auto" && cmd_vel_writer_ == 0)
+    create_cmd_vel_writer();
 }
 
 void DdsBridge::cleanup() {

@@ -16,20 +16,23 @@ strata_add_test(dds_bridge_unit_test SOURCES bridge_unit_test.cpp LINK strata_dd
   LABELS dds)
 strata_add_test(dds_bridge_process_test SOURCES bridge_process_test.cpp
   LINK strata_dds_client strata_dds_test_support
-  PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 300 LABELS dds)
+  PLUGINS dds grid amdp brtdp strata_cli strata_dds_commands TIMEOUT 300 LABELS dds)
+if(TARGET turtlebot)
+  add_dependencies(dds_bridge_process_test turtlebot)  # cmd_vel for a body driving a base
+endif()
 
 # The pure C client: generated IDL code + Cyclone only (no Strata library).
 add_executable(strata_c_client c_client/strata_c_client.c)
 target_link_libraries(strata_c_client PRIVATE strata_idl CycloneDDS::ddsc)
 strata_add_test(dds_c_client_test SOURCES c_client_test.cpp LINK strata_dds_client strata_dds_test_support
-  PLUGINS dds grid amdp brtdp strata_cli strata_c_client TIMEOUT 120 LABELS dds)
+  PLUGINS dds grid amdp brtdp strata_cli strata_dds_commands strata_c_client TIMEOUT 120 LABELS dds)
 target_compile_definitions(dds_c_client_test PRIVATE STRATA_C_CLIENT="$<TARGET_FILE:strata_c_client>")
 
 strata_add_test(dds_netns_test SOURCES netns_test.cpp LINK strata_dds_test_support
-  PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 180 LABELS dds)
+  PLUGINS dds grid amdp brtdp strata_cli strata_dds_commands TIMEOUT 180 LABELS dds)
 
 strata_add_test(dds_security_test SOURCES security_test.cpp LINK strata_dds_test_support
-  PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 300 LABELS dds)
+  PLUGINS dds grid amdp brtdp strata_cli strata_dds_commands TIMEOUT 300 LABELS dds)
 target_compile_definitions(dds_security_test PRIVATE
   STRATA_DDS_TEST_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/security")
 
@@ -37,4 +40,4 @@ target_compile_definitions(dds_security_test PRIVATE
 set(STRATA_DDS_IBM2_MODEL "${PROJECT_BINARY_DIR}/dds_models/ibm2.model")
 configure_file(worlds/bridge_ibm2.yaml.in "${PROJECT_BINARY_DIR}/dds_worlds/bridge_ibm2.yaml" @ONLY)
 strata_add_test(dds_language_test SOURCES language_test.cpp LINK strata_dds_client strata_dds_test_support
-  PLUGINS dds grid amdp brtdp ibm2 strata_cli TIMEOUT 300 LABELS dds)
+  PLUGINS dds grid amdp brtdp ibm2 strata_cli strata_dds_commands TIMEOUT 300 LABELS dds)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
 #include <thread>
 
 #include "child_process.hpp"
@@ -331,6 +332,39 @@ TEST_F(BridgeProcessTest, Ros2ToolsSeeRosNamesTypesAndQos) {
     std::this_thread::sleep_for(50ms);
   }
   EXPECT_GT(twists, 0);
+}
+
+// cmd_vel follows declared capabilities: the Turtlebot body declares it drives a base by
+// velocity, the DDS bridge that it can forward that (publish_cmd_vel: auto); the grid body does
+// not.
+TEST_F(BridgeProcessTest, CmdVelIsPublishedForABodyThatDrivesABaseByVelocityOnly) {
+  const char* plugin_path = std::getenv("STRATA_PLUGIN_PATH");
+  if (plugin_path == nullptr ||
+      !std::filesystem::exists(std::filesystem::path(plugin_path) / "strata_plugin_turtlebot.so"))
+    GTEST_SKIP() << "built without the turtlebot body";
+  NetworkOptions network;
+  network.domain_id = 171;
+  Participant participant(network);
+  serve("bridge_turtlebot.yaml", 171, {"--ground-only"});
+  const auto turtlebot_writers = discovered(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, 4);
+  EXPECT_EQ(turtlebot_writers.count("rt/cmd_vel"), 1u);
+  server_.reset();
+
+  network.domain_id = 172;
+  Participant grid_participant(network);
+  serve("bridge_goals.yaml", 172, {"--ground-only"});
+  const auto grid_writers = discovered(grid_participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, 3);
+  ASSERT_EQ(grid_writers.count("rt/strata/pose"), 1u);
+  EXPECT_EQ(grid_writers.count("rt/cmd_vel"), 0u) << "the grid body drives no base";
+  server_.reset();
+
+  // The world (or --set) still decides: false turns it off for the Turtlebot too.
+  network.domain_id = 173;
+  Participant off_participant(network);
+  serve("bridge_turtlebot.yaml", 173, {"--ground-only", "--set", "publish_cmd_vel=false"});
+  const auto off_writers = discovered(off_participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, 3);
+  ASSERT_EQ(off_writers.count("rt/strata/pose"), 1u);
+  EXPECT_EQ(off_writers.count("rt/cmd_vel"), 0u);
 }
 
 TEST_F(BridgeProcessTest, TenConcurrentClientsLoseNothing) {

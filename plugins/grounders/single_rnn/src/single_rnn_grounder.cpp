@@ -10,9 +10,9 @@
 #include "strata/model_file.hpp"
 #include "strata/nn/adam.hpp"
 #include "strata/nn/allocator_tuning.hpp"
+#include "strata/nn/ensemble.hpp"
 #include "strata/nn/hypotheses.hpp"
 #include "strata/nn/minibatches.hpp"
-#include "strata/nn/parallel_for.hpp"
 #include "strata/nn/parameter_io.hpp"
 #include "strata/py_random.hpp"
 #include "strata/text.hpp"
@@ -72,46 +72,44 @@ void SingleRnnGrounder::train(const TrainingData& data, const TrainOptions& trai
   sizes.keep_probability = options_.keep_probability;
   const std::uint64_t seed = train_options.seed != 0 ? train_options.seed : options_.seed;
 
-  const int members = options_.ensemble;
-  const std::int64_t total_steps = static_cast<std::int64_t>(members) * options_.epochs *
-                                   static_cast<std::int64_t>(batches.size());
-  std::atomic<std::int64_t> done_steps{0};
-  std::mutex progress_mutex;
-  std::vector<std::unique_ptr<SingleRnnNetwork<float>>> trained(members);
+  nn::EnsembleTraining training;
+  training.members = options_.ensemble;
+  training.threads = train_options.threads;
+  training.seed = seed;
+  training.epochs = options_.epochs;
+  training.steps_per_epoch = static_cast<std::int64_t>(batches.size());
+  training.progress = train_options.progress;
+  std::vector<std::unique_ptr<SingleRnnNetwork<float>>> trained(options_.ensemble);
   std::vector<double> first_member_losses;
-  nn::parallel_for(members, train_options.threads, [&](int member) {
-    nn::Random random(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(member));
-    auto network = std::make_unique<SingleRnnNetwork<float>>(sizes);
-    network->initialize(options_.init_stddev, &random);
-    nn::AdamOptions adam_options;
-    adam_options.learning_rate = options_.learning_rate;
-    const nn::ParameterList<float> parameters = network->parameters();
-    nn::Adam<float> adam(parameters, adam_options);
-    std::vector<const std::vector<int>*> batch_sentences;
-    std::vector<int> batch_targets;
-    for (int epoch = 0; epoch < options_.epochs; ++epoch) {
-      double epoch_loss = 0.0;
-      for (const auto& [begin, end] : batches) {
-        batch_sentences.clear();
-        batch_targets.clear();
-        for (int i = begin; i < end; ++i) {
-          batch_sentences.push_back(&sentences[order[i]]);
-          batch_targets.push_back(targets[order[i]]);
+  nn::train_ensemble(
+      training, [&](int member, nn::Random* random, const std::function<void()>& end_epoch) {
+        auto network = std::make_unique<SingleRnnNetwork<float>>(sizes);
+        network->initialize(options_.init_stddev, random);
+        nn::AdamOptions adam_options;
+        adam_options.learning_rate = options_.learning_rate;
+        const nn::ParameterList<float> parameters = network->parameters();
+        nn::Adam<float> adam(parameters, adam_options);
+        std::vector<const std::vector<int>*> batch_sentences;
+        std::vector<int> batch_targets;
+        for (int epoch = 0; epoch < options_.epochs; ++epoch) {
+          double epoch_loss = 0.0;
+          for (const auto& [begin, end] : batches) {
+            batch_sentences.clear();
+            batch_targets.clear();
+            for (int i = begin; i < end; ++i) {
+              batch_sentences.push_back(&sentences[order[i]]);
+              batch_targets.push_back(targets[order[i]]);
+            }
+            nn::zero_gradients(parameters);
+            epoch_loss += network->train_step(batch_sentences, batch_targets, max_length, random);
+            adam.step();
+          }
+          if (member == 0)
+            first_member_losses.push_back(epoch_loss / std::max<std::size_t>(1, batches.size()));
+          end_epoch();
         }
-        nn::zero_gradients(parameters);
-        epoch_loss += network->train_step(batch_sentences, batch_targets, max_length, &random);
-        adam.step();
-      }
-      if (member == 0)
-        first_member_losses.push_back(epoch_loss / std::max<std::size_t>(1, batches.size()));
-      const std::int64_t done = done_steps += static_cast<std::int64_t>(batches.size());
-      if (train_options.progress) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        train_options.progress(done, total_steps);
-      }
-    }
-    trained[member] = std::move(network);
-  });
+        trained[member] = std::move(network);
+      });
 
   vocabulary_ = std::move(vocabulary);
   labels_ = std::move(labels);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "strata/body.hpp"
+#include "strata/velocity_commands.hpp"
 #include "turtlebot_body/controller_config.hpp"
 #include "turtlebot_body/diff_drive_controller.hpp"
 #include "turtlebot_body/drive_geometry.hpp"
@@ -23,7 +24,8 @@
 
 namespace strata::turtlebot {
 
-class TurtlebotBody final : public Body {
+// A mobile base driven by velocity: a bridge may forward its commanded velocities (cmd_vel).
+class TurtlebotBody final : public Body, public CommandsBaseVelocity {
  public:
   TurtlebotBody();
   ~TurtlebotBody() override;

@@ -13,11 +13,12 @@
 #include <vector>
 
 #include "strata/bridge.hpp"
+#include "strata/velocity_commands.hpp"
 #include "strata_dds/participant.hpp"
 
 namespace strata::dds {
 
-class DdsBridge final : public Bridge {
+class DdsBridge final : public Bridge, public ForwardsBaseVelocity {
  public:
   DdsBridge();
   ~DdsBridge() override;
@@ -32,6 +33,8 @@ class DdsBridge final : public Bridge {
                       const std::string& message) override;
   void publish_result(const CommandResult& result) override;
   void publish_pose(const BodySample& sample) override;
+  /// Publishes rt/cmd_vel from now on when publish_cmd_vel is auto.
+  void forward_base_velocity() override;
 
  private:
   /// What was last said about a request id, so a client's resend gets it again.
@@ -52,6 +55,7 @@ class DdsBridge final : public Bridge {
   void write_result(const CommandResult& result);
   Answered& remember(const std::string& id);
   std::string generated_id();
+  void create_cmd_vel_writer();
 
   std::unique_ptr<Participant> participant_;
   dds_entity_t command_reader_ = 0;
@@ -59,7 +63,8 @@ class DdsBridge final : public Bridge {
   dds_entity_t result_writer_ = 0;
   dds_entity_t status_writer_ = 0;
   dds_entity_t pose_writer_ = 0;
-  dds_entity_t cmd_vel_writer_ = 0;  ///< 0 unless publish_cmd_vel
+  dds_entity_t cmd_vel_writer_ = 0;    ///< 0 unless publishing cmd_vel
+  std::string cmd_vel_mode_ = "auto";  ///< publish_cmd_vel: auto, true or false
   dds_entity_t waitset_ = 0;
 
   std::size_t max_command_bytes_ = 4096;

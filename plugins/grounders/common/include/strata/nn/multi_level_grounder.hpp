@@ -17,6 +17,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -28,12 +29,12 @@
 #include "strata/model_file.hpp"
 #include "strata/nn/adam.hpp"
 #include "strata/nn/allocator_tuning.hpp"
+#include "strata/nn/ensemble.hpp"
 #include "strata/nn/grounder_options.hpp"
 #include "strata/nn/hypotheses.hpp"
 #include "strata/nn/label_space.hpp"
 #include "strata/nn/multi_level_heads.hpp"
 #include "strata/nn/multi_level_schedule.hpp"
-#include "strata/nn/parallel_for.hpp"
 #include "strata/nn/parameter_io.hpp"
 #include "strata/nn/vocabulary.hpp"
 #include "strata/text.hpp"
@@ -83,45 +84,44 @@ class MultiLevelGrounder : public Grounder {
     const typename Network::Sizes sizes = Network::make_sizes(options_, vocabulary.size(), classes);
     const std::uint64_t seed = train_options.seed != 0 ? train_options.seed : options_.seed;
 
-    const int members = options_.ensemble;
-    const std::int64_t total = static_cast<std::int64_t>(members) * options_.epochs *
-                               static_cast<std::int64_t>(schedule.size());
-    std::atomic<std::int64_t> done{0};
-    std::mutex progress_mutex;
-    std::vector<std::unique_ptr<Network>> trained_members(static_cast<std::size_t>(members));
-    parallel_for(members, train_options.threads, [&](int member) {
-      Random random(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(member));
-      auto network = std::make_unique<Network>(sizes);
-      network->initialize(options_.init_stddev, &random);
-      AdamOptions adam_options;
-      adam_options.learning_rate = options_.learning_rate;
-      Adam<float> adam(network->parameters(), adam_options);
-      std::array<ParameterList<float>, kNumLevels> level_parameters;
-      for (int level = 0; level < kNumLevels; ++level) {
-        level_parameters[level] = network->level_parameters(level);
-      }
-      std::vector<const std::vector<int>*> batch;
-      std::vector<int> batch_targets;
-      for (int epoch = 0; epoch < options_.epochs; ++epoch) {
-        for (const LevelStep& step : schedule) {
-          batch.clear();
-          batch_targets.clear();
-          for (int i = step.begin; i < step.end; ++i) {
-            batch.push_back(&sentences[step.level][i]);
-            batch_targets.push_back(targets[step.level][i]);
-          }
-          zero_gradients(level_parameters[step.level]);
-          network->train_step(batch, step.level, batch_targets, max_length, &random);
-          adam.step(level_parameters[step.level]);
-        }
-        const std::int64_t now = done += static_cast<std::int64_t>(schedule.size());
-        if (train_options.progress) {
-          const std::lock_guard<std::mutex> lock(progress_mutex);
-          train_options.progress(now, total);
-        }
-      }
-      trained_members[member] = std::move(network);
-    });
+    EnsembleTraining training;
+    training.members = options_.ensemble;
+    training.threads = train_options.threads;
+    training.seed = seed;
+    training.epochs = options_.epochs;
+    training.steps_per_epoch = static_cast<std::int64_t>(schedule.size());
+    training.progress = train_options.progress;
+    std::vector<std::unique_ptr<Network>> trained_members(
+        static_cast<std::size_t>(options_.ensemble));
+    train_ensemble(training,
+                   [&](int member, Random* random, const std::function<void()>& end_epoch) {
+                     auto network = std::make_unique<Network>(sizes);
+                     network->initialize(options_.init_stddev, random);
+                     AdamOptions adam_options;
+                     adam_options.learning_rate = options_.learning_rate;
+                     Adam<float> adam(network->parameters(), adam_options);
+                     std::array<ParameterList<float>, kNumLevels> level_parameters;
+                     for (int level = 0; level < kNumLevels; ++level) {
+                       level_parameters[level] = network->level_parameters(level);
+                     }
+                     std::vector<const std::vector<int>*> batch;
+                     std::vector<int> batch_targets;
+                     for (int epoch = 0; epoch < options_.epochs; ++epoch) {
+                       for (const LevelStep& step : schedule) {
+                         batch.clear();
+                         batch_targets.clear();
+                         for (int i = step.begin; i < step.end; ++i) {
+                           batch.push_back(&sentences[step.level][i]);
+                           batch_targets.push_back(targets[step.level][i]);
+                         }
+                         zero_gradients(level_parameters[step.level]);
+                         network->train_step(batch, step.level, batch_targets, max_length, random);
+                         adam.step(level_parameters[step.level]);
+                       }
+                       end_epoch();
+                     }
+                     trained_members[member] = std::move(network);
+                   });
     vocabulary_ = std::move(vocabulary);
     labels_ = std::move(labels);
     max_length_ = max_length;

@@ -1,15 +1,11 @@
 #pragma once
 /// @file
-/// Runs independent jobs (e.g. ensemble members) on up to `threads` threads; the first
-/// exception thrown by a job is rethrown to the caller after all threads have joined.
+/// The SDK's job pool (strata/parallel_for.hpp), under the neural layers' namespace.
 
-#include <functional>
-
-#include "strata/export.hpp"
+#include "strata/parallel_for.hpp"
 
 namespace strata::nn {
 
-/// threads <= 0 means the hardware concurrency.
-STRATA_EXPORT void parallel_for(int jobs, int threads, const std::function<void(int job)>& run);
+using strata::parallel_for;
 
 }  // namespace strata::nn

@@ -1,4 +1,6 @@
-// A tiny job pool for independent trainings.
+// The one job pool: independent trainings, evaluation folds.
+#include "strata/parallel_for.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -6,9 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "strata/nn/parallel_for.hpp"
-
-namespace strata::nn {
+namespace strata {
 
 void parallel_for(int jobs, int threads, const std::function<void(int job)>& run) {
   if (jobs <= 0) return;
@@ -28,6 +28,7 @@ void parallel_for(int jobs, int threads, const std::function<void(int job)>& run
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
+        next = jobs;  // stop handing out work
       }
     }
   };
@@ -38,4 +39,4 @@ void parallel_for(int jobs, int threads, const std::function<void(int job)>& run
   if (failure) std::rethrow_exception(failure);
 }
 
-}  // namespace strata::nn
+}  // namespace strata
