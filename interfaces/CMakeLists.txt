@@ -1,6 +1,8 @@
 # The SDK: plugin interfaces, core value types and the helpers every plugin may use.
 add_library(strata_sdk SHARED
   src/goal.cpp
+  src/goal_grammar.cpp
+  src/grounding_world.cpp
   src/interfaces.cpp
   src/model_file.cpp
   src/parameters.cpp

@@ -37,7 +37,8 @@ class KeywordGrounder : public strata::Grounder {
         if (token.rfind("roomIs", 0) == 0 && token.size() > 6) {
           std::string colour = token.substr(6);
           std::transform(colour.begin(), colour.end(), colour.begin(), ::tolower);
-          if (std::find(colours_.begin(), colours_.end(), colour) == colours_.end()) colours_.push_back(colour);
+          if (std::find(colours_.begin(), colours_.end(), colour) == colours_.end())
+            colours_.push_back(colour);
         }
       }
     }
@@ -61,23 +62,43 @@ class KeywordGrounder : public strata::Grounder {
     trained_ = true;
   }
 
-  std::vector<strata::GroundingHypothesis> ground(std::string_view text, int k) const override {
-    const std::vector<std::string> tokens = strata::tokenize(text, strata::TokenizerMode::kNormalized);
-    const auto has = [&](const std::string& word) { return std::find(tokens.begin(), tokens.end(), word) != tokens.end(); };
+  // Reads colours against the world it is told about: a colour it knows from training but the
+  // world lacks is refused with the list of rooms that do exist.
+  strata::GroundingResult ground(std::string_view text, const strata::GroundingWorld& world,
+                                 int k) const override {
+    const std::vector<std::string> tokens =
+        strata::tokenize(text, strata::TokenizerMode::kNormalized);
+    const auto has = [&](const std::string& word) {
+      return std::find(tokens.begin(), tokens.end(), word) != tokens.end();
+    };
     const bool block = has("chair") || has("block") || has("box");
-    std::vector<strata::GroundingHypothesis> hypotheses;
+    strata::GroundingResult result;
+    std::string rooms;
+    for (const strata::RoomSpec& room : world.map.rooms)
+      rooms += (rooms.empty() ? "" : ", ") + room.colour;
     for (const std::string& colour : colours_) {
       if (!has(colour)) continue;
+      const bool exists =
+          std::any_of(world.map.rooms.begin(), world.map.rooms.end(),
+                      [&](const strata::RoomSpec& room) { return room.colour == colour; });
+      if (!exists) {
+        result.refusal = "no " + colour + " room here; rooms: " + rooms;
+        return result;
+      }
       std::string attribute = colour;
       attribute[0] = static_cast<char>(::toupper(attribute[0]));
-      const std::string label = std::string(block ? "blockInRegion block0" : "agentInRegion agent0") + " roomIs" + attribute;
-      hypotheses.push_back({level_, label, 0.9});
+      const std::string label =
+          std::string(block ? "blockInRegion block0" : "agentInRegion agent0") + " roomIs" +
+          attribute;
+      result.hypotheses.push_back({level_, label, 0.9, {}});
     }
-    if (hypotheses.empty()) return {};
-    const double share = 0.9 / static_cast<double>(hypotheses.size());
-    for (strata::GroundingHypothesis& hypothesis : hypotheses) hypothesis.probability = share;
-    if (static_cast<int>(hypotheses.size()) > k) hypotheses.resize(static_cast<std::size_t>(std::max(k, 0)));
-    return hypotheses;
+    if (result.hypotheses.empty()) return result;
+    const double share = 0.9 / static_cast<double>(result.hypotheses.size());
+    for (strata::GroundingHypothesis& hypothesis : result.hypotheses)
+      hypothesis.probability = share;
+    if (static_cast<int>(result.hypotheses.size()) > k)
+      result.hypotheses.resize(static_cast<std::size_t>(std::max(k, 0)));
+    return result;
   }
 
  private:

@@ -48,13 +48,14 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
   }
   const double train_ms = milliseconds_since(train_start);
 
+  const GroundingWorld world = paper_grounding_world();
   std::vector<double> latencies_ms;
   latencies_ms.reserve(static_cast<std::size_t>(queries));
   for (long long query = 0; query < queries; ++query) {
     const std::string& text =
         data.examples[static_cast<std::size_t>(query) % data.examples.size()].text;
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<GroundingHypothesis> hypotheses = grounder->ground(text, 5);
+    const std::vector<GroundingHypothesis> hypotheses = grounder->ground(text, world, 5).hypotheses;
     latencies_ms.push_back(milliseconds_since(start));
     if (hypotheses.empty() && !text.empty())
       std::cerr << "warning: " << name << " returned nothing for '" << text << "'\n";

@@ -1,4 +1,5 @@
 // `strata eval`: the paper's grounding evaluations (Fig. 5 cross-validation, Fig. 4 levels).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -14,7 +15,8 @@ namespace strata::cli {
 namespace {
 
 const char* const kEvalUsage =
-    "usage: strata eval --grounder NAME|all [--corpus DIR] [--protocol paper|cross-level]\n"
+    "usage: strata eval --grounder NAME|all [--corpus DIR]\n"
+    "                   [--protocol paper|cross-level|unseen-goal|recoloured]\n"
     "                   [--trials N] [--folds N] [--threads N] [--seed N] [--params k=v,...]\n"
     "                   [--arrangement ibm2|single-rnn] [--json] [--png FILE] [--quiet]\n"
     "\n"
@@ -25,9 +27,17 @@ const char* const kEvalUsage =
     "  --arrangement: how the paper split the levels for its IBM2 runs (reshuffled training,\n"
     "  all of Y tested) or its Single-RNN runs (training in file order, the last 10 % of Y\n"
     "  tested); default single-rnn for the single_rnn grounder, ibm2 for the others.\n"
+    "--protocol unseen-goal: leave one goal out (every level's form of it) of training, test on\n"
+    "  its commands; exact accuracy per goal and the mean per level (default 1 trial). Closed-set\n"
+    "  grounders cannot name a goal they never saw.\n"
+    "--protocol recoloured: the paper's folds with every colour word of the test commands, their\n"
+    "  gold goals and the world replaced by colours absent from the corpus (red -> magenta, ...).\n"
+    "paper and recoloured also print the calibration: expected calibration error, and per\n"
+    "  min_confidence how many commands would be refused, with the suggested default.\n"
     "Each grounder runs with the paper's settings for the protocol (whitespace tokens; ibm2:\n"
     "additive scorer for Fig. 5, sampled scorer without level tag for Fig. 4); --params\n"
-    "overrides them. --grounder all = ibm2, multi_nn, multi_rnn, single_rnn (those installed).\n"
+    "overrides them. --grounder all = ibm2, multi_nn, multi_rnn, single_rnn, lifted (those\n"
+    "installed).\n"
     "--json prints one object per grounder (an array for several); accuracies in percent.\n"
     "--png FILE draws a chart with the paper's numbers as markers.";
 
@@ -60,6 +70,7 @@ nlohmann::json to_json(const EvaluationResult& result,
                               {"reward_accuracy", percent(fold.reward_accuracy)},
                               {"train_s", fold.train_s},
                               {"ground_s", fold.ground_s}};
+      if (!fold.goal.empty()) entry["goal"] = fold.goal;
       if (fold.train_level >= 0) {
         entry["train_level"] = "L" + std::to_string(fold.train_level);
         entry["eval_level"] = "L" + std::to_string(fold.eval_level);
@@ -72,6 +83,24 @@ nlohmann::json to_json(const EvaluationResult& result,
                       {"folds", folds}});
   }
   json["trials"] = trials;
+  const Calibration& calibration = result.calibration;
+  nlohmann::json curve = nlohmann::json::array();
+  for (const CalibrationPoint& point : calibration.curve) {
+    curve.push_back({{"threshold", point.threshold},
+                     {"refused", percent(point.refused)},
+                     {"correct_refused", percent(point.correct_refused)},
+                     {"accepted_accuracy", percent(point.accepted_accuracy)}});
+  }
+  json["calibration"] = {
+      {"expected_calibration_error", percent(calibration.expected_calibration_error)},
+      {"refused_by_grounder", percent(calibration.refused_by_grounder)},
+      {"suggested_min_confidence", calibration.suggested_min_confidence},
+      {"curve", curve}};
+  if (result.protocol == "unseen-goal") {
+    json["unseen_goal_accuracy"] = {{"L0", percent(result.unseen_goal_accuracy[0])},
+                                    {"L1", percent(result.unseen_goal_accuracy[1])},
+                                    {"L2", percent(result.unseen_goal_accuracy[2])}};
+  }
   if (result.protocol == "cross-level") {
     json["arrangement"] = result.arrangement;
     nlohmann::json matrix = nlohmann::json::array();
@@ -82,7 +111,7 @@ nlohmann::json to_json(const EvaluationResult& result,
     }
     json["cross_level"] = matrix;
     if (const auto paper = paper_fig4(result.grounder)) json["paper_cross_level"] = *paper;
-  } else if (const auto paper = paper_fig5(result.grounder)) {
+  } else if (const auto paper = paper_fig5(result.grounder); paper && result.protocol == "paper") {
     json["paper"] = {{"level_accuracy", paper->level}, {"reward_accuracy", paper->reward}};
   }
   return json;
@@ -101,9 +130,40 @@ void print_paper_result(const EvaluationResult& result) {
   }
   std::printf("  MEAN over %zu trial(s): level %.2f %%  reward %.2f %%", result.trials.size(),
               percent(result.level_accuracy), percent(result.reward_accuracy));
-  if (const auto paper = paper_fig5(result.grounder))
+  if (const auto paper = paper_fig5(result.grounder); paper && result.protocol == "paper")
     std::printf("   (paper: %.2f / %.2f)", paper->level, paper->reward);
   std::printf("   wall %.2f s\n", result.wall_s);
+}
+
+void print_calibration(const EvaluationResult& result) {
+  const Calibration& calibration = result.calibration;
+  std::printf(
+      "  calibration: expected calibration error %.2f %%; refused as naming something absent "
+      "%.2f %%\n",
+      percent(calibration.expected_calibration_error), percent(calibration.refused_by_grounder));
+  std::printf("  min_confidence  refused %%  right-but-refused %%  accuracy of the rest %%\n");
+  for (const CalibrationPoint& point : calibration.curve) {
+    const int step = static_cast<int>(point.threshold * 100.0 + 0.5);
+    if (step % 10 != 0 && std::abs(point.threshold - calibration.suggested_min_confidence) > 1e-9)
+      continue;
+    std::printf("  %14.2f  %9.2f  %19.2f  %20.2f%s\n", point.threshold, percent(point.refused),
+                percent(point.correct_refused), percent(point.accepted_accuracy),
+                std::abs(point.threshold - calibration.suggested_min_confidence) < 1e-9
+                    ? "   <- suggested default (refuses <= 1.5 %)"
+                    : "");
+  }
+}
+
+void print_unseen_goal_result(const EvaluationResult& result) {
+  for (const TrialResult& trial : result.trials) {
+    std::printf("  trial %d, exact accuracy %% per left-out goal:\n", trial.trial);
+    for (const FoldResult& fold : trial.folds)
+      std::printf("    %-72s %4d cmds  %6.2f\n", fold.goal.c_str(), fold.items,
+                  percent(fold.reward_accuracy));
+  }
+  std::printf("  MEAN over goals: L0 %.2f %%  L1 %.2f %%  L2 %.2f %%   wall %.2f s\n",
+              percent(result.unseen_goal_accuracy[0]), percent(result.unseen_goal_accuracy[1]),
+              percent(result.unseen_goal_accuracy[2]), result.wall_s);
 }
 
 void print_cross_level_result(const EvaluationResult& result) {
@@ -135,9 +195,12 @@ int run_eval(const std::vector<std::string>& args) {
   if (!arguments.positionals().empty())
     throw UsageError{"unexpected argument '" + arguments.positionals()[0] + "'"};
   const std::string protocol = arguments.value("--protocol", "paper");
-  if (protocol != "paper" && protocol != "cross-level") {
-    throw UsageError{"--protocol must be paper or cross-level, got '" + protocol + "'"};
+  if (protocol != "paper" && protocol != "cross-level" && protocol != "unseen-goal" &&
+      protocol != "recoloured") {
+    throw UsageError{"--protocol must be paper, cross-level, unseen-goal or recoloured, got '" +
+                     protocol + "'"};
   }
+  const bool paper_folds = protocol == "paper" || protocol == "recoloured";
   const std::string arrangement = arguments.value("--arrangement");
   if (!arrangement.empty() && arrangement != "ibm2" && arrangement != "single-rnn") {
     throw UsageError{"--arrangement must be ibm2 or single-rnn, got '" + arrangement + "'"};
@@ -146,7 +209,10 @@ int run_eval(const std::vector<std::string>& args) {
     throw UsageError{"--arrangement applies to --protocol cross-level only"};
   }
   EvaluationOptions options;
-  options.trials = static_cast<int>(arguments.integer("--trials", protocol == "paper" ? 3 : 5));
+  options.trials = static_cast<int>(arguments.integer("--trials", paper_folds                 ? 3
+                                                                  : protocol == "unseen-goal" ? 1
+                                                                                              : 5));
+  options.recoloured = protocol == "recoloured";
   options.folds = static_cast<int>(arguments.integer("--folds", 10));
   options.threads = static_cast<int>(arguments.integer("--threads", 0));
   const long long seed = arguments.integer("--seed", 1);
@@ -177,7 +243,8 @@ int run_eval(const std::vector<std::string>& args) {
   nlohmann::json json_results = nlohmann::json::array();
   for (const std::string& name : names) {
     const PluginInfo info = loader.find(PluginKind::kGrounder, name);
-    std::map<std::string, ParameterValue> parameters = protocol_parameters(info, protocol);
+    std::map<std::string, ParameterValue> parameters =
+        protocol_parameters(info, paper_folds || protocol == "unseen-goal" ? "paper" : protocol);
     for (const auto& [key, value] : parse_parameter_list(info, arguments.value("--params")))
       parameters[key] = value;
     // The paper split the levels one way for IBM2 and another for Single-RNN (spec §2.9).
@@ -187,14 +254,16 @@ int run_eval(const std::vector<std::string>& args) {
         single_rnn_split ? CrossLevelArrangement::kSingleRnn : CrossLevelArrangement::kIbm2;
     if (!json_output) {
       const std::string protocol_text =
-          protocol == "paper"
+          protocol != "cross-level"
               ? protocol
               : protocol + " (" + to_string(cross_level_arrangement) + " arrangement)";
       std::printf("%s (%s): %s protocol, %d fold(s) x %d trial(s), corpus %s, folds from %s\n",
                   name.c_str(), describe_parameters(parameters).c_str(), protocol_text.c_str(),
-                  protocol == "paper" ? options.folds : 9, options.trials,
-                  corpus_dir.string().c_str(),
-                  protocol == "paper" || !single_rnn_split ? folds_from.c_str() : "file order");
+                  paper_folds                 ? options.folds
+                  : protocol == "unseen-goal" ? 0
+                                              : 9,
+                  options.trials, corpus_dir.string().c_str(),
+                  paper_folds || !single_rnn_split ? folds_from.c_str() : "file order");
       std::fflush(stdout);
     }
     ProgressBar bar("evaluating " + name, !quiet);
@@ -203,13 +272,18 @@ int run_eval(const std::vector<std::string>& args) {
     run_options.cross_level_arrangement = cross_level_arrangement;
     const GrounderFactory factory = make_grounder_factory(&loader, name, parameters);
     EvaluationResult result =
-        protocol == "paper" ? evaluate_paper_protocol(corpus, *order, name, factory, run_options)
-                            : evaluate_cross_level(corpus, *order, name, factory, run_options);
+        paper_folds ? evaluate_paper_protocol(corpus, *order, name, factory, run_options)
+        : protocol == "unseen-goal"
+            ? evaluate_unseen_goal(corpus, name, factory, run_options)
+            : evaluate_cross_level(corpus, *order, name, factory, run_options);
     bar.finish();
     if (json_output) {
       json_results.push_back(to_json(result, parameters, corpus_dir, folds_from));
-    } else if (protocol == "paper") {
+    } else if (paper_folds) {
       print_paper_result(result);
+      print_calibration(result);
+    } else if (protocol == "unseen-goal") {
+      print_unseen_goal_result(result);
     } else {
       print_cross_level_result(result);
     }

@@ -71,7 +71,8 @@ std::vector<std::string> resolve_grounder_names(PluginLoader* loader, const std:
     }
   }
   if (found.empty())
-    throw UsageError{"--grounder all: none of ibm2, multi_nn, multi_rnn, single_rnn is installed"};
+    throw UsageError{
+        "--grounder all: none of ibm2, multi_nn, multi_rnn, single_rnn, lifted is installed"};
   return found;
 }
 

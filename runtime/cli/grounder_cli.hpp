@@ -14,9 +14,9 @@
 
 namespace strata::cli {
 
-/// The grounders `--grounder all` means, in the paper's Fig. 5 order.
+/// The grounders `--grounder all` means: the paper's four in its Fig. 5 order, then lifted.
 inline const std::vector<std::string> kPaperGrounders = {"ibm2", "multi_nn", "multi_rnn",
-                                                         "single_rnn"};
+                                                         "single_rnn", "lifted"};
 
 /// The corpus folder: --corpus, else $STRATA_CORPUS, else the paper's corpus beside the tree,
 /// else the project's own corpus/ (cwd or the source tree). Throws UsageError if none exists.

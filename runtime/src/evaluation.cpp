@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
+#include <cmath>
+#include <deque>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <random>
@@ -80,18 +84,24 @@ struct ValidationItem {
 };
 
 // Grounds every item with top-1 and scores it (§2.5); `compare_level` is off for cross-level.
-void score_items(const Grounder& grounder, const std::vector<ValidationItem>& items,
-                 bool compare_level, bool keep, FoldResult* fold) {
+// A refusal counts as a miss: the command was not executed.
+void score_items(const Grounder& grounder, const GroundingWorld& world,
+                 const std::vector<ValidationItem>& items, bool compare_level, bool keep,
+                 FoldResult* fold) {
   const auto start = Clock::now();
   int level_hits = 0;
   int reward_hits = 0;
   for (const ValidationItem& item : items) {
-    const std::vector<GroundingHypothesis> best = grounder.ground(item.example->text, 1);
-    const bool level_ok =
-        !best.empty() && (!compare_level || best.front().level == item.example->level);
+    const GroundingResult result = grounder.ground(item.example->text, world, 1);
+    const std::vector<GroundingHypothesis>& best = result.hypotheses;
+    const bool level_ok = !result.refused() && !best.empty() &&
+                          (!compare_level || best.front().level == item.example->level);
     const bool reward_ok = level_ok && best.front().label == item.gold_label;
     level_hits += level_ok ? 1 : 0;
     reward_hits += reward_ok ? 1 : 0;
+    fold->outcomes.push_back(
+        ItemOutcome{result.refused() || best.empty() ? 0.0 : best.front().probability,
+                    result.refused(), reward_ok});
     if (keep) {
       ItemPrediction prediction;
       prediction.gold_level = item.example->level;
@@ -103,6 +113,7 @@ void score_items(const Grounder& grounder, const std::vector<ValidationItem>& it
         prediction.predicted_label = best.front().label;
         prediction.probability = best.front().probability;
       }
+      prediction.refused = result.refused();
       prediction.level_correct = level_ok;
       prediction.reward_correct = reward_ok;
       fold->predictions.push_back(std::move(prediction));
@@ -133,6 +144,12 @@ void summarise_trials(EvaluationResult* result) {
   const double trials = std::max<std::size_t>(1, result->trials.size());
   result->level_accuracy = level_sum / trials;
   result->reward_accuracy = reward_sum / trials;
+  std::vector<ItemOutcome> outcomes;
+  for (const TrialResult& trial : result->trials) {
+    for (const FoldResult& fold : trial.folds)
+      outcomes.insert(outcomes.end(), fold.outcomes.begin(), fold.outcomes.end());
+  }
+  result->calibration = calibration_of(outcomes);
 }
 
 // Progress reporting from worker threads, serialised.
@@ -219,7 +236,101 @@ void single_rnn_split(const std::vector<TrainingExample>& train_level_examples,
   if (!eval_rows->empty()) eval_rows->pop_back();
 }
 
+// Colour words of the corpus, each with a colour no corpus command uses (checked by a test).
+const std::map<std::string, std::string>& recolouring() {
+  static const std::map<std::string, std::string> colours = {
+      {"red", "magenta"},   {"pink", "lilac"},  {"green", "teal"},   {"blue", "turquoise"},
+      {"purple", "indigo"}, {"yellow", "gold"}, {"orange", "amber"}, {"white", "ivory"},
+      {"violet", "mauve"},  {"peach", "coral"}, {"black", "navy"}};
+  return colours;
+}
+
+std::string capitalised(std::string word) {
+  if (!word.empty()) word[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(word[0])));
+  return word;
+}
+
+std::string lowered(std::string word) {
+  for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return word;
+}
+
+// The command with every colour word replaced, and its label's rooms renamed alike.
+TrainingExample recoloured_example(const TrainingExample& example) {
+  TrainingExample out = example;
+  std::istringstream words(example.text);
+  std::string word;
+  out.text.clear();
+  while (words >> word) out.text += (out.text.empty() ? "" : " ") + recoloured_word(word);
+  std::istringstream tokens(example.label);
+  out.label.clear();
+  while (tokens >> word) {
+    if (word.rfind("roomIs", 0) == 0) {
+      word = "roomIs" + capitalised(recoloured_word(lowered(word.substr(6))));
+    }
+    out.label += (out.label.empty() ? "" : " ") + word;
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string recoloured_word(const std::string& word) {
+  const auto found = recolouring().find(lowered(word));
+  return found == recolouring().end() ? word : found->second;
+}
+
+GroundingWorld recoloured_world(const GroundingWorld& world) {
+  GroundingWorld out = world;
+  out.map.name = world.map.name + "_recoloured";
+  for (RoomSpec& room : out.map.rooms) {
+    room.colour = recoloured_word(room.colour);
+    for (std::string& other : room.also_called) other = recoloured_word(other);
+  }
+  for (BlockSpec& block : out.map.blocks) block.colour = recoloured_word(block.colour);
+  return out;
+}
+
+Calibration calibration_of(const std::vector<ItemOutcome>& outcomes) {
+  Calibration calibration;
+  if (outcomes.empty()) return calibration;
+  const double n = static_cast<double>(outcomes.size());
+  constexpr int kBins = 10;
+  std::array<double, kBins> confidence{}, correct{}, count{};
+  for (const ItemOutcome& outcome : outcomes) {
+    if (outcome.refused) {
+      calibration.refused_by_grounder += 1.0 / n;
+      continue;
+    }
+    const int bin = std::min(kBins - 1, static_cast<int>(outcome.probability * kBins));
+    confidence[bin] += outcome.probability;
+    correct[bin] += outcome.reward_correct ? 1.0 : 0.0;
+    count[bin] += 1.0;
+  }
+  for (int bin = 0; bin < kBins; ++bin)
+    calibration.expected_calibration_error += std::abs(correct[bin] - confidence[bin]) / n;
+  for (int step = 0; step < 100; ++step) {
+    CalibrationPoint point;
+    point.threshold = step / 100.0;
+    double accepted = 0.0;
+    double accepted_correct = 0.0;
+    for (const ItemOutcome& outcome : outcomes) {
+      const bool below = !outcome.refused && outcome.probability < point.threshold;
+      if (outcome.refused || below) {
+        point.refused += 1.0 / n;
+        if (below && outcome.reward_correct) point.correct_refused += 1.0 / n;
+      } else {
+        accepted += 1.0;
+        accepted_correct += outcome.reward_correct ? 1.0 : 0.0;
+      }
+    }
+    point.accepted_accuracy = accepted > 0.0 ? accepted_correct / accepted : 0.0;
+    if (point.refused <= kMaxDefaultRefusals)
+      calibration.suggested_min_confidence = point.threshold;
+    calibration.curve.push_back(point);
+  }
+  return calibration;
+}
 
 std::string to_string(CrossLevelArrangement arrangement) {
   return arrangement == CrossLevelArrangement::kSingleRnn ? "single-rnn" : "ibm2";
@@ -259,7 +370,9 @@ EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& or
   const auto start = Clock::now();
   EvaluationResult result;
   result.grounder = grounder_name;
-  result.protocol = "paper";
+  result.protocol = options.recoloured ? "recoloured" : "paper";
+  const GroundingWorld evaluation_world =
+      options.recoloured ? recoloured_world(options.world) : options.world;
   result.trials.resize(options.trials);
   for (int trial = 0; trial < options.trials; ++trial) {
     result.trials[trial].trial = trial;
@@ -272,7 +385,10 @@ EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& or
     const int fold_index = job % options.folds;
     TrainingData data;
     data.inventory = inventory;
+    data.world = options.world;
     std::vector<ValidationItem> items;
+    std::deque<TrainingExample> recoloured_examples;  // stable addresses for the items
+    std::vector<std::size_t> recoloured_rows;
     for (int level = 0; level < kNumLevels; ++level) {
       const std::vector<TrainingExample>& rows = corpus.levels[level].examples;
       const std::size_t begin = fold_index * fold_size[level];
@@ -280,10 +396,21 @@ EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& or
       for (std::size_t position = 0; position < order.fig5[level].size(); ++position) {
         const std::size_t row = order.fig5[level][position];
         if (position >= begin && position < end) {
-          items.push_back(ValidationItem{&rows[row], row, rows[row].label});
+          if (options.recoloured) {
+            recoloured_examples.push_back(recoloured_example(rows[row]));
+          } else {
+            items.push_back(ValidationItem{&rows[row], row, rows[row].label});
+          }
+          recoloured_rows.push_back(row);
         } else {
           data.examples.push_back(rows[row]);
         }
+      }
+    }
+    if (options.recoloured) {
+      for (std::size_t i = 0; i < recoloured_examples.size(); ++i) {
+        items.push_back(ValidationItem{&recoloured_examples[i], recoloured_rows[i],
+                                       recoloured_examples[i].label});
       }
     }
     FoldResult& fold = result.trials[trial].folds[fold_index];
@@ -296,7 +423,8 @@ EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& or
     const auto train_start = Clock::now();
     grounder->train(data, train_options);
     fold.train_s = seconds_since(train_start);
-    score_items(*grounder, items, true, options.keep_predictions, &fold);
+    score_items(*grounder, options.recoloured ? evaluation_world : options.world, items, true,
+                options.keep_predictions, &fold);
     progress.step();
   });
   summarise_trials(&result);
@@ -409,7 +537,7 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
     const auto train_start = Clock::now();
     grounder->train(data, train_options);
     fold.train_s = seconds_since(train_start);
-    score_items(*grounder, items, false, options.keep_predictions, &fold);
+    score_items(*grounder, options.world, items, false, options.keep_predictions, &fold);
     progress.step();
   });
   summarise_trials(&result);
@@ -422,6 +550,115 @@ EvaluationResult evaluate_cross_level(const Corpus& corpus, const CvOrder& order
           fold.reward_accuracy / options.trials;
     }
   }
+  result.wall_s = seconds_since(start);
+  return result;
+}
+
+}  // namespace strata
+
+namespace strata {
+
+namespace {
+
+// A goal's task across levels: its predicates in region form (agentInRoom -> agentInRegion).
+std::string task_of(const std::string& label) {
+  std::istringstream in(label);
+  std::string token;
+  std::string out;
+  while (in >> token) {
+    if (token == "agentInRoom") token = "agentInRegion";
+    if (token == "blockInRoom") token = "blockInRegion";
+    out += (out.empty() ? "" : " ") + token;
+  }
+  return out;
+}
+
+}  // namespace
+
+EvaluationResult evaluate_unseen_goal(const Corpus& corpus, const std::string& grounder_name,
+                                      const GrounderFactory& make_grounder,
+                                      const EvaluationOptions& options) {
+  check_options(options);
+  std::vector<std::string> tasks;
+  for (int level = 0; level < kNumLevels; ++level) {
+    for (const TrainingExample& example : corpus.levels[level].examples) {
+      const std::string task = task_of(example.label);
+      if (is_step_label(task) || std::find(tasks.begin(), tasks.end(), task) != tasks.end())
+        continue;
+      tasks.push_back(task);
+    }
+  }
+  if (tasks.size() < 2) {
+    throw CorpusError("corpus " + corpus.directory.string() +
+                      " has fewer than two goals; the unseen-goal protocol needs at least two");
+  }
+  const LabelInventory inventory = corpus.inventory();
+  const auto start = Clock::now();
+  EvaluationResult result;
+  result.grounder = grounder_name;
+  result.protocol = "unseen-goal";
+  result.trials.resize(options.trials);
+  const int cells = static_cast<int>(tasks.size()) * kNumLevels;
+  for (int trial = 0; trial < options.trials; ++trial) {
+    result.trials[trial].trial = trial;
+    result.trials[trial].folds.resize(cells);
+  }
+  const int jobs = options.trials * static_cast<int>(tasks.size());
+  ProgressCounter progress(options.progress, jobs);
+  run_parallel(jobs, options.threads, [&](int job) {
+    const int trial = job / static_cast<int>(tasks.size());
+    const int task = job % static_cast<int>(tasks.size());
+    TrainingData data;
+    data.inventory = inventory;
+    data.world = options.world;
+    std::array<std::vector<ValidationItem>, kNumLevels> items;
+    for (int level = 0; level < kNumLevels; ++level) {
+      const std::vector<TrainingExample>& rows = corpus.levels[level].examples;
+      for (std::size_t row = 0; row < rows.size(); ++row) {
+        if (task_of(rows[row].label) == tasks[task]) {
+          items[level].push_back(ValidationItem{&rows[row], row, rows[row].label});
+        } else {
+          data.examples.push_back(rows[row]);
+        }
+      }
+    }
+    PluginPtr<Grounder> grounder = make_grounder();
+    if (!grounder) throw std::runtime_error("evaluation: the grounder factory returned nothing");
+    TrainOptions train_options;
+    train_options.seed = options.seed + static_cast<std::uint64_t>(trial);
+    train_options.threads = 1;
+    const auto train_start = Clock::now();
+    grounder->train(data, train_options);
+    const double train_s = seconds_since(train_start);
+    for (int level = 0; level < kNumLevels; ++level) {
+      FoldResult& fold = result.trials[trial].folds[task * kNumLevels + level];
+      fold.fold = task * kNumLevels + level;
+      fold.eval_level = level;
+      fold.train_s = train_s;
+      if (items[level].empty()) continue;
+      fold.goal = to_string(static_cast<Level>(level)) + " " + items[level].front().gold_label;
+      score_items(*grounder, options.world, items[level], true, options.keep_predictions, &fold);
+    }
+    progress.step();
+  });
+  // Only the (goal, level) cells with commands count.
+  for (TrialResult& trial : result.trials) {
+    std::vector<FoldResult> kept;
+    for (FoldResult& fold : trial.folds)
+      if (fold.items > 0) kept.push_back(std::move(fold));
+    trial.folds = std::move(kept);
+  }
+  summarise_trials(&result);
+  result.unseen_goal_accuracy.assign(kNumLevels, 0.0);
+  std::array<int, kNumLevels> goals{};
+  for (const TrialResult& trial : result.trials) {
+    for (const FoldResult& fold : trial.folds) {
+      result.unseen_goal_accuracy[fold.eval_level] += fold.reward_accuracy;
+      ++goals[fold.eval_level];
+    }
+  }
+  for (int level = 0; level < kNumLevels; ++level)
+    if (goals[level] > 0) result.unseen_goal_accuracy[level] /= goals[level];
   result.wall_s = seconds_since(start);
   return result;
 }

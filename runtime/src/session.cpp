@@ -233,8 +233,15 @@ GroundingReport Session::ground(const std::string& text, int k,
     return report;
   }
   const auto start = std::chrono::steady_clock::now();
-  report.hypotheses = model->ground(text, std::max(1, k));
+  const GroundingWorld world{impl_->config.map, impl_->snapshot()};
+  GroundingResult result = model->ground(text, world, std::max(1, k));
   report.ground_ms = milliseconds_since(start);
+  report.hypotheses = std::move(result.hypotheses);
+  if (result.refused()) {
+    report.refused = true;
+    report.message = "refused: " + result.refusal;
+    return report;
+  }
   if (report.hypotheses.empty()) {
     report.message = "not understood: the grounder has no reading of this text";
     return report;

@@ -311,14 +311,22 @@ WorldMap read_map(const Reader& reader, const Entries& top, std::vector<int>* ro
   }
   for (std::size_t i = 0; i < rooms.size(); ++i) {
     const std::string path = "rooms[" + std::to_string(i) + "]";
-    const Entries room =
-        reader.entries(rooms[i], path, {"name", "colour", "top", "left", "bottom", "right"});
+    const Entries room = reader.entries(
+        rooms[i], path, {"name", "colour", "top", "left", "bottom", "right", "also_called"});
     RoomSpec spec;
     spec.name = room.has("name") ? reader.word(room.find("name")->second, path + ".name")
                                  : "room" + std::to_string(i);
     spec.colour =
         reader.word(reader.require(room, "colour", "a colour word, e.g. red"), path + ".colour");
     spec.bounds = read_rect(reader, room);
+    if (const auto* also = room.find("also_called")) {
+      if (!also->second.IsSequence())
+        reader.fail(also->second, path + ".also_called", "expected a list of colour words");
+      for (std::size_t j = 0; j < also->second.size(); ++j) {
+        spec.also_called.push_back(
+            reader.word(also->second[j], path + ".also_called[" + std::to_string(j) + "]"));
+      }
+    }
     map.rooms.push_back(spec);
     room_lines->push_back(line_of(rooms[i]));
   }

@@ -1,6 +1,6 @@
 # Domain tests: Cleanup World dynamics, abstractions, goals, binder and world config files.
 strata_add_test(domain_test
-  SOURCES cleanup_dynamics_test.cpp cleanup_abstraction_test.cpp cleanup_goals_test.cpp binder_test.cpp cleanup_map_test.cpp
+  SOURCES cleanup_dynamics_test.cpp cleanup_abstraction_test.cpp cleanup_goals_test.cpp binder_test.cpp cleanup_map_test.cpp goal_grammar_test.cpp
           world_config_test.cpp
   PLUGINS grid
   LABELS domain)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "domain_test_support.hpp"
+#include "strata/grounder.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 
 namespace strata {
@@ -112,6 +113,30 @@ TEST(WorldConfigTest, ShippedWorldsLoad) {
   EXPECT_EQ(large.agent.x, 12);
   EXPECT_EQ(large.blocks.at(0).x, 4);
   EXPECT_GE(testing::load_map("four_rooms").rooms.size(), 4u);
+}
+
+// Grounders ground the paper's commands in paper_grounding_world(); it must be the corpus's map.
+TEST(WorldConfigTest, PaperGroundingWorldIsTheCleanupWorld) {
+  const WorldConfig config = load_world_config(testing::world_file("cleanup"), nullptr);
+  const GroundingWorld paper = paper_grounding_world();
+  EXPECT_EQ(paper.map.width, config.map.width);
+  EXPECT_EQ(paper.map.height, config.map.height);
+  ASSERT_EQ(paper.map.rooms.size(), config.map.rooms.size());
+  for (std::size_t i = 0; i < paper.map.rooms.size(); ++i) {
+    EXPECT_EQ(paper.map.rooms[i].name, config.map.rooms[i].name);
+    EXPECT_EQ(paper.map.rooms[i].colour, config.map.rooms[i].colour);
+    EXPECT_EQ(paper.map.rooms[i].bounds, config.map.rooms[i].bounds);
+    EXPECT_EQ(paper.map.rooms[i].also_called, config.map.rooms[i].also_called);
+  }
+  ASSERT_EQ(paper.map.doors.size(), config.map.doors.size());
+  for (std::size_t i = 0; i < paper.map.doors.size(); ++i) {
+    EXPECT_EQ(paper.map.doors[i].name, config.map.doors[i].name);
+    EXPECT_EQ(paper.map.doors[i].bounds, config.map.doors[i].bounds);
+  }
+  ASSERT_EQ(paper.map.blocks.size(), config.map.blocks.size());
+  EXPECT_EQ(paper.map.blocks[0].shape, config.map.blocks[0].shape);
+  EXPECT_EQ(paper.map.blocks[0].colour, config.map.blocks[0].colour);
+  EXPECT_EQ(paper.state, initial_state(config.map));
 }
 
 TEST(WorldConfigTest, EveryWorldInTheTreeDefinesThePapersPlannerIds) {

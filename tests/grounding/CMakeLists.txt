@@ -3,7 +3,8 @@
 strata_add_test(grounding_test
   SOURCES tokenizer_test.cpp grounder_bad_input_test.cpp model_file_errors_test.cpp
           paper_cv_accuracy_test.cpp cross_level_test.cpp bench_grounding_test.cpp
-  PLUGINS ibm2 strata_cli
+          world_aware_protocols_test.cpp
+  PLUGINS ibm2 lifted strata_cli
   LINK nlohmann_json::nlohmann_json
   TIMEOUT 1800
   LABELS grounding)

@@ -64,14 +64,18 @@ TEST(GrounderBadInput, EveryGrounderSurvivesOddText) {
     grounder->train(data, options);
     for (const auto& [what, text] : inputs) {
       std::vector<GroundingHypothesis> hypotheses;
-      ASSERT_NO_THROW(hypotheses = grounder->ground(text, 5)) << what;
+      ASSERT_NO_THROW(hypotheses =
+                          grounder->ground(text, strata::paper_grounding_world(), 5).hypotheses)
+          << what;
       expect_sane(hypotheses, 5, data.inventory, what);
     }
     // A plain command still works afterwards and k is honoured.
-    const std::vector<GroundingHypothesis> three = grounder->ground("go to the green room", 3);
+    const std::vector<GroundingHypothesis> three =
+        grounder->ground("go to the green room", strata::paper_grounding_world(), 3).hypotheses;
     EXPECT_EQ(three.size(), 3U);
     expect_sane(three, 3, data.inventory, "plain command");
-    EXPECT_TRUE(grounder->ground("go to the green room", 0).empty());
+    EXPECT_TRUE(grounder->ground("go to the green room", strata::paper_grounding_world(), 0)
+                    .hypotheses.empty());
   }
 }
 
@@ -92,8 +96,8 @@ TEST(GrounderDeterminism, SameSeedSameModel) {
     first->train(data, options);
     second->train(data, options);
     for (const std::string& probe : probes) {
-      const auto a = first->ground(probe, 4);
-      const auto b = second->ground(probe, 4);
+      const auto a = first->ground(probe, strata::paper_grounding_world(), 4).hypotheses;
+      const auto b = second->ground(probe, strata::paper_grounding_world(), 4).hypotheses;
       ASSERT_EQ(a.size(), b.size()) << probe;
       for (std::size_t i = 0; i < a.size(); ++i) {
         EXPECT_EQ(a[i].level, b[i].level) << probe;
@@ -111,7 +115,7 @@ TEST(GrounderOnProjectCorpus, Ibm2LearnsTheDefaultWorldsTasks) {
   // Unseen phrasings of attested tasks: the object and room are right (IBM2 on ~200 commands
   // often confuses the level, as it does in the paper, so the level is not checked here).
   const auto expect_goal = [&](const std::string& text, const std::string& object_and_room) {
-    const auto best = grounder->ground(text, 3);
+    const auto best = grounder->ground(text, strata::paper_grounding_world(), 3).hypotheses;
     ASSERT_EQ(best.size(), 3U) << text;
     const std::string& label = best[0].label;
     EXPECT_EQ(label.substr(label.find(' ') + 1), object_and_room) << text << " -> " << label;
@@ -119,7 +123,8 @@ TEST(GrounderOnProjectCorpus, Ibm2LearnsTheDefaultWorldsTasks) {
   expect_goal("Please take the chair to the BLUE room!", "block0 roomIsBlue");
   expect_goal("go to the pink room", "agent0 roomIsRed");
   expect_goal("walk into the green room", "agent0 roomIsGreen");
-  const auto north = grounder->ground("move 1 square north", 1);
+  const auto north =
+      grounder->ground("move 1 square north", strata::paper_grounding_world(), 1).hypotheses;
   ASSERT_EQ(north.size(), 1U);
   EXPECT_EQ(north[0].label, "goNorth");
 }

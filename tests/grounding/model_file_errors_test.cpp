@@ -70,8 +70,12 @@ TEST(ModelFileErrors, EveryGrounderRefusesBadFiles) {
     ASSERT_GT(bytes.size(), 64U);
     PluginPtr<Grounder> reader = make_grounder(&loader, name);
     ASSERT_NO_THROW(reader->load(good));
-    EXPECT_EQ(reader->ground("go to the blue room", 1).at(0).label,
-              trained->ground("go to the blue room", 1).at(0).label);
+    EXPECT_EQ(reader->ground("go to the blue room", strata::paper_grounding_world(), 1)
+                  .hypotheses.at(0)
+                  .label,
+              trained->ground("go to the blue room", strata::paper_grounding_world(), 1)
+                  .hypotheses.at(0)
+                  .label);
 
     const fs::path bad = dir.path() / "bad.model";
     std::string corrupt = bytes;

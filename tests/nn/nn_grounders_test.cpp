@@ -48,14 +48,16 @@ TEST_P(NeuralGrounder, LearnsTheTrainingCommandsWithLevels) {
   const TrainingData data = nn::testing::synthetic_commands();
   int correct = 0;
   for (const TrainingExample& example : data.examples) {
-    const auto hypotheses = grounder->ground(example.text, 1);
+    const auto hypotheses =
+        grounder->ground(example.text, strata::paper_grounding_world(), 1).hypotheses;
     ASSERT_EQ(hypotheses.size(), 1u) << example.text;
     correct += hypotheses[0].level == example.level && hypotheses[0].label == example.label;
   }
   EXPECT_GE(correct, static_cast<int>(0.9 * data.examples.size()))
       << correct << " of " << data.examples.size();
   // Raw user text goes through the normalising tokenizer.
-  const auto raw = grounder->ground("Please, STEP north!", 1);
+  const auto raw =
+      grounder->ground("Please, STEP north!", strata::paper_grounding_world(), 1).hypotheses;
   ASSERT_FALSE(raw.empty());
   EXPECT_EQ(raw[0].label, "goNorth");
   EXPECT_EQ(raw[0].level, Level::kL0);
@@ -63,7 +65,10 @@ TEST_P(NeuralGrounder, LearnsTheTrainingCommandsWithLevels) {
 
 TEST_P(NeuralGrounder, TopKIsSortedWithProbabilitiesThatSumToAtMostOne) {
   const PluginPtr<Grounder> grounder = trained();
-  const auto all = grounder->ground("push the chair through the door into blue", 100);
+  const auto all = grounder
+                       ->ground("push the chair through the door into blue",
+                                strata::paper_grounding_world(), 100)
+                       .hypotheses;
   ASSERT_EQ(all.size(), nn::testing::synthetic_commands().inventory.classes.size());
   double total = 0.0;
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -73,13 +78,15 @@ TEST_P(NeuralGrounder, TopKIsSortedWithProbabilitiesThatSumToAtMostOne) {
     total += all[i].probability;
   }
   EXPECT_NEAR(total, 1.0, 1e-4);
-  EXPECT_EQ(grounder->ground("red room", 3).size(), 3u);
+  EXPECT_EQ(grounder->ground("red room", strata::paper_grounding_world(), 3).hypotheses.size(), 3u);
 }
 
 TEST_P(NeuralGrounder, IsDeterministicForASeed) {
   const auto probabilities = [](const Grounder& grounder) {
     std::vector<double> values;
-    for (const auto& h : grounder.ground("now go to red", 20)) values.push_back(h.probability);
+    for (const auto& h :
+         grounder.ground("now go to red", strata::paper_grounding_world(), 20).hypotheses)
+      values.push_back(h.probability);
     return values;
   };
   const PluginPtr<Grounder> first = trained({{"seed", std::int64_t{5}}});
@@ -95,13 +102,14 @@ TEST_P(NeuralGrounder, SavedModelLoadsAndGroundsIdentically) {
   grounder->save(file);
   const PluginPtr<Grounder> loaded = make({{"tokenizer", std::string("whitespace")}});
   EXPECT_FALSE(loaded->trained());
-  EXPECT_TRUE(loaded->ground("red room", 1).empty());  // untrained: nothing, no throw
+  EXPECT_TRUE(loaded->ground("red room", strata::paper_grounding_world(), 1)
+                  .hypotheses.empty());  // untrained: nothing, no throw
   loaded->load(file);
   ASSERT_TRUE(loaded->trained());
   // The tokenizer comes from the model file, so raw text behaves as before.
   for (const char* text : {"red room", "Please, STEP north!", "move the block via the doorway"}) {
-    const auto before = grounder->ground(text, 10);
-    const auto after = loaded->ground(text, 10);
+    const auto before = grounder->ground(text, strata::paper_grounding_world(), 10).hypotheses;
+    const auto after = loaded->ground(text, strata::paper_grounding_world(), 10).hypotheses;
     ASSERT_EQ(before.size(), after.size());
     for (std::size_t i = 0; i < before.size(); ++i) {
       EXPECT_EQ(before[i].label, after[i].label);
@@ -173,16 +181,19 @@ TEST_P(NeuralGrounder, OddTextNeverThrows) {
       huge};
   for (const std::string& text : texts) {
     std::vector<GroundingHypothesis> hypotheses;
-    EXPECT_NO_THROW(hypotheses = grounder->ground(text, 5)) << text.substr(0, 20);
+    EXPECT_NO_THROW(hypotheses =
+                        grounder->ground(text, strata::paper_grounding_world(), 5).hypotheses)
+        << text.substr(0, 20);
     for (const auto& h : hypotheses) {
       EXPECT_GE(h.probability, 0.0);
       EXPECT_LE(h.probability, 1.0);
     }
   }
-  EXPECT_TRUE(grounder->ground("", 5).empty());
-  EXPECT_EQ(grounder->ground("zzyzx qwertz", 5).size(), 5u);  // unknown words: low-confidence
-  EXPECT_EQ(grounder->ground(huge, 2).size(), 2u);
-  EXPECT_TRUE(grounder->ground("red room", 0).empty());
+  EXPECT_TRUE(grounder->ground("", strata::paper_grounding_world(), 5).hypotheses.empty());
+  EXPECT_EQ(grounder->ground("zzyzx qwertz", strata::paper_grounding_world(), 5).hypotheses.size(),
+            5u);  // unknown words: low-confidence
+  EXPECT_EQ(grounder->ground(huge, strata::paper_grounding_world(), 2).hypotheses.size(), 2u);
+  EXPECT_TRUE(grounder->ground("red room", strata::paper_grounding_world(), 0).hypotheses.empty());
 }
 
 TEST_P(NeuralGrounder, EnsembleMembersTrainInParallelDeterministicallyAndRoundTrip) {
@@ -196,7 +207,9 @@ TEST_P(NeuralGrounder, EnsembleMembersTrainInParallelDeterministicallyAndRoundTr
   const PluginPtr<Grounder> first = ensemble();
   const PluginPtr<Grounder> second = ensemble();
   const PluginPtr<Grounder> single = trained();
-  const auto top = [](const Grounder& grounder) { return grounder.ground("go to red", 1).at(0); };
+  const auto top = [](const Grounder& grounder) {
+    return grounder.ground("go to red", strata::paper_grounding_world(), 1).hypotheses.at(0);
+  };
   EXPECT_EQ(top(*first).probability, top(*second).probability);
   EXPECT_NE(top(*first).probability, top(*single).probability);  // the average of two members
   const fs::path file = temp_file("ensemble.bin");

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Grounder plugins: natural-language text -> ranked (level, lifted goal, probability).
+/// Grounder plugins: natural-language text + the world it is said in -> ranked readings, each a
+/// sequence of (level, lifted goal), or a refusal that says what the world lacks.
 
 #include <cstdint>
 #include <filesystem>
@@ -13,15 +14,50 @@
 #include "strata/export.hpp"
 #include "strata/level.hpp"
 #include "strata/plugin.hpp"
+#include "strata/world.hpp"
 
 namespace strata {
 
-/// One hypothesis: the level and the lifted label (no level tag), e.g.
-/// (L2, "blockInRegion block0 roomIsBlue").
+/// The world a command is grounded for: the map (rooms with their colours, doors, blocks with
+/// their shapes and colours, the agent) and the state the robot is in now.
+struct GroundingWorld {
+  WorldMap map;
+  WorldState state;
+};
+
+/// The world of a map at its start state.
+STRATA_EXPORT GroundingWorld grounding_world(const WorldMap& map);
+
+/// The world the paper's corpus was written for (worlds/cleanup.yaml): rooms red (room0), green
+/// (room1), blue (room2), doors door0 and door1, one red chair block0, at its start state.
+STRATA_EXPORT GroundingWorld paper_grounding_world();
+
+/// One goal of a reading: a level and a lifted label (no level tag).
+struct GroundedGoal {
+  Level level = Level::kL0;
+  std::string label;
+  bool operator==(const GroundedGoal&) const = default;
+};
+
+/// One reading of a command: its first goal (level, lifted label, e.g. (L2, "blockInRegion
+/// block0 roomIsBlue")) and, for a sequence ("..., then ..."), the goals after it, in order.
 struct GroundingHypothesis {
   Level level = Level::kL0;
   std::string label;
   double probability = 0.0;
+  std::vector<GroundedGoal> then;  ///< further goals in order; empty for a single goal
+};
+
+/// Every goal of a reading in order: the first, then `then`.
+STRATA_EXPORT std::vector<GroundedGoal> goals_of(const GroundingHypothesis& hypothesis);
+
+/// What ground() returns: the ranked readings, or a refusal.
+struct GroundingResult {
+  std::vector<GroundingHypothesis> hypotheses;  ///< most probable first
+  /// Non-empty when the command names something the world lacks: why, and what the world has,
+  /// e.g. "no purple room here; rooms: red, green, blue, yellow". Refused commands are not run.
+  std::string refusal;
+  bool refused() const { return !refusal.empty(); }
 };
 
 struct TrainingExample {
@@ -41,6 +77,8 @@ struct LabelInventory {
 struct TrainingData {
   std::vector<TrainingExample> examples;
   LabelInventory inventory;
+  /// The world the examples were said in (their lifted labels name its rooms).
+  GroundingWorld world = paper_grounding_world();
 };
 
 struct TrainOptions {
@@ -59,10 +97,12 @@ class STRATA_EXPORT Grounder : public Plugin {
   virtual void save(const std::filesystem::path& file) const = 0;
   /// Reads a model file; throws ModelFileError with a clear message on any problem.
   virtual void load(const std::filesystem::path& file) = 0;
-  /// The top `k` hypotheses, most probable first, probabilities in [0, 1]. Never throws for
+  /// The top `k` readings of `text` said in `world`, most probable first, probabilities in
+  /// [0, 1], or a refusal. Grounders may ignore the world (the paper's four do). Never throws for
   /// odd text (empty, unknown words, huge, invalid UTF-8): returns low-confidence guesses or
   /// an empty list. Must be safe to call concurrently once trained.
-  virtual std::vector<GroundingHypothesis> ground(std::string_view text, int k) const = 0;
+  virtual GroundingResult ground(std::string_view text, const GroundingWorld& world,
+                                 int k) const = 0;
 };
 
 }  // namespace strata

@@ -26,7 +26,9 @@ struct Rect {
   int bottom = 0;
   int right = 0;
   bool contains(int x, int y) const { return x >= left && x <= right && y >= bottom && y <= top; }
-  bool strictly_contains(int x, int y) const { return x > left && x < right && y > bottom && y < top; }
+  bool strictly_contains(int x, int y) const {
+    return x > left && x < right && y > bottom && y < top;
+  }
   bool operator==(const Rect&) const = default;
 };
 
@@ -34,6 +36,8 @@ struct RoomSpec {
   std::string name;    ///< e.g. "room0"
   std::string colour;  ///< e.g. "red"; the lifted attribute is "roomIsRed"
   Rect bounds;
+  /// Other colour words people use for this room (e.g. the paper's red room was shown pink).
+  std::vector<std::string> also_called;
 };
 
 struct DoorSpec {

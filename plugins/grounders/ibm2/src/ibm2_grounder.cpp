@@ -102,7 +102,12 @@ void Ibm2Grounder::load(const std::filesystem::path& file) {
   model_ = load_model(file);
 }
 
-std::vector<GroundingHypothesis> Ibm2Grounder::ground(std::string_view text, int k) const {
+GroundingResult Ibm2Grounder::ground(std::string_view text, const GroundingWorld& /*world*/,
+                                     int k) const {
+  return GroundingResult{rank(text, k), {}};
+}
+
+std::vector<GroundingHypothesis> Ibm2Grounder::rank(std::string_view text, int k) const {
   if (!model_) throw std::logic_error("ibm2: ground() called before train() or load()");
   if (k <= 0) return {};
   const std::vector<RankedClass> ranked = model_->rank(text, scorer_, samples_);

@@ -43,21 +43,24 @@ TEST(Ibm2Plugin, TrainsAndGroundsWithLevels) {
   PluginLoader loader;
   PluginPtr<Grounder> grounder = make_ibm2(&loader);
   EXPECT_FALSE(grounder->trained());
-  EXPECT_THROW(grounder->ground("go north", 1), std::logic_error);
+  EXPECT_THROW(grounder->ground("go north", strata::paper_grounding_world(), 1).hypotheses,
+               std::logic_error);
   grounder->train(room_data(), TrainOptions{});
   ASSERT_TRUE(grounder->trained());
-  const std::vector<GroundingHypothesis> north = grounder->ground("Go NORTH!", 3);
+  const std::vector<GroundingHypothesis> north =
+      grounder->ground("Go NORTH!", strata::paper_grounding_world(), 3).hypotheses;
   ASSERT_EQ(north.size(), 3U);
   EXPECT_EQ(north[0].level, Level::kL0);
   EXPECT_EQ(north[0].label, "goNorth");
   EXPECT_GE(north[0].probability, north[1].probability);
-  const std::vector<GroundingHypothesis> blue = grounder->ground("walk to the blue room", 1);
+  const std::vector<GroundingHypothesis> blue =
+      grounder->ground("walk to the blue room", strata::paper_grounding_world(), 1).hypotheses;
   ASSERT_EQ(blue.size(), 1U);
   EXPECT_EQ(blue[0].level, Level::kL2);
   EXPECT_EQ(blue[0].label, "agentInRegion agent0 roomIsBlue");
   EXPECT_GT(blue[0].probability, 0.5);
   EXPECT_LE(blue[0].probability, 1.0);
-  EXPECT_TRUE(grounder->ground("go north", 0).empty());
+  EXPECT_TRUE(grounder->ground("go north", strata::paper_grounding_world(), 0).hypotheses.empty());
 }
 
 TEST(Ibm2Plugin, RejectsBadParameters) {
@@ -78,8 +81,8 @@ TEST(Ibm2Plugin, SavedModelGroundsTheSame) {
   loaded->load(file);
   for (const char* text :
        {"go south", "walk to the red room", "move up one step", "unknown words only"}) {
-    const auto a = trained->ground(text, 4);
-    const auto b = loaded->ground(text, 4);
+    const auto a = trained->ground(text, strata::paper_grounding_world(), 4).hypotheses;
+    const auto b = loaded->ground(text, strata::paper_grounding_world(), 4).hypotheses;
     ASSERT_EQ(a.size(), b.size()) << text;
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(a[i].label, b[i].label) << text;

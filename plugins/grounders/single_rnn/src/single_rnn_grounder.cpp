@@ -180,7 +180,12 @@ void SingleRnnGrounder::load(const std::filesystem::path& file) {
   }
 }
 
-std::vector<GroundingHypothesis> SingleRnnGrounder::ground(std::string_view text, int k) const {
+GroundingResult SingleRnnGrounder::ground(std::string_view text, const GroundingWorld& /*world*/,
+                                          int k) const {
+  return GroundingResult{rank(text, k), {}};
+}
+
+std::vector<GroundingHypothesis> SingleRnnGrounder::rank(std::string_view text, int k) const {
   if (!trained() || k <= 0) return {};
   try {
     const std::vector<std::string> tokens = tokenize(text, options_.tokenizer, kMaxGroundTokens);

@@ -182,7 +182,14 @@ class MultiLevelGrounder : public Grounder {
     }
   }
 
-  std::vector<GroundingHypothesis> ground(std::string_view text, int k) const override {
+  /// The paper's grounders ignore the world: they rank the corpus's classes.
+  GroundingResult ground(std::string_view text, const GroundingWorld& /*world*/,
+                         int k) const override {
+    return GroundingResult{rank(text, k), {}};
+  }
+
+  /// The top `k` corpus classes for `text`, level first.
+  std::vector<GroundingHypothesis> rank(std::string_view text, int k) const {
     if (!trained() || k <= 0) return {};
     try {
       const std::vector<std::string> tokens = tokenize(text, options_.tokenizer, kMaxGroundTokens);

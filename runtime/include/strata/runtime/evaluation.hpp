@@ -26,8 +26,16 @@ struct ItemPrediction {
   Level predicted_level = Level::kL0;
   std::string predicted_label;  ///< empty when the grounder returned nothing
   double probability = 0.0;
+  bool refused = false;  ///< the grounder refused the command in the evaluation world
   bool level_correct = false;
   bool reward_correct = false;  ///< exact (level, label) match
+};
+
+/// Every validation item's top-reading confidence, for calibration (always kept).
+struct ItemOutcome {
+  double probability = 0.0;  ///< of the top reading; 0 when refused or nothing returned
+  bool refused = false;      ///< the grounder refused (names something the world lacks)
+  bool reward_correct = false;
 };
 
 struct FoldResult {
@@ -41,7 +49,32 @@ struct FoldResult {
   int train_level = -1;
   int eval_level = -1;
   std::vector<ItemPrediction> predictions;  ///< only with keep_predictions
+  std::vector<ItemOutcome> outcomes;        ///< one per validation item
+  std::string goal;  ///< unseen-goal only: the left-out goal, "L2 agentInRegion agent0 roomIsRed"
 };
+
+/// One point of the confidence curve: what a `min_confidence` of `threshold` would do.
+struct CalibrationPoint {
+  double threshold = 0.0;
+  double refused = 0.0;            ///< fraction not executed (grounder refusals + below threshold)
+  double correct_refused = 0.0;    ///< fraction below the threshold whose top reading was right
+  double accepted_accuracy = 0.0;  ///< reward accuracy over the commands still executed
+};
+
+struct Calibration {
+  /// |accuracy - confidence| of the top reading, weighted over 10 equal-width bins.
+  double expected_calibration_error = 0.0;
+  double refused_by_grounder = 0.0;     ///< fraction refused for naming something absent
+  std::vector<CalibrationPoint> curve;  ///< thresholds 0.00, 0.01, ..., 0.99
+  /// The largest threshold that refuses at most `kMaxDefaultRefusals` of the commands.
+  double suggested_min_confidence = 0.0;
+};
+
+/// The share of valid commands a world's default confidence floor may refuse (with a margin
+/// under the 2 % the issue allows).
+inline constexpr double kMaxDefaultRefusals = 0.015;
+
+STRATA_EXPORT Calibration calibration_of(const std::vector<ItemOutcome>& outcomes);
 
 struct TrialResult {
   int trial = 0;
@@ -60,6 +93,10 @@ struct EvaluationResult {
   double wall_s = 0.0;
   /// cross-level only: accuracy[train level][eval level], mean over trials.
   std::vector<std::vector<double>> cross_level;
+  /// unseen-goal only: mean exact accuracy over the left-out goals of each level.
+  std::vector<double> unseen_goal_accuracy;
+  /// Over every validation item of every trial.
+  Calibration calibration;
 };
 
 /// How the Fig. 4 runs split the levels (spec grounders-and-data.md §2.9): the paper arranged its
@@ -81,6 +118,11 @@ struct EvaluationOptions {
   int threads = 0;         ///< folds run in parallel; 0 = hardware concurrency
   std::function<void(std::int64_t done, std::int64_t total)> progress;
   bool keep_predictions = false;  ///< fill FoldResult::predictions
+  /// The world every command is grounded in (the corpus's own world by default).
+  GroundingWorld world = paper_grounding_world();
+  /// evaluate_paper_protocol only: every colour word of the validation commands (and their
+  /// gold labels and the world) consistently replaced by a colour absent from the corpus.
+  bool recoloured = false;
   /// evaluate_cross_level only.
   CrossLevelArrangement cross_level_arrangement = CrossLevelArrangement::kIbm2;
 };
@@ -97,6 +139,21 @@ STRATA_EXPORT EvaluationResult evaluate_paper_protocol(const Corpus& corpus, con
                                                        const std::string& grounder_name,
                                                        const GrounderFactory& make_grounder,
                                                        const EvaluationOptions& options);
+
+/// The recoloured protocol's colour for a colour word of the corpus ("red" -> "magenta"), or
+/// the word itself when it is no colour the corpus uses.
+STRATA_EXPORT std::string recoloured_word(const std::string& word);
+/// The world with every room and block colour (and also_called word) recoloured.
+STRATA_EXPORT GroundingWorld recoloured_world(const GroundingWorld& world);
+
+/// Leave-one-goal-out: for every lifted goal of the corpus (moves excepted), train without any
+/// command of that goal at any level (its agentInRoom/agentInRegion forms alike) and test on
+/// its commands, per level. Each fold is one (goal, level); unseen_goal_accuracy[level] is the
+/// mean exact (level + goal) accuracy over that level's goals.
+STRATA_EXPORT EvaluationResult evaluate_unseen_goal(const Corpus& corpus,
+                                                    const std::string& grounder_name,
+                                                    const GrounderFactory& make_grounder,
+                                                    const EvaluationOptions& options);
 
 /// A cross-validation order for a corpus without cv_order.json (e.g. the project's own): each
 /// level's rows shuffled with a seeded generator, since corpus files are sorted by task.

@@ -46,15 +46,17 @@ struct GroundingReport {
   double probability = 0.0;
   double ground_ms = 0.0;
   bool accepted = false;  ///< probability >= the confidence floor and binding succeeded
-  std::string message;    ///< why not accepted
+  /// The grounder refused: the command names something this world lacks (message says what).
+  bool refused = false;
+  std::string message;  ///< why not accepted
 };
 
 struct RunRequest {
-  std::string goal;     ///< a formal goal "L2 blockInRegion block0 roomIsBlue", or
-  std::string command;  ///< natural-language text (grounded first)
-  std::string planner_id;  ///< empty = the config's default
+  std::string goal;                      ///< a formal goal "L2 blockInRegion block0 roomIsBlue", or
+  std::string command;                   ///< natural-language text (grounded first)
+  std::string planner_id;                ///< empty = the config's default
   std::optional<double> min_confidence;  ///< overrides the config's floor
-  std::function<bool()> cancelled;        ///< polled between steps; true = preempt
+  std::function<bool()> cancelled;       ///< polled between steps; true = preempt
   std::function<void(CommandStatus, const std::string&)> on_status;
   std::function<void(const BodySample&)> on_sample;
 };
@@ -62,13 +64,13 @@ struct RunRequest {
 struct RunReport {
   bool reached = false;
   bool preempted = false;
-  std::string failure;  ///< why not reached
+  std::string failure;                       ///< why not reached
   std::optional<GroundingReport> grounding;  ///< when a command was given
   Goal lifted;
   Goal grounded;
   std::string planner_id;
   std::string body_id;
-  double plan_ms = 0.0;      ///< total, including replans
+  double plan_ms = 0.0;  ///< total, including replans
   double execute_ms = 0.0;
   int steps = 0;
   int replans = 0;

@@ -23,7 +23,10 @@ class Ibm2Grounder final : public Grounder {
   bool trained() const override { return model_.has_value(); }
   void save(const std::filesystem::path& file) const override;
   void load(const std::filesystem::path& file) override;
-  std::vector<GroundingHypothesis> ground(std::string_view text, int k) const override;
+  /// The paper's grounder ignores the world: it ranks the corpus's classes.
+  GroundingResult ground(std::string_view text, const GroundingWorld& world, int k) const override;
+  /// The top `k` corpus classes for `text`.
+  std::vector<GroundingHypothesis> rank(std::string_view text, int k) const;
 
  private:
   ModelSettings settings_;

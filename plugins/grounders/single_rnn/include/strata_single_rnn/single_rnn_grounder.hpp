@@ -25,7 +25,10 @@ class SingleRnnGrounder final : public Grounder {
   bool trained() const override { return !members_.empty(); }
   void save(const std::filesystem::path& file) const override;
   void load(const std::filesystem::path& file) override;
-  std::vector<GroundingHypothesis> ground(std::string_view text, int k) const override;
+  /// The paper's grounder ignores the world: it ranks the corpus's classes.
+  GroundingResult ground(std::string_view text, const GroundingWorld& world, int k) const override;
+  /// The top `k` corpus classes for `text`.
+  std::vector<GroundingHypothesis> rank(std::string_view text, int k) const;
 
   /// Mean training loss of each epoch of the first member (for tests and diagnostics).
   const std::vector<double>& epoch_losses() const { return epoch_losses_; }

@@ -1,0 +1,26 @@
+# The "lifted" grounder: world-aware (lifted mentions, the world's goal grammar, refusals).
+strata_add_plugin(lifted
+  SOURCES src/lifted_grounder.cpp src/lifted_decode.cpp src/lifted_network.cpp
+          src/lifted_structure.cpp src/mentions.cpp)
+target_include_directories(lifted PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+if(STRATA_WITH_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  strata_add_test(lifted_network_test
+    SOURCES test/lifted_network_test.cpp src/lifted_network.cpp
+    LABELS nn grounding)
+  target_include_directories(lifted_network_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endif()
+
+if(STRATA_WITH_TESTS)
+  strata_add_test(lifted_grounder_test
+    SOURCES test/lifted_grounder_test.cpp src/lifted_grounder.cpp src/lifted_decode.cpp
+            src/lifted_network.cpp src/lifted_structure.cpp src/mentions.cpp
+    TIMEOUT 600
+    LABELS grounding)
+  target_include_directories(lifted_grounder_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_definitions(lifted_grounder_test PRIVATE
+    STRATA_LIFTED_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

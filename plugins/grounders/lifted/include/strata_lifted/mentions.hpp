@@ -1,0 +1,72 @@
+#pragma once
+// Referring expressions in a command, found and resolved against the world it is said in, and
+// the lifted token sequence the network reads: room colours become mention slots (<r1>, <r2>,
+// ... in order of first mention), object nouns <obj>, their colour adjectives <objc>.
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "strata/model_file.hpp"
+#include "strata/world.hpp"
+
+namespace strata::lifted {
+
+/// The most room mention slots the network distinguishes; later rooms share the last slot.
+inline constexpr int kMaxSlots = 6;
+
+/// A block referred to by shape and/or colour ("the yellow basket", "the trash can").
+struct BlockMention {
+  std::string colour;               ///< empty when not given
+  std::vector<std::string> shapes;  ///< the object nouns, e.g. {"trash", "can"}
+};
+
+struct LiftedText {
+  std::vector<std::string> tokens;   ///< what the network reads
+  std::vector<int> slot_rooms;       ///< slot s -> index into WorldMap::rooms
+  std::vector<std::string> absent;   ///< room colour words no room of the world has
+  std::vector<BlockMention> blocks;  ///< block mentions in text order
+};
+
+/// Which words are object nouns and colours. Object nouns are learned from a corpus (words
+/// that follow a determiner or colour and occur almost only in commands about a block); the
+/// colour words are a general lexicon plus the world's own colours.
+class Lexicon {
+ public:
+  /// Learns the object nouns from tokenised commands and whether each one's goal moves a block.
+  void learn(const std::vector<std::vector<std::string>>& commands,
+             const std::vector<bool>& about_block);
+
+  bool is_colour(const std::string& word, const WorldMap& map) const;
+  bool is_object_noun(const std::string& word, const WorldMap& map) const;
+  const std::set<std::string>& object_nouns() const { return object_nouns_; }
+
+  void write(BinaryWriter* writer) const;
+  void read(BinaryReader* reader);
+
+ private:
+  std::set<std::string> object_nouns_;
+};
+
+/// Finds the mentions of `tokens` in `map` and lifts them.
+LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
+                const Lexicon& lexicon);
+
+/// The rooms a colour word names in `map` (its colour or one of its also_called words).
+std::vector<int> rooms_named(const std::string& colour, const WorldMap& map);
+
+/// The blocks of `map` a mention fits (shape by word or known synonym, and colour); `strict`
+/// false accepts any block when the world has only one and the mention does not contradict it
+/// in both shape and colour (people call the paper's one chair "the yellow object").
+std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map);
+
+/// Whether a word is in the shape lexicon (chair, bin, trash, basket, ...).
+bool is_known_shape_word(const std::string& word);
+
+/// "red chair, yellow basket".
+std::string describe_blocks(const WorldMap& map);
+/// "red, green, blue, yellow".
+std::string describe_rooms(const WorldMap& map);
+
+}  // namespace strata::lifted

@@ -1,0 +1,271 @@
+// The lifted plugin: parameters, training (with synthetic sequences) and the model file.
+#include "strata_lifted/lifted_grounder.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "strata/goal.hpp"
+#include "strata/model_file.hpp"
+#include "strata/nn/adam.hpp"
+#include "strata/nn/allocator_tuning.hpp"
+#include "strata/nn/parameter_io.hpp"
+#include "strata/nn/random.hpp"
+#include "strata/text.hpp"
+
+namespace strata::lifted {
+
+namespace {
+
+constexpr const char* kPluginName = "lifted";
+constexpr std::uint32_t kModelFormatVersion = 1;
+
+ParameterSpec number_spec(const std::string& name, ParameterType type,
+                          const std::string& description, double value, double minimum,
+                          double maximum) {
+  ParameterSpec spec;
+  spec.name = name;
+  spec.type = type;
+  spec.description = description;
+  if (type == ParameterType::kInt) {
+    spec.default_value = static_cast<std::int64_t>(value);
+  } else {
+    spec.default_value = value;
+  }
+  spec.minimum = minimum;
+  spec.maximum = maximum;
+  return spec;
+}
+
+bool about_block(const TrainingExample& example) {
+  return example.label.find("blockIn") != std::string::npos;
+}
+
+bool agent_only(const TrainingExample& example) {
+  return example.label.rfind("agentIn", 0) == 0 && !about_block(example);
+}
+
+bool block_only(const TrainingExample& example) {
+  return example.label.rfind("blockIn", 0) == 0;
+}
+
+// Corpus commands joined by "then": the last destination wins for the agent, and a block
+// goal then an agent goal is their conjunction, as the corpus's own multi-step commands are.
+std::vector<TrainingExample> synthetic_sequences(const std::vector<TrainingExample>& examples,
+                                                 double fraction, nn::Random* random) {
+  std::vector<TrainingExample> made;
+  std::vector<std::size_t> agents, blocks;
+  for (std::size_t i = 0; i < examples.size(); ++i) {
+    if (examples[i].level == Level::kL0) continue;
+    if (agent_only(examples[i])) agents.push_back(i);
+    if (block_only(examples[i])) blocks.push_back(i);
+  }
+  if (agents.empty()) return made;
+  const auto pick = [&](const std::vector<std::size_t>& from) {
+    return from[static_cast<std::size_t>(random->uniform() * from.size()) % from.size()];
+  };
+  const std::size_t count = static_cast<std::size_t>(fraction * examples.size());
+  for (std::size_t n = 0; n < count; ++n) {
+    const TrainingExample& second = examples[pick(agents)];
+    const bool block_first = !blocks.empty() && random->uniform() < 0.5;
+    const TrainingExample& first = examples[pick(block_first ? blocks : agents)];
+    if (first.level != second.level) continue;
+    TrainingExample joined;
+    joined.level = second.level;
+    joined.text = first.text + " then " + second.text;
+    joined.label = block_first ? second.label + " " + first.label : second.label;
+    made.push_back(joined);
+  }
+  return made;
+}
+
+}  // namespace
+
+ParameterSchema LiftedGrounder::parameter_schema() {
+  const LiftedOptions d;
+  using T = ParameterType;
+  return {number_spec("embedding_size", T::kInt, "word embedding width", d.embedding_size, 1, 4096),
+          number_spec("gru_size", T::kInt, "GRU state width", d.gru_size, 1, 4096),
+          number_spec("hidden_size", T::kInt, "hidden layer width", d.hidden_size, 1, 4096),
+          number_spec("keep_probability", T::kDouble, "dropout keep probability in training",
+                      d.keep_probability, 0.01, 1.0),
+          number_spec("batch_size", T::kInt, "minibatch size", d.batch_size, 1, 65536),
+          number_spec("epochs", T::kInt, "training epochs", d.epochs, 0, 100000),
+          number_spec("learning_rate", T::kDouble, "Adam step size", d.learning_rate, 1e-7, 1.0),
+          number_spec("init_stddev", T::kDouble, "truncated-normal initialiser stddev",
+                      d.init_stddev, 1e-6, 10.0),
+          number_spec("seed", T::kInt, "training seed", static_cast<double>(d.seed), 1, 1e15),
+          number_spec("synthetic_fraction", T::kDouble,
+                      "synthetic 'X then Y' commands added, as a fraction of the corpus",
+                      d.synthetic_fraction, 0.0, 10.0)};
+}
+
+void LiftedGrounder::configure(const PluginContext& /*context*/,
+                               const ParameterValues& parameters) {
+  options_.embedding_size = static_cast<int>(parameters.get_int("embedding_size"));
+  options_.gru_size = static_cast<int>(parameters.get_int("gru_size"));
+  options_.hidden_size = static_cast<int>(parameters.get_int("hidden_size"));
+  options_.keep_probability = parameters.get_double("keep_probability");
+  options_.batch_size = static_cast<int>(parameters.get_int("batch_size"));
+  options_.epochs = static_cast<int>(parameters.get_int("epochs"));
+  options_.learning_rate = parameters.get_double("learning_rate");
+  options_.init_stddev = parameters.get_double("init_stddev");
+  options_.seed = static_cast<std::uint64_t>(parameters.get_int("seed"));
+  options_.synthetic_fraction = parameters.get_double("synthetic_fraction");
+}
+
+void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_options) {
+  if (data.examples.empty()) throw std::invalid_argument("lifted: no training examples");
+  nn::tune_allocator_for_training();
+  const std::uint64_t seed = train_options.seed != 0 ? train_options.seed : options_.seed;
+  nn::Random random(seed);
+  std::vector<TrainingExample> examples = data.examples;
+  const std::vector<TrainingExample> synthetic =
+      synthetic_sequences(examples, options_.synthetic_fraction, &random);
+  examples.insert(examples.end(), synthetic.begin(), synthetic.end());
+
+  const auto tokens_of = [](const std::string& text) {
+    return tokenize(text, TokenizerMode::kNormalized, std::numeric_limits<std::size_t>::max());
+  };
+  std::vector<std::vector<std::string>> raw;
+  std::vector<bool> blocky;
+  for (const TrainingExample& example : data.examples) {
+    raw.push_back(tokens_of(example.text));
+    blocky.push_back(about_block(example));
+  }
+  Lexicon lexicon;
+  lexicon.learn(raw, blocky);
+  RegionClasses regions;
+  for (const RoomSpec& room : data.world.map.rooms) regions.add_literal(room.name);
+  for (const DoorSpec& door : data.world.map.doors) regions.add_literal(door.name);
+
+  std::vector<std::vector<std::string>> lifted_tokens;
+  std::vector<std::array<int, kHeads>> targets;
+  for (const TrainingExample& example : examples) {
+    const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon);
+    const auto example_targets = targets_of(example, lifted, data.world, regions);
+    if (!example_targets || lifted.tokens.empty()) continue;
+    lifted_tokens.push_back(lifted.tokens);
+    targets.push_back(*example_targets);
+  }
+  if (targets.empty()) throw std::invalid_argument("lifted: no example has a lifted structure");
+  nn::Vocabulary vocabulary = nn::Vocabulary::build(lifted_tokens);
+  std::vector<std::vector<int>> sentences;
+  int max_length = 1;
+  for (const auto& tokens : lifted_tokens) {
+    sentences.push_back(vocabulary.ids(tokens));
+    max_length = std::max(max_length, static_cast<int>(tokens.size()));
+  }
+
+  LiftedSizes sizes;
+  sizes.vocabulary = vocabulary.size();
+  sizes.embedding = options_.embedding_size;
+  sizes.gru = options_.gru_size;
+  sizes.hidden = options_.hidden_size;
+  sizes.classes = {kNumLevels, kTemplates, regions.size(), regions.size()};
+  sizes.keep_probability = options_.keep_probability;
+  auto network = std::make_unique<LiftedNetwork<float>>(sizes);
+  network->initialize(options_.init_stddev, options_.init_stddev, &random);
+  nn::AdamOptions adam_options;
+  adam_options.learning_rate = options_.learning_rate;
+  const nn::ParameterList<float> parameters = network->parameters();
+  nn::Adam<float> adam(parameters, adam_options);
+
+  std::vector<int> order(sentences.size());
+  std::iota(order.begin(), order.end(), 0);
+  const int batch = std::max(1, options_.batch_size);
+  const std::int64_t batches_per_epoch =
+      (static_cast<std::int64_t>(order.size()) + batch - 1) / batch;
+  std::vector<const std::vector<int>*> batch_sentences;
+  std::array<std::vector<int>, kHeads> batch_targets;
+  for (int epoch = 0; epoch < options_.epochs; ++epoch) {
+    for (std::size_t i = order.size(); i > 1; --i) {  // seeded Fisher-Yates per epoch
+      std::swap(order[i - 1], order[static_cast<std::size_t>(random.uniform() * i) % i]);
+    }
+    for (std::size_t begin = 0; begin < order.size(); begin += static_cast<std::size_t>(batch)) {
+      const std::size_t end = std::min(order.size(), begin + static_cast<std::size_t>(batch));
+      batch_sentences.clear();
+      for (auto& head : batch_targets) head.clear();
+      for (std::size_t i = begin; i < end; ++i) {
+        batch_sentences.push_back(&sentences[order[i]]);
+        for (int head = 0; head < kHeads; ++head)
+          batch_targets[head].push_back(targets[order[i]][head]);
+      }
+      nn::zero_gradients(parameters);
+      network->train_step(batch_sentences, batch_targets, max_length, &random);
+      adam.step();
+    }
+    if (train_options.progress)
+      train_options.progress((epoch + 1) * batches_per_epoch, options_.epochs * batches_per_epoch);
+  }
+  lexicon_ = std::move(lexicon);
+  regions_ = std::move(regions);
+  vocabulary_ = std::move(vocabulary);
+  max_length_ = max_length;
+  network_ = std::move(network);
+}
+
+void LiftedGrounder::save(const std::filesystem::path& file) const {
+  if (!trained()) throw std::logic_error("lifted: save() before train() or load()");
+  BinaryWriter writer;
+  const LiftedSizes& sizes = network_->sizes();
+  writer.u32(static_cast<std::uint32_t>(max_length_));
+  for (const int size : {sizes.vocabulary, sizes.embedding, sizes.gru, sizes.hidden})
+    writer.u32(static_cast<std::uint32_t>(size));
+  for (const int classes : sizes.classes) writer.u32(static_cast<std::uint32_t>(classes));
+  writer.f64(sizes.keep_probability);
+  vocabulary_.write(&writer);
+  lexicon_.write(&writer);
+  writer.u64(regions_.literals().size());
+  for (const std::string& name : regions_.literals()) writer.str(name);
+  nn::write_parameters(&writer, network_->parameters());
+  write_model_file(file, kPluginName, kModelFormatVersion, writer.bytes());
+}
+
+void LiftedGrounder::load(const std::filesystem::path& file) {
+  const std::string payload = read_model_file(file, kPluginName, kModelFormatVersion);
+  const auto fail = [&file](const std::string& what) {
+    throw ModelFileError(file.string() + ": " + what);
+  };
+  try {
+    BinaryReader reader(payload);
+    const int max_length = static_cast<int>(reader.u32());
+    LiftedSizes sizes;
+    for (int* size : {&sizes.vocabulary, &sizes.embedding, &sizes.gru, &sizes.hidden,
+                      &sizes.classes[0], &sizes.classes[1], &sizes.classes[2], &sizes.classes[3]}) {
+      const std::uint32_t value = reader.u32();
+      if (value == 0 || value > (1u << 24)) fail("implausible layer size " + std::to_string(value));
+      *size = static_cast<int>(value);
+    }
+    sizes.keep_probability = reader.f64();
+    nn::Vocabulary vocabulary = nn::Vocabulary::read(&reader);
+    if (vocabulary.size() != sizes.vocabulary) fail("vocabulary size disagrees with the network");
+    Lexicon lexicon;
+    lexicon.read(&reader);
+    const std::uint64_t literals = reader.u64();
+    if (literals > 4096) fail("implausible region count " + std::to_string(literals));
+    RegionClasses regions;
+    for (std::uint64_t i = 0; i < literals; ++i) regions.add_literal(reader.str());
+    if (sizes.classes[0] != kNumLevels || sizes.classes[1] != kTemplates ||
+        sizes.classes[2] != regions.size() || sizes.classes[3] != regions.size()) {
+      fail("head sizes disagree with the levels, templates or regions");
+    }
+    auto network = std::make_unique<LiftedNetwork<float>>(sizes);
+    nn::read_parameters(&reader, network->parameters());
+    if (!reader.at_end()) fail("unexpected bytes after the parameters");
+    lexicon_ = std::move(lexicon);
+    regions_ = std::move(regions);
+    vocabulary_ = std::move(vocabulary);
+    max_length_ = max_length;
+    network_ = std::move(network);
+  } catch (const ModelFileError& error) {
+    const std::string message = error.what();
+    if (message.rfind(file.string(), 0) == 0) throw;
+    throw ModelFileError(file.string() + ": " + message);
+  }
+}
+
+}  // namespace strata::lifted
+
+STRATA_PLUGIN(strata::lifted::LiftedGrounder, kGrounder, "lifted", "1.0.0",
+              "world-aware grounder: lifted mentions, any goal of the world's grammar, refusals")

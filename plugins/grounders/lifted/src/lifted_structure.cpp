@@ -1,0 +1,85 @@
+// Lifted structures of goals (see lifted_structure.hpp).
+#include "strata_lifted/lifted_structure.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "strata/goal.hpp"
+
+namespace strata::lifted {
+
+void RegionClasses::add_literal(const std::string& name) {
+  if (std::find(literals_.begin(), literals_.end(), name) == literals_.end())
+    literals_.push_back(name);
+}
+
+std::optional<int> RegionClasses::literal_class(const std::string& name) const {
+  const auto found = std::find(literals_.begin(), literals_.end(), name);
+  if (found == literals_.end()) return std::nullopt;
+  return kMaxSlots + static_cast<int>(found - literals_.begin());
+}
+
+int RegionClasses::class_of_room(int room, const LiftedText& text, const WorldMap& map) const {
+  const auto slot = std::find(text.slot_rooms.begin(), text.slot_rooms.end(), room);
+  const int index = static_cast<int>(slot - text.slot_rooms.begin());
+  if (slot != text.slot_rooms.end() && index < kMaxSlots) return index;
+  return literal_class(map.rooms[room].name).value_or(kNoTarget);
+}
+
+std::string region_name(const std::string& lifted_region, const WorldMap& map) {
+  if (lifted_region.rfind("roomIs", 0) == 0 && lifted_region.size() > 6) {
+    std::string colour = lifted_region.substr(6);
+    for (char& c : colour) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const RoomSpec& room : map.rooms) {
+      std::string own = room.colour;
+      for (char& c : own) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (own == colour) return room.name;
+    }
+    return {};
+  }
+  for (const RoomSpec& room : map.rooms)
+    if (room.name == lifted_region) return room.name;
+  for (const DoorSpec& door : map.doors)
+    if (door.name == lifted_region) return door.name;
+  return {};
+}
+
+std::optional<std::array<int, kHeads>> targets_of(const TrainingExample& example,
+                                                  const LiftedText& text,
+                                                  const GroundingWorld& world,
+                                                  const RegionClasses& regions) {
+  Goal goal;
+  try {
+    goal = parse_goal_label(example.level, example.label);
+  } catch (const GoalSyntaxError&) {
+    return std::nullopt;
+  }
+  std::array<int, kHeads> targets{static_cast<int>(example.level), kNoTarget, kNoTarget, kNoTarget};
+  bool agent = false;
+  bool block = false;
+  const auto region_class = [&](const std::string& lifted_region) {
+    const std::string name = region_name(lifted_region, world.map);
+    for (int r = 0; r < static_cast<int>(world.map.rooms.size()); ++r) {
+      if (world.map.rooms[r].name == name) return regions.class_of_room(r, text, world.map);
+    }
+    return regions.literal_class(name).value_or(kNoTarget);
+  };
+  for (const GoalAtom& atom : goal.atoms) {
+    if (atom.predicate == Predicate::kGoDirection) {
+      if (goal.atoms.size() != 1) return std::nullopt;
+      targets[kTemplateHead] = static_cast<int>(atom.direction);  // N, S, E, W = 0..3
+      return targets;
+    }
+    const bool is_agent =
+        atom.predicate == Predicate::kAgentInRoom || atom.predicate == Predicate::kAgentInRegion;
+    if ((is_agent && agent) || (!is_agent && block)) return std::nullopt;  // one of each
+    const int region = region_class(atom.region);
+    if (region == kNoTarget) return std::nullopt;
+    targets[is_agent ? kAgentRegionHead : kBlockRegionHead] = region;
+    (is_agent ? agent : block) = true;
+  }
+  targets[kTemplateHead] = agent && block ? kAgentAndBlock : agent ? kAgentOnly : kBlockOnly;
+  return targets;
+}
+
+}  // namespace strata::lifted

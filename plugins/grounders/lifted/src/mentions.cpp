@@ -1,0 +1,259 @@
+// Mention detection, resolution against the world, and lifting (see mentions.hpp).
+#include "strata_lifted/mentions.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace strata::lifted {
+namespace {
+
+// A general English colour lexicon: lets the grounder notice a colour the world lacks.
+const std::set<std::string>& colour_lexicon() {
+  static const std::set<std::string> colours = {
+      "red",    "green",  "blue",      "yellow", "purple",  "orange",   "pink",    "white",
+      "black",  "brown",  "grey",      "gray",   "violet",  "cyan",     "magenta", "teal",
+      "maroon", "beige",  "turquoise", "gold",   "golden",  "silver",   "peach",   "lime",
+      "navy",   "indigo", "tan",       "olive",  "crimson", "lavender", "aqua",    "amber",
+      "ivory",  "mauve",  "coral",     "lilac",  "scarlet", "khaki",    "azure",   "emerald"};
+  return colours;
+}
+
+// Words for the agent: a colour before them describes the robot, not a room.
+const std::set<std::string>& agent_nouns() {
+  static const std::set<std::string> words = {"robot", "agent", "yourself", "bot"};
+  return words;
+}
+
+// Nouns that name any object, so they never contradict a block's shape.
+const std::set<std::string>& generic_object_nouns() {
+  static const std::set<std::string> words = {"object", "thing", "item", "block", "toy", "stuff"};
+  return words;
+}
+
+// Common names of the same household object; a shape matches itself and these.
+const std::map<std::string, std::set<std::string>>& shape_synonyms() {
+  static const std::map<std::string, std::set<std::string>> synonyms = {
+      {"bin", {"trash", "garbage", "bucket", "wastebasket", "dustbin", "trashcan"}},
+      {"basket", {"hamper"}},
+      {"chair", {"seat", "stool"}},
+      {"box", {"crate", "carton"}},
+      {"bag", {"backpack", "sack"}},
+      {"ball", {"sphere"}},
+      {"plant", {"pot", "flower"}}};
+  return synonyms;
+}
+
+bool shape_matches(const std::string& word, const std::string& shape) {
+  if (word == shape) return true;
+  const auto& synonyms = shape_synonyms();
+  const auto of_shape = synonyms.find(shape);
+  if (of_shape != synonyms.end() && of_shape->second.count(word) != 0) return true;
+  const auto of_word = synonyms.find(word);
+  return of_word != synonyms.end() && of_word->second.count(shape) != 0;
+}
+
+bool is_determiner(const std::string& word) {
+  return word == "the" || word == "a" || word == "an" || word == "that" || word == "this";
+}
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// A word before these modifies a place ("the same room", "the bottom door"), not an object.
+bool is_place_word(const std::string& word) {
+  static const std::set<std::string> words = {"room", "rooms", "door",  "doors", "doorway",
+                                              "one",  "side",  "wall",  "area",  "hallway"};
+  return words.count(word) != 0;
+}
+
+}  // namespace
+
+bool is_known_shape_word(const std::string& word) {
+  const auto& synonyms = shape_synonyms();
+  if (synonyms.count(word) != 0) return true;
+  return std::any_of(synonyms.begin(), synonyms.end(),
+                     [&](const auto& entry) { return entry.second.count(word) != 0; });
+}
+
+namespace {
+
+// The thresholds of Lexicon::learn: a noun follows a determiner or colour in most of its uses,
+// is clearly more frequent in commands about a block than the corpus's base rate, and rarely
+// modifies a place word.
+constexpr int kMinNounCount = 3;
+constexpr double kMinDetermined = 0.6;
+constexpr double kMinAboutBlock = 0.7;
+constexpr double kMaxModifying = 0.3;
+
+}  // namespace
+
+void Lexicon::learn(const std::vector<std::vector<std::string>>& commands,
+                    const std::vector<bool>& about_block) {
+  std::map<std::string, int> total, after_determiner, in_block_commands, modifying;
+  for (std::size_t c = 0; c < commands.size(); ++c) {
+    const std::vector<std::string>& words = commands[c];
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      ++total[words[i]];
+      if (i > 0 && (is_determiner(words[i - 1]) || colour_lexicon().count(words[i - 1]) != 0))
+        ++after_determiner[words[i]];
+      if (i + 1 < words.size() && is_place_word(words[i + 1])) ++modifying[words[i]];
+      if (about_block[c] && seen.insert(words[i]).second) ++in_block_commands[words[i]];
+    }
+  }
+  object_nouns_ = generic_object_nouns();
+  for (const auto& [word, count] : total) {
+    if (count < kMinNounCount || colour_lexicon().count(word) != 0 ||
+        agent_nouns().count(word) != 0 || is_place_word(word))
+      continue;
+    const double share = 1.0 / count;
+    if (after_determiner[word] * share >= kMinDetermined &&
+        in_block_commands[word] * share >= kMinAboutBlock && modifying[word] * share < kMaxModifying)
+      object_nouns_.insert(word);
+  }
+  for (const auto& [shape, synonyms] : shape_synonyms()) {
+    object_nouns_.insert(shape);
+    object_nouns_.insert(synonyms.begin(), synonyms.end());
+  }
+}
+
+bool Lexicon::is_colour(const std::string& word, const WorldMap& map) const {
+  if (colour_lexicon().count(word) != 0) return true;
+  for (const RoomSpec& room : map.rooms) {
+    if (lower(room.colour) == word) return true;
+    for (const std::string& other : room.also_called)
+      if (lower(other) == word) return true;
+  }
+  for (const BlockSpec& block : map.blocks)
+    if (lower(block.colour) == word) return true;
+  return false;
+}
+
+bool Lexicon::is_object_noun(const std::string& word, const WorldMap& map) const {
+  if (object_nouns_.count(word) != 0) return true;
+  for (const BlockSpec& block : map.blocks)
+    if (shape_matches(word, lower(block.shape))) return true;
+  return false;
+}
+
+void Lexicon::write(BinaryWriter* writer) const {
+  writer->u64(object_nouns_.size());
+  for (const std::string& word : object_nouns_) writer->str(word);
+}
+
+void Lexicon::read(BinaryReader* reader) {
+  const std::uint64_t count = reader->u64();
+  if (count > (1u << 20))
+    throw ModelFileError("implausible object noun count " + std::to_string(count));
+  object_nouns_.clear();
+  for (std::uint64_t i = 0; i < count; ++i) object_nouns_.insert(reader->str());
+}
+
+std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
+  std::vector<int> rooms;
+  for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r) {
+    const RoomSpec& room = map.rooms[r];
+    bool named = lower(room.colour) == colour;
+    for (const std::string& other : room.also_called) named = named || lower(other) == colour;
+    if (named) rooms.push_back(r);
+  }
+  return rooms;
+}
+
+LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
+                const Lexicon& lexicon) {
+  LiftedText lifted;
+  const auto noun_at = [&](std::size_t i) {
+    return i < tokens.size() && lexicon.is_object_noun(tokens[i], map);
+  };
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& word = tokens[i];
+    if (lexicon.is_colour(word, map)) {
+      if (noun_at(i + 1)) {  // "the yellow basket": a block's colour
+        lifted.blocks.push_back(BlockMention{word, {}});
+        lifted.tokens.push_back("<objc>");
+        continue;
+      }
+      if (i + 1 < tokens.size() && agent_nouns().count(tokens[i + 1]) != 0) continue;
+      const bool door = i + 1 < tokens.size() && tokens[i + 1].rfind("door", 0) == 0;
+      const std::vector<int> rooms = rooms_named(word, map);
+      if (rooms.empty()) {
+        if (!door &&
+            std::find(lifted.absent.begin(), lifted.absent.end(), word) == lifted.absent.end())
+          lifted.absent.push_back(word);
+        lifted.tokens.push_back("<r?>");
+        continue;
+      }
+      const auto known = std::find(lifted.slot_rooms.begin(), lifted.slot_rooms.end(), rooms[0]);
+      int slot = static_cast<int>(known - lifted.slot_rooms.begin());
+      if (known == lifted.slot_rooms.end()) {
+        lifted.slot_rooms.push_back(rooms[0]);
+        slot = static_cast<int>(lifted.slot_rooms.size()) - 1;
+      }
+      lifted.tokens.push_back("<r" + std::to_string(std::min(slot, kMaxSlots - 1) + 1) + ">");
+      continue;
+    }
+    if (lexicon.is_object_noun(word, map)) {
+      const bool continues = !lifted.tokens.empty() && lifted.tokens.back() == "<obj>";
+      const bool has_colour = !lifted.tokens.empty() && lifted.tokens.back() == "<objc>";
+      if (continues || has_colour) {
+        lifted.blocks.back().shapes.push_back(word);
+      } else {
+        lifted.blocks.push_back(BlockMention{{}, {word}});
+      }
+      if (!continues) lifted.tokens.push_back("<obj>");
+      continue;
+    }
+    lifted.tokens.push_back(word);
+  }
+  return lifted;
+}
+
+std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map) {
+  std::vector<int> fitting;
+  std::vector<std::string> specific;
+  // Only shape words the world or the shape lexicon knows can contradict a block; other
+  // learned nouns ("the dog", "the toy") are how people loosely name any object.
+  for (const std::string& word : mention.shapes) {
+    const bool world_shape = std::any_of(map.blocks.begin(), map.blocks.end(), [&](const BlockSpec& b) {
+      return shape_matches(word, lower(b.shape));
+    });
+    if (generic_object_nouns().count(word) == 0 && (world_shape || is_known_shape_word(word)))
+      specific.push_back(word);
+  }
+  for (int b = 0; b < static_cast<int>(map.blocks.size()); ++b) {
+    const BlockSpec& block = map.blocks[b];
+    const std::string shape = lower(block.shape);
+    const bool shape_ok = specific.empty() ||
+                          std::any_of(specific.begin(), specific.end(), [&](const std::string& w) {
+                            return shape_matches(w, shape);
+                          });
+    const bool colour_ok = mention.colour.empty() || lower(block.colour) == mention.colour;
+    if (shape_ok && colour_ok) fitting.push_back(b);
+  }
+  // One block: people describe it loosely; only a mention wrong in both shape and colour misses.
+  if (fitting.empty() && map.blocks.size() == 1) {
+    const BlockSpec& block = map.blocks[0];
+    const bool shape_wrong = !specific.empty();
+    const bool colour_wrong = !mention.colour.empty() && lower(block.colour) != mention.colour;
+    if (!(shape_wrong && colour_wrong)) fitting.push_back(0);
+  }
+  return fitting;
+}
+
+std::string describe_blocks(const WorldMap& map) {
+  std::string text;
+  for (const BlockSpec& block : map.blocks)
+    text += (text.empty() ? "" : ", ") + block.colour + " " + block.shape;
+  return text.empty() ? "none" : text;
+}
+
+std::string describe_rooms(const WorldMap& map) {
+  std::string text;
+  for (const RoomSpec& room : map.rooms) text += (text.empty() ? "" : ", ") + room.colour;
+  return text.empty() ? "none" : text;
+}
+
+}  // namespace strata::lifted

@@ -1,0 +1,203 @@
+// The lifted grounder in worlds other than the corpus's: rooms and objects it never saw in
+// training, refusals that say what exists, sequences with moves, and its model file.
+#include "strata_lifted/lifted_grounder.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "strata/model_file.hpp"
+#include "strata/runtime/corpus.hpp"
+#include "strata/runtime/world_config.hpp"
+
+namespace strata::lifted {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path source_dir() {
+  const char* dir = std::getenv("STRATA_SOURCE_DIR");
+  return dir != nullptr ? fs::path(dir) : fs::path(STRATA_LIFTED_TEST_SOURCE_DIR);
+}
+
+// Trained once: on the paper's corpus and the project's when STRATA_CORPUS is set, else on the
+// project's corpus alone.
+const LiftedGrounder& grounder() {
+  static const std::unique_ptr<LiftedGrounder> trained = [] {
+    TrainingData data;
+    std::vector<fs::path> corpora = {source_dir() / "corpus"};
+    const char* paper = std::getenv("STRATA_CORPUS");
+    if (paper != nullptr && *paper != '\0') corpora.push_back(paper);
+    for (const fs::path& dir : corpora) {
+      const Corpus corpus = read_corpus(dir);
+      for (const TrainingExample& example : corpus.all_examples()) data.examples.push_back(example);
+      data.inventory = corpus.inventory();
+    }
+    auto made = std::make_unique<LiftedGrounder>();
+    made->configure(PluginContext{},
+                    ParameterValues::validate(LiftedGrounder::parameter_schema(), {}));
+    made->train(data, TrainOptions{});
+    return made;
+  }();
+  return *trained;
+}
+
+GroundingWorld world(const std::string& name) {
+  return grounding_world(
+      load_world_config(source_dir() / "worlds" / (name + ".yaml"), nullptr).map);
+}
+
+GroundingHypothesis best(const std::string& text, const GroundingWorld& in) {
+  const GroundingResult result = grounder().ground(text, in, 3);
+  EXPECT_FALSE(result.refused()) << text << ": " << result.refusal;
+  EXPECT_FALSE(result.hypotheses.empty()) << text;
+  return result.hypotheses.empty() ? GroundingHypothesis{} : result.hypotheses.front();
+}
+
+TEST(LiftedGrounder, NamesARoomColourNeverSeenInTraining) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  EXPECT_EQ(best("go to the yellow room", four_rooms).label, "agentInRegion agent0 roomIsYellow");
+  EXPECT_EQ(best("Walk into the green room.", four_rooms).label,
+            "agentInRegion agent0 roomIsGreen");
+}
+
+TEST(LiftedGrounder, PicksTheBlockByShapeAndColour) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  EXPECT_EQ(best("take the yellow basket to the green room", four_rooms).label,
+            "blockInRegion block1 roomIsGreen");
+  EXPECT_EQ(best("push the chair into the blue room", four_rooms).label,
+            "blockInRegion block0 roomIsBlue");
+  EXPECT_EQ(best("bring the basket to the red room", four_rooms).label,
+            "blockInRegion block1 roomIsRed");
+}
+
+TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  const GroundingResult purple = grounder().ground("go to the purple room", four_rooms, 3);
+  ASSERT_TRUE(purple.refused());
+  EXPECT_EQ(purple.refusal, "no purple room here; rooms: red, green, blue, yellow");
+  const GroundingResult basket =
+      grounder().ground("take the blue basket to the red room", four_rooms, 3);
+  ASSERT_TRUE(basket.refused());
+  EXPECT_EQ(basket.refusal, "no blue basket here; objects: red chair, yellow basket");
+  // In the paper's world pink and purple are what its users called the red and blue rooms.
+  EXPECT_FALSE(grounder().ground("go to the pink room", paper_grounding_world(), 3).refused());
+}
+
+TEST(LiftedGrounder, AMoveAfterAGoalIsASequence) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  const GroundingHypothesis sequence =
+      best("go to the red room and then go north twice", four_rooms);
+  const std::vector<GroundedGoal> goals = goals_of(sequence);
+  ASSERT_EQ(goals.size(), 3u);
+  EXPECT_EQ(goals[0].label, "agentInRegion agent0 roomIsRed");
+  EXPECT_EQ(goals[1], (GroundedGoal{Level::kL0, "goNorth"}));
+  EXPECT_EQ(goals[2], (GroundedGoal{Level::kL0, "goNorth"}));
+  // The corpus's own multi-step commands stay one goal.
+  EXPECT_TRUE(
+      best("go to the red room then push the chair to the blue room", four_rooms).then.empty());
+}
+
+TEST(LiftedGrounder, ProbabilitiesAreRankedAndBounded) {
+  const GroundingResult result = grounder().ground("go to the blue room", world("four_rooms"), 50);
+  ASSERT_EQ(result.hypotheses.size(), 50u);
+  double total = 0.0;
+  for (std::size_t i = 0; i < result.hypotheses.size(); ++i) {
+    EXPECT_GE(result.hypotheses[i].probability, 0.0);
+    if (i > 0) EXPECT_LE(result.hypotheses[i].probability, result.hypotheses[i - 1].probability);
+    total += result.hypotheses[i].probability;
+  }
+  EXPECT_LE(total, 1.0 + 1e-6);
+}
+
+TEST(LiftedGrounder, ModelFileRoundTripsAndCorruptionIsAClearError) {
+  const fs::path file =
+      fs::temp_directory_path() / ("lifted_test_" + std::to_string(::getpid()) + ".model");
+  grounder().save(file);
+  LiftedGrounder loaded;
+  loaded.load(file);
+  const GroundingWorld four_rooms = world("four_rooms");
+  for (const std::string text : {"go to the yellow room", "move the basket to the blue room"}) {
+    const auto a = grounder().ground(text, four_rooms, 4).hypotheses;
+    const auto b = loaded.ground(text, four_rooms, 4).hypotheses;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].label, b[i].label);
+      EXPECT_NEAR(a[i].probability, b[i].probability, 1e-6);
+    }
+  }
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5A);
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  LiftedGrounder broken;
+  try {
+    broken.load(file);
+    ADD_FAILURE() << "a corrupted model file loaded";
+  } catch (const ModelFileError& error) {
+    EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
+  }
+  EXPECT_FALSE(broken.trained());
+  fs::remove(file);
+}
+
+// Room and Region predicates name the same task at different levels.
+std::string task_of(const std::string& label) {
+  std::string out = label;
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"agentInRoom", "agentInRegion"},
+        {"blockInRoom", "blockInRegion"}}) {
+    for (std::size_t at = out.find(from); at != std::string::npos; at = out.find(from))
+      out.replace(at, from.size(), to);
+  }
+  return out;
+}
+
+TEST(LiftedGrounder, DevSetOfTheTeamsOwnCommands) {
+  std::ifstream in(source_dir() / "plugins/grounders/lifted/test/data/dev_commands.tsv");
+  ASSERT_TRUE(in) << "dev set missing";
+  int total = 0;
+  int right = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t tab1 = line.find('\t');
+    const std::size_t tab2 = line.find('\t', tab1 + 1);
+    const std::string world_name = line.substr(0, tab1);
+    const std::string text = line.substr(tab1 + 1, tab2 - tab1 - 1);
+    const std::string gold = line.substr(tab2 + 1);
+    const GroundingResult result = grounder().ground(text, world(world_name), 1);
+    std::string got = result.refused() ? "REFUSE" : "";
+    if (!result.refused() && !result.hypotheses.empty()) {
+      for (const GroundedGoal& goal : goals_of(result.hypotheses.front()))
+        got += (got.empty() ? "" : " ; ") + task_of(goal.label);
+    }
+    std::string want;
+    std::istringstream goals(gold);
+    for (std::string part; std::getline(goals, part, ';');) {
+      const std::size_t start = part.find_first_not_of(' ');
+      std::string goal = part.substr(start, part.find_last_not_of(' ') - start + 1);
+      if (goal != "REFUSE") goal = task_of(goal.substr(goal.find(' ') + 1));
+      want += (want.empty() ? "" : " ; ") + goal;
+    }
+    ++total;
+    right += got == want ? 1 : 0;
+    if (got != want)
+      std::printf("  dev miss [%s] %s\n      got  %s\n      want %s\n", world_name.c_str(),
+                  text.c_str(), got.c_str(), want.c_str());
+  }
+  std::printf("dev set: %d of %d right\n", right, total);
+  EXPECT_GE(right, static_cast<int>(0.8 * total));
+}
+
+}  // namespace
+}  // namespace strata::lifted
