@@ -19,10 +19,11 @@ planners:
   nh:   {plugin: amdp, heuristic: none}
   base: {plugin: brtdp}
 grounders:
+  lifted: {plugin: lifted, model: ../models/lifted.model}
   single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
 bodies:
   grid: {plugin: grid}
 bridges:
   dds: {plugin: dds}
-defaults: {planner: amdp, grounder: single_rnn, body: grid, bridge: dds}
+defaults: {planner: amdp, grounder: lifted, body: grid, bridge: dds}
 run: {max_steps: 255, max_replans: 20, min_confidence: 0.0}

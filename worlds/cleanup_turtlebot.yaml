@@ -21,6 +21,7 @@ planners:
   nh:   {plugin: amdp, heuristic: none}
   base: {plugin: brtdp}
 grounders:
+  lifted: {plugin: lifted, model: ../models/lifted.model}
   single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
 bodies:
   turtlebot:
@@ -38,5 +39,5 @@ bodies:
   grid: {plugin: grid}
 bridges:
   dds: {plugin: dds}
-defaults: {planner: amdp, grounder: single_rnn, body: turtlebot, bridge: dds}
+defaults: {planner: amdp, grounder: lifted, body: turtlebot, bridge: dds}
 run: {max_steps: 255, max_replans: 20, min_confidence: 0.0}
