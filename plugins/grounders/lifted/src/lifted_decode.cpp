@@ -17,6 +17,9 @@ constexpr std::size_t kMaxGroundTokens = 4096;
 // A segment of a sequence counts when its best reading is at least this probable.
 constexpr double kSegmentConfidence = 0.25;
 constexpr int kMaxRepeats = 10;
+// Longer commands, or moves told in more words, are routes narrated step by step.
+constexpr std::size_t kMaxSegments = 3;
+constexpr std::size_t kMaxMoveTokens = 5;
 
 struct Scored {
   double probability = 0.0;
@@ -195,17 +198,22 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // A sequence: confident segments, at least one a move and one a room goal (a move after
     // reaching a room cannot be folded into one goal; the corpus's multi-step commands can).
     const std::vector<std::vector<std::string>> segments = segments_of(tokens);
-    if (segments.size() < 2) return result;
+    if (segments.size() < 2 || segments.size() > kMaxSegments) return result;
     GroundingHypothesis sequence;
     std::vector<GroundedGoal> goals;
     double probability = 1.0;
     bool moves = false;
     bool rooms = false;
     for (const std::vector<std::string>& segment : segments) {
-      const std::vector<GroundingHypothesis> best =
-          readings(segment, lift(segment, world.map, lexicon_), world, 1);
+      const LiftedText segment_lifted = lift(segment, world.map, lexicon_);
+      const std::vector<GroundingHypothesis> best = readings(segment, segment_lifted, world, 1);
       if (best.empty() || best[0].probability < kSegmentConfidence) return result;
       const bool move = best[0].label.rfind("go", 0) == 0;
+      // A move is a short step of its own ("go north twice"); a goal names its room. Anything
+      // else is a route narrated in steps, which the corpus labels with one goal.
+      const bool mentions = !segment_lifted.slot_rooms.empty() || !segment_lifted.blocks.empty();
+      if (move ? (segment.size() > kMaxMoveTokens || mentions) : segment_lifted.slot_rooms.empty())
+        return result;
       (move ? moves : rooms) = true;
       probability *= best[0].probability;
       const int repeats = move ? repeats_in(segment) : 1;
