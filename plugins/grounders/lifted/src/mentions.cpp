@@ -63,8 +63,8 @@ std::string lower(std::string text) {
 
 // A word before these modifies a place ("the same room", "the bottom door"), not an object.
 bool is_place_word(const std::string& word) {
-  static const std::set<std::string> words = {"room", "rooms", "door",  "doors", "doorway",
-                                              "one",  "side",  "wall",  "area",  "hallway"};
+  static const std::set<std::string> words = {"room", "rooms", "door", "doors", "doorway",
+                                              "one",  "side",  "wall", "area",  "hallway"};
   return words.count(word) != 0;
 }
 
@@ -110,7 +110,8 @@ void Lexicon::learn(const std::vector<std::vector<std::string>>& commands,
       continue;
     const double share = 1.0 / count;
     if (after_determiner[word] * share >= kMinDetermined &&
-        in_block_commands[word] * share >= kMinAboutBlock && modifying[word] * share < kMaxModifying)
+        in_block_commands[word] * share >= kMinAboutBlock &&
+        modifying[word] * share < kMaxModifying)
       object_nouns_.insert(word);
   }
   for (const auto& [shape, synonyms] : shape_synonyms()) {
@@ -217,9 +218,9 @@ std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map
   // Only shape words the world or the shape lexicon knows can contradict a block; other
   // learned nouns ("the dog", "the toy") are how people loosely name any object.
   for (const std::string& word : mention.shapes) {
-    const bool world_shape = std::any_of(map.blocks.begin(), map.blocks.end(), [&](const BlockSpec& b) {
-      return shape_matches(word, lower(b.shape));
-    });
+    const bool world_shape =
+        std::any_of(map.blocks.begin(), map.blocks.end(),
+                    [&](const BlockSpec& b) { return shape_matches(word, lower(b.shape)); });
     if (generic_object_nouns().count(word) == 0 && (world_shape || is_known_shape_word(word)))
       specific.push_back(word);
   }
@@ -236,7 +237,10 @@ std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map
   // One block: people describe it loosely; only a mention wrong in both shape and colour misses.
   if (fitting.empty() && map.blocks.size() == 1) {
     const BlockSpec& block = map.blocks[0];
-    const bool shape_wrong = !specific.empty();
+    const bool shape_wrong =
+        !specific.empty() &&
+        std::none_of(specific.begin(), specific.end(),
+                     [&](const std::string& w) { return shape_matches(w, lower(block.shape)); });
     const bool colour_wrong = !mention.colour.empty() && lower(block.colour) != mention.colour;
     if (!(shape_wrong && colour_wrong)) fitting.push_back(0);
   }
