@@ -4,6 +4,8 @@ add_library(strata_sdk SHARED
   src/executable_dir.cpp
   src/failure.cpp
   src/goal.cpp
+  src/goal_grammar.cpp
+  src/grounding_world.cpp
   src/input_file.cpp
   src/interfaces.cpp
   src/model_file.cpp

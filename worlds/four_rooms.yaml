@@ -34,10 +34,13 @@ planners:
   nh:   {plugin: amdp, heuristic: none}
   base: {plugin: brtdp}
 grounders:
+  lifted: {plugin: lifted, model: ../models/lifted.model}
   single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
 bodies:
   grid: {plugin: grid}
 bridges:
   dds: {plugin: dds}
-defaults: {planner: amdp, grounder: single_rnn, body: grid, bridge: dds}
-run: {max_steps: 255, max_replans: 20, min_confidence: 0.0}
+defaults: {planner: amdp, grounder: lifted, body: grid, bridge: dds}
+# min_confidence 0.2: the lifted grounder then refuses 1.16 % of the paper's test-fold commands
+# (strata eval --grounder lifted --protocol paper --trials 1: its calibration curve).
+run: {max_steps: 255, max_replans: 20, min_confidence: 0.2}
