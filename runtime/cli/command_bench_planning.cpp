@@ -103,7 +103,7 @@ struct Measurement {
   int steps = -1;
   std::int64_t bellman_updates = 0;
   int subtasks = 0;
-  std::string failure;
+  Failure failure;
 };
 
 struct RatioSummary {
@@ -329,7 +329,9 @@ int run_bench_planning(const std::vector<std::string>& args) {
             {"steps", m.steps},
             {"bellman_updates", m.bellman_updates},
             {"subtasks", m.subtasks},
-            {"failure", m.failure}};
+            {"failure", m.failure ? nlohmann::json{{"kind", to_string(m.failure.kind)},
+                                                   {"detail", m.failure.detail}}
+                                  : nlohmann::json()}};
       }
       for (const RatioSummary& ratio : ratios) goal["ratios"][ratio.name] = ratio.per_goal[g];
       out["goals"].push_back(goal);
@@ -421,7 +423,8 @@ int run_bench_planning(const std::vector<std::string>& args) {
       for (std::size_t p = 0; p < kPlannerIds.size(); ++p)
         if (!results[g][p].solved)
           std::cout << "  " << kPlannerIds[p] << " " << to_string(goals[g].grounded) << ": "
-                    << results[g][p].failure << "\n";
+                    << to_string(results[g][p].failure.kind) << ": " << results[g][p].failure.detail
+                    << "\n";
   }
   if (!png_file.empty()) std::cout << "box plot: " << png_file << "\n";
   return failures == 0 ? 0 : 1;

@@ -55,7 +55,7 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
       return report;
     }
     if (!plan.solved) {
-      report.failure = "planner found no plan: " + plan.failure;
+      report.failure = "planner found no plan: " + plan.failure.detail;
       return report;
     }
     if (plan.steps.empty()) {

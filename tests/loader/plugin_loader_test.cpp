@@ -122,7 +122,8 @@ TEST(PluginLoader, LibraryOutlivesTheLoaderWhileObjectsLive) {
   // The loader is gone; the object's code must still be mapped.
   const Plan plan = planner->plan(PlanningProblem{});
   EXPECT_FALSE(plan.solved);
-  EXPECT_EQ(plan.failure, "this planner plans nothing");
+  EXPECT_EQ(plan.failure.kind, FailureKind::kGoalUnreachable);
+  EXPECT_EQ(plan.failure.detail, "this planner plans nothing");
 }
 
 TEST(PluginLoader, ThreadsMayInstantiateThroughOneLoaderAtOnce) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "strata/export.hpp"
+#include "strata/failure.hpp"
 #include "strata/goal.hpp"
 #include "strata/hierarchy.hpp"
 #include "strata/mdp.hpp"
@@ -39,7 +40,9 @@ struct PlanStats {
 /// A primitive plan from the start state, and what happened while making it.
 struct Plan {
   bool solved = false;
-  std::string failure;  ///< why not, when !solved
+  /// Why not, when !solved: kGoalUnreachable when the planner proved no plan exists,
+  /// kNoPlanInBudget when it stopped first (detail gives the budget used and its limit).
+  Failure failure;
   std::vector<PlanStep> steps;
   std::vector<std::string> trace;  ///< human-readable subtask trace (AMDP)
   PlanStats stats;
@@ -62,6 +65,9 @@ class STRATA_EXPORT MdpPolicy {
   virtual double upper(StateKey state) const = 0;
   virtual std::int64_t bellman_updates() const = 0;
   virtual std::int64_t rollouts() const = 0;
+  /// True when the solve stopped on a limit (backups, rollouts) before its bounds converged,
+  /// so a state without a known path may still have one.
+  virtual bool stopped_on_limit() const { return false; }
 };
 
 /// A flat planner that solves any Mdp (BRTDP does).

@@ -9,4 +9,9 @@ if(STRATA_WITH_TESTS)
   strata_add_test(planners_cleanup_test
     SOURCES test/cleanup_fixture.cpp test/cleanup_planning_test.cpp
     PLUGINS amdp brtdp TIMEOUT 900 LABELS planners)
+  # Issue 11's floor: every reachable region goal from every start of the paper's map and 200
+  # seeded starts of the doubled map.
+  strata_add_test(planners_reachable_goals_test
+    SOURCES test/cleanup_fixture.cpp test/reachable_goals_test.cpp
+    PLUGINS amdp brtdp TIMEOUT 900 LABELS planners)
 endif()

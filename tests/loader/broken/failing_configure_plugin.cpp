@@ -21,7 +21,7 @@ class FailingConfigurePlanner : public strata::Planner {
   }
   strata::Plan plan(const strata::PlanningProblem&) override {
     strata::Plan plan;
-    plan.failure = "this planner plans nothing";
+    plan.failure = {strata::FailureKind::kGoalUnreachable, "this planner plans nothing"};
     return plan;
   }
 };

@@ -166,23 +166,30 @@ class AmdpPlanner::Run {
     std::unique_ptr<MdpPolicy> policy;
     for (int taken = 0;; ++taken) {
       if (taken >= planner_.max_abstract_actions_) {
-        return fail("planning " + to_string(goal) + " at " + to_string(level) +
-                    ": no progress after " + std::to_string(taken) + " abstract actions");
+        return fail(FailureKind::kNoPlanInBudget, "planning " + to_string(goal) + " at " +
+                                                      to_string(level) + ": no progress after " +
+                                                      std::to_string(taken) +
+                                                      " abstract actions (max_abstract_actions)");
       }
       StateKey key = mdp ? mdp->key_of(state_) : 0;
       // Plan (again) when the true state left the part of the abstract MDP already solved.
       if (!mdp || policy->lower(key) <= 0.0) {
         if (!solve(level, goal, depth, &mdp, &policy)) return false;
         key = mdp->initial_state();
+        if (mdp->is_terminal(key)) {
+          // The abstraction says the goal holds but the world does not: L2 counts an object on
+          // a door cell as in the room it faces. One level down doors are regions of their own.
+          return achieve(static_cast<Level>(static_cast<int>(level) - 1), goal, depth);
+        }
         if (policy->lower(key) <= 0.0) {
-          return fail("planning " + to_string(goal) + " at " + to_string(level) +
-                      ": no plan from " + mdp->state_name(key) + " (" +
-                      std::to_string(policy->bellman_updates()) + " backups)");
+          return fail_without_path(level, goal, *mdp, *policy, key);
         }
       }
       const int action = policy->action(key);
-      if (action < 0)
-        return fail("no applicable " + to_string(level) + " action in " + mdp->state_name(key));
+      if (action < 0) {
+        return fail(FailureKind::kGoalUnreachable,
+                    "no applicable " + to_string(level) + " action in " + mdp->state_name(key));
+      }
       const Goal subgoal = hierarchy_.subtask_goal(*mdp, key, action);
       plan_.trace.push_back(std::string(2 * depth, ' ') + to_string(level) + " " +
                             mdp->action_name(action));
@@ -191,22 +198,21 @@ class AmdpPlanner::Run {
       }
       if (hierarchy_.holds(goal, state_)) return true;
       if (mdp->key_of(state_) == key) {
-        return fail(to_string(level) + " " + mdp->action_name(action) +
-                    " left the abstract "
-                    "state " +
-                    mdp->state_name(key) + " unchanged");
+        return fail(FailureKind::kInternal, to_string(level) + " " + mdp->action_name(action) +
+                                                " left the abstract state " + mdp->state_name(key) +
+                                                " unchanged");
       }
     }
   }
 
   Plan finish(std::chrono::steady_clock::time_point started) {
-    plan_.solved = plan_.failure.empty();
+    plan_.solved = !plan_.failure;
     plan_.stats.plan_ms = milliseconds_since(started);
     return std::move(plan_);
   }
 
-  bool fail(const std::string& why) {
-    if (plan_.failure.empty()) plan_.failure = "amdp: " + why;
+  bool fail(FailureKind kind, const std::string& why) {
+    if (!plan_.failure) plan_.failure = Failure{kind, "amdp: " + why};
     return false;
   }
 
@@ -214,7 +220,8 @@ class AmdpPlanner::Run {
   // Solves `goal` at `level`; depth 0 is the command itself, deeper ones are subtasks.
   bool solve(Level level, const Goal& goal, int depth, std::unique_ptr<LevelMdp>* mdp,
              std::unique_ptr<MdpPolicy>* policy) {
-    if (problem_.cancelled && problem_.cancelled()) return fail("cancelled");
+    if (problem_.cancelled && problem_.cancelled())
+      return fail(FailureKind::kPreempted, "cancelled");
     std::unique_ptr<LevelMdp> fresh_mdp =
         depth > 0 && planner_.end_subtasks_outside_
             ? hierarchy_.make_subtask_mdp(level, goal, state_, planner_.heuristic_)
@@ -238,15 +245,18 @@ class AmdpPlanner::Run {
     const std::size_t first_step = plan_.steps.size();
     while (!mdp->is_terminal(key)) {
       if (static_cast<int>(plan_.steps.size()) >= planner_.max_steps_) {
-        return fail("step limit " + std::to_string(planner_.max_steps_) +
-                    " reached in L0 subtask " + to_string(goal));
+        return fail(FailureKind::kNoPlanInBudget,
+                    "step limit " + std::to_string(planner_.max_steps_) +
+                        " (max_steps) reached in L0 subtask " + to_string(goal));
       }
       if (policy->lower(key) <= 0.0) {
-        return fail(to_string(goal) + " over L0: no path found from " + mdp->state_name(key) +
-                    " (" + std::to_string(policy->bellman_updates()) + " backups)");
+        return fail_without_path(Level::kL0, goal, *mdp, *policy, key);
       }
       const int action = policy->action(key);
-      if (action < 0) return fail("no applicable L0 action in " + mdp->state_name(key));
+      if (action < 0) {
+        return fail(FailureKind::kGoalUnreachable,
+                    "no applicable L0 action in " + mdp->state_name(key));
+      }
       const PrimitiveAction primitive = mdp->primitive_of(action);
       // Copy-assigning from the stored step reuses state_'s block storage: one allocation a step.
       plan_.steps.push_back(PlanStep{primitive, hierarchy_.step(state_, primitive)});
@@ -254,12 +264,32 @@ class AmdpPlanner::Run {
       key = mdp->key_of(state_);
     }
     if (!hierarchy_.holds(goal, state_)) {
-      return fail("L0 subtask " + to_string(goal) + " left its abstract state at " +
-                  mdp->state_name(key));
+      return fail(FailureKind::kGoalUnreachable, "L0 subtask " + to_string(goal) +
+                                                     " cannot be done without leaving its "
+                                                     "abstract state; it ended at " +
+                                                     mdp->state_name(key));
     }
     plan_.trace.push_back(std::string(2 * depth, ' ') + "L0 " + label_of(goal) + ": " +
                           std::to_string(plan_.steps.size() - first_step) + " primitives");
     return true;
+  }
+
+  // The solve left `key` without a known path: out of budget, or proven unreachable.
+  bool fail_without_path(Level level, const Goal& goal, const LevelMdp& mdp,
+                         const MdpPolicy& policy, StateKey key) {
+    const std::int64_t limit = planner_.limits_.solve[static_cast<int>(level)].max_bellman_updates;
+    const std::string used = std::to_string(policy.bellman_updates()) +
+                             (limit > 0 ? " of " + std::to_string(limit) : std::string()) +
+                             " backups";
+    if (policy.stopped_on_limit()) {
+      return fail(FailureKind::kNoPlanInBudget,
+                  to_string(level) + " solve for " + to_string(goal) +
+                      " ran out of budget before finding a path from " + mdp.state_name(key) +
+                      " (" + used + ", max_bellman_updates" + level_suffix(static_cast<int>(level)) + ")");
+    }
+    return fail(FailureKind::kGoalUnreachable, to_string(goal) + " is unreachable at " +
+                                                   to_string(level) + " from " +
+                                                   mdp.state_name(key) + " (" + used + ")");
   }
 
   const AmdpPlanner& planner_;
@@ -273,15 +303,18 @@ Plan AmdpPlanner::plan(const PlanningProblem& problem) {
   const auto started = std::chrono::steady_clock::now();
   if (problem.hierarchy == nullptr || solver_ == nullptr) {
     Plan plan;
-    plan.failure = problem.hierarchy == nullptr ? "amdp: no task hierarchy"
-                                                : "amdp: plan() before configure()";
+    plan.failure = problem.hierarchy == nullptr
+                       ? Failure{FailureKind::kBadInput, "amdp: no task hierarchy"}
+                       : Failure{FailureKind::kInternal, "amdp: plan() before configure()"};
     return plan;
   }
   Run run(*this, problem);
   try {
     run.achieve(problem.goal.level, problem.goal, 0);
+  } catch (const std::invalid_argument& error) {
+    run.fail(FailureKind::kBadInput, error.what());
   } catch (const std::exception& error) {
-    run.fail(error.what());
+    run.fail(FailureKind::kInternal, error.what());
   }
   return run.finish(started);
 }

@@ -1,5 +1,6 @@
 #include "cleanup_fixture.hpp"
 
+#include <algorithm>
 #include <deque>
 #include <stdexcept>
 #include <unordered_map>
@@ -86,23 +87,87 @@ std::uint64_t pack(const WorldState& state) {
 
 }  // namespace
 
-int shortest_plan_length(const TaskHierarchy& hierarchy, const Goal& goal,
-                         const WorldState& start) {
+std::vector<int> shortest_plan_lengths(const TaskHierarchy& hierarchy,
+                                       const std::vector<Goal>& goals, const WorldState& start) {
   if (start.blocks.size() > 2) throw std::invalid_argument("BFS packs at most two blocks");
   const std::vector<PrimitiveAction> actions = primitive_actions(hierarchy.action_set());
+  std::vector<int> lengths(goals.size(), -1);
+  std::size_t open_goals = goals.size();
   std::unordered_map<std::uint64_t, int> distance{{pack(start), 0}};
   std::deque<WorldState> frontier{start};
-  while (!frontier.empty()) {
+  while (!frontier.empty() && open_goals > 0) {
     const WorldState state = std::move(frontier.front());
     frontier.pop_front();
     const int here = distance.at(pack(state));
-    if (hierarchy.holds(goal, state)) return here;
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      if (lengths[g] < 0 && hierarchy.holds(goals[g], state)) {
+        lengths[g] = here;
+        --open_goals;
+      }
+    }
     for (const PrimitiveAction action : actions) {
       WorldState next = hierarchy.step(state, action);
       if (distance.emplace(pack(next), here + 1).second) frontier.push_back(std::move(next));
     }
   }
-  return -1;
+  return lengths;
+}
+
+int shortest_plan_length(const TaskHierarchy& hierarchy, const Goal& goal,
+                         const WorldState& start) {
+  return shortest_plan_lengths(hierarchy, {goal}, start).front();
+}
+
+std::vector<std::pair<int, int>> free_cells(const CleanupHierarchy& hierarchy) {
+  const WorldMap& map = hierarchy.map();
+  std::vector<std::pair<int, int>> cells;
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      if (!hierarchy.is_wall(x, y)) cells.emplace_back(x, y);
+    }
+  }
+  return cells;
+}
+
+std::vector<Goal> every_region_goal(const WorldMap& map) {
+  const auto atom = [](Predicate predicate, const std::string& object, const std::string& region) {
+    GoalAtom made;
+    made.predicate = predicate;
+    made.object = object;
+    made.region = region;
+    return made;
+  };
+  std::vector<Goal> goals;
+  for (const Level level : {Level::kL2, Level::kL1}) {
+    std::vector<std::string> regions;
+    for (const RoomSpec& room : map.rooms) regions.push_back(room.name);
+    if (level == Level::kL1) {
+      for (const DoorSpec& door : map.doors) regions.push_back(door.name);
+    }
+    for (const std::string& region : regions) {
+      goals.push_back(Goal{level, {atom(Predicate::kAgentInRegion, map.agent.name, region)}});
+      for (const BlockSpec& block : map.blocks) {
+        goals.push_back(Goal{level, {atom(Predicate::kBlockInRegion, block.name, region)}});
+      }
+    }
+    for (const std::string& agent_region : regions) {
+      for (const BlockSpec& block : map.blocks) {
+        for (const std::string& block_region : regions) {
+          // One door cell holds the agent or the chair, never both.
+          const bool same_door =
+              agent_region == block_region &&
+              std::find_if(map.doors.begin(), map.doors.end(), [&](const DoorSpec& door) {
+                return door.name == agent_region;
+              }) != map.doors.end();
+          if (same_door) continue;
+          goals.push_back(Goal{level,
+                               {atom(Predicate::kAgentInRegion, map.agent.name, agent_region),
+                                atom(Predicate::kBlockInRegion, block.name, block_region)}});
+        }
+      }
+    }
+  }
+  return goals;
 }
 
 std::string check_plan(const TaskHierarchy& hierarchy, const Goal& goal, const WorldState& start,

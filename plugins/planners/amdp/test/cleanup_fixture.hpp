@@ -49,6 +49,17 @@ class PlanningWorld {
 
 /// Fewest primitives that make `goal` hold from `start` (breadth-first over L0); -1 if none.
 int shortest_plan_length(const TaskHierarchy& hierarchy, const Goal& goal, const WorldState& start);
+/// The same for many goals with one breadth-first search: element i is goal i's length or -1.
+std::vector<int> shortest_plan_lengths(const TaskHierarchy& hierarchy,
+                                       const std::vector<Goal>& goals, const WorldState& start);
+
+/// Every cell of the map that is not a wall, row by row.
+std::vector<std::pair<int, int>> free_cells(const CleanupHierarchy& hierarchy);
+
+/// Every grounded region goal of a one-block map: at L2 each agent and block room and each
+/// agent-room x block-room conjunction; at L1 the same over rooms and doors (but for the
+/// agent and the chair in one door cell, which no state satisfies).
+std::vector<Goal> every_region_goal(const WorldMap& map);
 
 /// Empty if replaying `plan` from `start` with the exact dynamics matches every expected state
 /// and ends in a goal state; else what went wrong.

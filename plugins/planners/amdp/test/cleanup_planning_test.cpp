@@ -23,7 +23,7 @@ void expect_optimal_plans(const std::string& world_name) {
       const Plan plan =
           planners[i]->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
       if (!plan.solved) {
-        ADD_FAILURE() << plan.failure;
+        ADD_FAILURE() << plan.failure.detail;
         continue;
       }
       EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
@@ -50,7 +50,7 @@ TEST(CleanupPlanning, AmdpTakesTheBlockToTheGreenRoomInTwelveStepsThroughTheHier
   ASSERT_EQ(goal.atoms.front().region, "room1");
   const auto amdp = world.planner("amdp");
   const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
-  ASSERT_TRUE(plan.solved) << plan.failure;
+  ASSERT_TRUE(plan.solved) << plan.failure.detail;
   EXPECT_EQ(plan.steps.size(), 12u);
   EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
   // Top down: one L2 action, whose L1 subtasks are solved by L0 subtasks.
@@ -81,7 +81,7 @@ TEST(CleanupPlanning, SubtasksThatEndWhenTheyLeaveTheirAbstractStateSearchLess) 
     const auto amdp = world.planner_plugin("amdp", {{"heuristic", std::string("manhattan")},
                                                     {"subtask_termination", terminations[i]}});
     const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
-    ASSERT_TRUE(plan.solved) << plan.failure;
+    ASSERT_TRUE(plan.solved) << plan.failure.detail;
     EXPECT_EQ(static_cast<int>(plan.steps.size()), optimal);
     EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
     backups[i] = plan.stats.bellman_updates;
@@ -94,7 +94,7 @@ TEST(CleanupPlanning, AnL0GoalIsPlannedAtL0Only) {
   const Goal goal = world.bind(Level::kL0, "agentInRoom agent0 roomIsRed");
   const auto amdp = world.planner("amdp");
   const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
-  ASSERT_TRUE(plan.solved) << plan.failure;
+  ASSERT_TRUE(plan.solved) << plan.failure.detail;
   EXPECT_EQ(plan.stats.subtasks, 1);
   ASSERT_EQ(plan.trace.size(), 1u);
   EXPECT_EQ(plan.trace.front().rfind("L0 ", 0), 0u) << plan.trace.front();
@@ -109,9 +109,9 @@ TEST(CleanupPlanning, HeuristicSavesBackupsAndBothAreMuchCheaperThanFlat) {
   const Plan amdp = world.planner("amdp")->plan(problem);
   const Plan nh = world.planner("nh")->plan(problem);
   const Plan base = world.planner("base")->plan(problem);
-  ASSERT_TRUE(amdp.solved) << amdp.failure;
-  ASSERT_TRUE(nh.solved) << nh.failure;
-  ASSERT_TRUE(base.solved) << base.failure;
+  ASSERT_TRUE(amdp.solved) << amdp.failure.detail;
+  ASSERT_TRUE(nh.solved) << nh.failure.detail;
+  ASSERT_TRUE(base.solved) << base.failure.detail;
   EXPECT_LT(amdp.stats.bellman_updates, nh.stats.bellman_updates);
   EXPECT_LT(nh.stats.bellman_updates * 5, base.stats.bellman_updates);
 }
@@ -122,7 +122,7 @@ TEST(CleanupPlanning, StartingInTheGoalIsAnEmptySolvedPlan) {
   for (const char* id : {"amdp", "nh", "base"}) {
     const Plan plan =
         world.planner(id)->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
-    EXPECT_TRUE(plan.solved) << id << ": " << plan.failure;
+    EXPECT_TRUE(plan.solved) << id << ": " << plan.failure.detail;
     EXPECT_TRUE(plan.steps.empty()) << id;
   }
 }
@@ -134,14 +134,65 @@ TEST(CleanupPlanning, ABudgetTooSmallIsAFailureWithAReasonNotAThrow) {
       "brtdp", {{"max_bellman_updates", std::int64_t{10}}, {"max_rollouts", std::int64_t{1}}});
   const Plan plan = starved->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
   EXPECT_FALSE(plan.solved);
-  EXPECT_NE(plan.failure.find("no path"), std::string::npos) << plan.failure;
+  EXPECT_EQ(plan.failure.kind, FailureKind::kNoPlanInBudget) << plan.failure.detail;
+  EXPECT_NE(plan.failure.detail.find("of 10 backups"), std::string::npos) << plan.failure.detail;
 
   const auto starved_amdp = world.planner_plugin(
       "amdp", {{"max_bellman_updates_l0", std::int64_t{3}}, {"heuristic", std::string("none")}});
   const Plan hierarchical =
       starved_amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
   EXPECT_FALSE(hierarchical.solved);
-  EXPECT_NE(hierarchical.failure.find("L0"), std::string::npos) << hierarchical.failure;
+  EXPECT_EQ(hierarchical.failure.kind, FailureKind::kNoPlanInBudget) << hierarchical.failure.detail;
+  EXPECT_NE(hierarchical.failure.detail.find("L0"), std::string::npos)
+      << hierarchical.failure.detail;
+  EXPECT_NE(hierarchical.failure.detail.find("of 3 backups"), std::string::npos)
+      << hierarchical.failure.detail;
+}
+
+TEST(CleanupPlanning, AGoalNoStateSatisfiesStopsOnABudgetThatIsNamed) {
+  // One door cell cannot hold the agent and the chair, but the L1 model does not know that:
+  // AMDP stops on its abstract-action budget and says so, and a starved flat solve on its
+  // backups; neither claims "no path found".
+  PlanningWorld world("cleanup.yaml");
+  const Goal goal = world.bind(Level::kL1, "agentInRegion agent0 door0 blockInRegion block0 door0");
+  const Plan plan =
+      world.planner("amdp")->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+  EXPECT_FALSE(plan.solved);
+  EXPECT_EQ(plan.failure.kind, FailureKind::kNoPlanInBudget) << plan.failure.detail;
+  EXPECT_NE(plan.failure.detail.find("max_abstract_actions"), std::string::npos)
+      << plan.failure.detail;
+  const auto starved = world.planner_plugin("brtdp", {{"max_bellman_updates", std::int64_t{500}}});
+  const Plan flat = starved->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+  EXPECT_FALSE(flat.solved);
+  EXPECT_EQ(flat.failure.kind, FailureKind::kNoPlanInBudget) << flat.failure.detail;
+}
+
+// Issue 11 item 1: the three reproductions. Each ended in "no plan ... (0 backups)" because L2
+// counts an agent or chair on a door cell as in the room it faces, so the L2 goal held there
+// while the world's goal did not.
+TEST(CleanupPlanning, Issue11GoalsThatEndOnADoorCellAreReached) {
+  PlanningWorld world("cleanup.yaml");
+  const auto amdp = world.planner("amdp");
+  const auto expect_reached = [&](const Goal& goal, const WorldState& start) {
+    SCOPED_TRACE(to_string(goal) + " from " + to_string(start));
+    const int optimal = shortest_plan_length(world.hierarchy(), goal, start);
+    ASSERT_GT(optimal, 0);
+    const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, start, {}});
+    ASSERT_TRUE(plan.solved) << plan.failure.detail;
+    EXPECT_EQ(check_plan(world.hierarchy(), goal, start, plan), "");
+  };
+  expect_reached(world.bind(Level::kL2,
+                            "agentInRegion agent0 roomIsGreen blockInRegion block0 "
+                            "roomIsGreen"),
+                 world.start());
+  expect_reached(world.bind(Level::kL2,
+                            "agentInRegion agent0 roomIsBlue blockInRegion block0 "
+                            "roomIsBlue"),
+                 world.start());
+  WorldState on_door = world.start();
+  on_door.agent.x = 6;
+  on_door.agent.y = 4;
+  expect_reached(world.bind(Level::kL2, "agentInRegion agent0 roomIsRed"), on_door);
 }
 
 TEST(CleanupPlanning, BadParametersAreRejectedByName) {

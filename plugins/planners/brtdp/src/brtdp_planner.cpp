@@ -164,20 +164,35 @@ Plan BrtdpPlanner::plan(const PlanningProblem& problem) {
     StateKey state = mdp->initial_state();
     std::vector<Outcome> outcomes;
     std::unordered_set<StateKey> visited{state};
+    const auto fail = [&](FailureKind kind, const std::string& why) {
+      plan.failure = Failure{kind, "brtdp: " + why};
+    };
+    const std::string budget = describe(policy->stop_reason()) + " after " +
+                               std::to_string(policy->bellman_updates()) + " of " +
+                               std::to_string(solver_->settings().max_bellman_updates) +
+                               " backups, " + std::to_string(policy->rollouts()) + " rollouts";
     while (!mdp->is_terminal(state)) {
       if (policy->lower(state) <= 0.0) {
-        plan.failure = "brtdp: no path to " + to_string(problem.goal) + " known from " +
-                       mdp->state_name(state) + " (" + describe(policy->stop_reason()) + " after " +
-                       std::to_string(policy->bellman_updates()) + " backups)";
+        if (policy->stop_reason() == StopReason::kCancelled) {
+          fail(FailureKind::kPreempted, "cancelled after " + budget);
+        } else if (policy->stopped_on_limit()) {
+          fail(FailureKind::kNoPlanInBudget, "no path to " + to_string(problem.goal) +
+                                                 " found from " + mdp->state_name(state) + " (" +
+                                                 budget + ")");
+        } else {
+          fail(FailureKind::kGoalUnreachable, to_string(problem.goal) + " is unreachable from " +
+                                                  mdp->state_name(state) + " (" + budget + ")");
+        }
         break;
       }
       if (static_cast<int>(plan.steps.size()) >= max_plan_steps_) {
-        plan.failure = "brtdp: plan exceeds max_plan_steps " + std::to_string(max_plan_steps_);
+        fail(FailureKind::kNoPlanInBudget,
+             "plan exceeds max_plan_steps " + std::to_string(max_plan_steps_));
         break;
       }
       const int action = policy->action(state);
       if (action < 0) {
-        plan.failure = "brtdp: no applicable action in " + mdp->state_name(state);
+        fail(FailureKind::kGoalUnreachable, "no applicable action in " + mdp->state_name(state));
         break;
       }
       mdp->outcomes(state, action, &outcomes);
@@ -188,14 +203,19 @@ Plan BrtdpPlanner::plan(const PlanningProblem& problem) {
       state = likeliest->next;
       plan.steps.push_back(PlanStep{mdp->primitive_of(action), mdp->world_state_of(state)});
       if (!visited.insert(state).second) {
-        plan.failure = "brtdp: the greedy policy loops at " + mdp->state_name(state);
+        // Unconverged bounds can make the greedy policy cycle.
+        fail(FailureKind::kNoPlanInBudget,
+             "the greedy policy loops at " + mdp->state_name(state) + " (" + budget + ")");
         break;
       }
     }
-    plan.solved = plan.failure.empty();
+    plan.solved = !plan.failure;
+  } catch (const std::invalid_argument& error) {
+    plan.solved = false;
+    plan.failure = Failure{FailureKind::kBadInput, error.what()};
   } catch (const std::exception& error) {
     plan.solved = false;
-    plan.failure = error.what();
+    plan.failure = Failure{FailureKind::kInternal, error.what()};
   }
   plan.stats.plan_ms = milliseconds_since(started);
   return plan;

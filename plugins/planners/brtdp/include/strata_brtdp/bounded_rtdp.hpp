@@ -61,6 +61,9 @@ class BrtdpPolicy final : public MdpPolicy {
   std::int64_t bellman_updates() const override { return bellman_updates_; }
   std::int64_t rollouts() const override { return rollouts_; }
   StopReason stop_reason() const { return stop_reason_; }
+  bool stopped_on_limit() const override {
+    return stop_reason_ == StopReason::kRolloutLimit || stop_reason_ == StopReason::kBellmanLimit;
+  }
   std::size_t states_seen() const { return table_->size(); }
 
  private:
