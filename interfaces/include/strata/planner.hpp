@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,11 +49,16 @@ struct Plan {
   PlanStats stats;
 };
 
-/// Limits for one flat solve; 0 means the solver's configured default.
+/// Limits and settings for one flat solve, so a hierarchical planner tells its subtask solver
+/// what each solve needs without knowing the solver's parameter names. 0 / nullopt means the
+/// solver's configured value; a solver ignores settings it has no use for.
 struct SolveLimits {
   std::int64_t max_bellman_updates = 0;
   int max_depth = 0;
   int max_rollouts = 0;
+  std::optional<Heuristic> heuristic;  ///< initialise upper bounds with Mdp::upper_bound or not
+  std::optional<double> max_diff;      ///< the bound gap at which a solve stops
+  std::optional<std::uint64_t> seed;   ///< seed of the solver's outcome sampler
 };
 
 /// A solved MDP: greedy action choice and the bounds at any state it saw.

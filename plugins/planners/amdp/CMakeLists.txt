@@ -1,5 +1,5 @@
 # plugins/planners/amdp: hierarchical (AMDP) planner over the domain's task hierarchy.
-strata_add_plugin(amdp SOURCES src/amdp_planner.cpp)
+strata_add_plugin(amdp SOURCES src/amdp_params.cpp src/amdp_planner.cpp src/exact_solver.cpp)
 target_include_directories(amdp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(STRATA_WITH_TESTS)

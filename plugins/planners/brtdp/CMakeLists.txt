@@ -1,5 +1,6 @@
 # plugins/planners/brtdp: Bounded RTDP, flat planner and MdpSolver.
-strata_add_plugin(brtdp SOURCES src/bound_table.cpp src/bounded_rtdp.cpp src/brtdp_planner.cpp)
+strata_add_plugin(brtdp SOURCES src/bound_table.cpp src/bounded_rtdp.cpp src/brtdp_params.cpp
+                         src/brtdp_planner.cpp)
 target_include_directories(brtdp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(STRATA_WITH_TESTS)

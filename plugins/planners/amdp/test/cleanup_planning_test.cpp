@@ -222,3 +222,32 @@ TEST(CleanupPlanning, BadParametersAreRejectedByName) {
 
 }  // namespace
 }  // namespace strata::planner_test
+
+namespace strata::planner_test {
+namespace {
+
+TEST(CleanupPlanning, ExactAbstractLevelsPlanAsShortAsTheBudgetedSolverWithFewerBackups) {
+  PlanningWorld world("cleanup_large.yaml");
+  const auto exact = world.planner_plugin("amdp", {{"abstract_solver", std::string("exact")}});
+  const auto budgeted =
+      world.planner_plugin("amdp", {{"abstract_solver", std::string("subtask_planner")}});
+  std::int64_t backups[2] = {0, 0};
+  for (const auto& [level, label] : attested_goals()) {
+    if (level == Level::kL0) continue;
+    const Goal goal = world.bind(level, label);
+    SCOPED_TRACE(to_string(goal));
+    const PlanningProblem problem{&world.hierarchy(), goal, world.start(), {}};
+    const Plan by_search = exact->plan(problem);
+    const Plan by_budget = budgeted->plan(problem);
+    ASSERT_TRUE(by_search.solved) << by_search.failure.detail;
+    ASSERT_TRUE(by_budget.solved) << by_budget.failure.detail;
+    EXPECT_EQ(by_search.steps.size(), by_budget.steps.size());
+    EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), by_search), "");
+    backups[0] += by_search.stats.bellman_updates;
+    backups[1] += by_budget.stats.bellman_updates;
+  }
+  EXPECT_LT(backups[0], backups[1]);
+}
+
+}  // namespace
+}  // namespace strata::planner_test

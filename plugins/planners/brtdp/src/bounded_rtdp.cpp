@@ -106,7 +106,7 @@ StateId BoundedRtdp::ensure_state(const Mdp& mdp, StateKey state) {
   const StateId id = table_->find(state);
   if (id != kNoState) return id;
   bool inserted = false;
-  return table_->insert(state, initial_bounds(mdp, settings_, state), &inserted);
+  return table_->insert(state, initial_bounds(mdp, active_, state), &inserted);
 }
 
 void BoundedRtdp::expand(const Mdp& mdp, StateId state) {
@@ -173,13 +173,13 @@ bool BoundedRtdp::select_next_state(StateId* next) {
     weights_[i] = edge.probability * (bounds.upper - bounds.lower);
     expected_gap += weights_[i];
   }
-  if (expected_gap < settings_.max_diff) return false;
+  if (expected_gap < active_.max_diff) return false;
   if (count == 1) {
     *next = edges_[greedy_begin_].next;
     return true;
   }
   double total = expected_gap;
-  if (settings_.outcome_selection == OutcomeSelection::kSample) {
+  if (active_.outcome_selection == OutcomeSelection::kSample) {
     total = 0.0;
     for (std::int32_t i = 0; i < count; ++i) {
       weights_[i] = edges_[greedy_begin_ + i].probability;
@@ -187,7 +187,7 @@ bool BoundedRtdp::select_next_state(StateId* next) {
     }
   }
   if (!random_seeded_) {
-    random_.seed(settings_.seed);
+    random_.seed(active_.seed);
     random_seeded_ = true;
   }
   const double draw = std::uniform_real_distribution<double>(0.0, total)(random_);
@@ -226,6 +226,10 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
   const std::int64_t max_updates =
       limits.max_bellman_updates > 0 ? limits.max_bellman_updates : settings_.max_bellman_updates;
 
+  active_ = settings_;
+  if (limits.heuristic) active_.use_mdp_upper_bound = *limits.heuristic == Heuristic::kManhattan;
+  if (limits.max_diff) active_.max_diff = *limits.max_diff;
+  if (limits.seed) active_.seed = *limits.seed;
   // Each solve starts from the seed, so a solve's result never depends on earlier solves.
   random_seeded_ = false;
   if (pool_->empty()) {
@@ -244,7 +248,7 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
   StopReason reason = StopReason::kConverged;
   while (true) {
     const StateBounds& bounds = table_->at(start);
-    if (bounds.upper - bounds.lower <= settings_.max_diff) {
+    if (bounds.upper - bounds.lower <= active_.max_diff) {
       reason = StopReason::kConverged;
       break;
     }
@@ -264,7 +268,7 @@ std::unique_ptr<BrtdpPolicy> BoundedRtdp::solve(const Mdp& mdp, const SolveLimit
     ++rollouts;
   }
   // The policy takes the tables; the next solve starts new ones.
-  return std::make_unique<BrtdpPolicy>(mdp, settings_,
+  return std::make_unique<BrtdpPolicy>(mdp, active_,
                                        SolveWorkspace{std::move(table_), std::move(edges_)}, pool_,
                                        bellman_updates_, rollouts, reason);
 }

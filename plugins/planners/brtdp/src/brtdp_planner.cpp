@@ -25,107 +25,14 @@ std::string describe(StopReason reason) {
 }  // namespace
 
 ParameterSchema BrtdpPlanner::parameter_schema() {
-  return {
-      {"max_diff",
-       ParameterType::kDouble,
-       "stop when U(s0) - L(s0) <= max_diff. The paper uses 0.01, but with +1 goal rewards and "
-       "gamma 0.99 two deterministic plans of lengths n and n+1 differ by 0.01 * 0.99^(n-1) < "
-       "0.01, so 0.01 accepts one-step-longer plans; 1e-4 separates every plan length up to ~450",
-       1e-4,
-       0.0,
-       1.0,
-       {}},
-      {"max_depth",
-       ParameterType::kInt,
-       "rollout depth limit (the paper's BASE: 150)",
-       std::int64_t{150},
-       1.0,
-       1e6,
-       {}},
-      {"max_rollouts",
-       ParameterType::kInt,
-       "rollouts per solve",
-       std::int64_t{10'000'000},
-       1.0,
-       1e12,
-       {}},
-      {"max_bellman_updates",
-       ParameterType::kInt,
-       "Bellman backups per solve (one backup updates both bounds of one state; checked between "
-       "rollouts); the paper's BASE: 10.24M",
-       std::int64_t{10'240'000},
-       1.0,
-       1e12,
-       {}},
-      {"outcome_selection",
-       ParameterType::kString,
-       "next state of a rollout: sample (from the model, BURLAP's default) or weighted_margin "
-       "(P * bound gap, McMahan's)",
-       std::string("sample"),
-       std::nullopt,
-       std::nullopt,
-       {"sample", "weighted_margin"}},
-      {"seed",
-       ParameterType::kInt,
-       "seed of the outcome sampler (reset at every solve)",
-       std::int64_t{1},
-       0.0,
-       9.2e18,
-       {}},
-      {"lower_init",
-       ParameterType::kDouble,
-       "lower bound of unseen non-terminal states",
-       0.0,
-       -1e6,
-       1e6,
-       {}},
-      {"upper_init",
-       ParameterType::kDouble,
-       "upper bound of unseen non-terminal states when heuristic is none",
-       1.0,
-       -1e6,
-       1e6,
-       {}},
-      {"heuristic",
-       ParameterType::kString,
-       "manhattan: initialise upper bounds with the domain's heuristic (Mdp::upper_bound); none: "
-       "upper_init everywhere (the paper's BASE)",
-       std::string("none"),
-       std::nullopt,
-       std::nullopt,
-       {"none", "manhattan"}},
-      {"max_plan_steps",
-       ParameterType::kInt,
-       "primitive steps of the extracted plan at most",
-       std::int64_t{255},
-       1.0,
-       1e6,
-       {}},
-  };
+  return BrtdpParams::schema();
 }
 
 void BrtdpPlanner::configure(const PluginContext&, const ParameterValues& parameters) {
-  BrtdpSettings settings;
-  settings.max_diff = parameters.get_double("max_diff");
-  settings.max_depth = static_cast<int>(parameters.get_int("max_depth"));
-  settings.max_rollouts = parameters.get_int("max_rollouts");
-  settings.max_bellman_updates = parameters.get_int("max_bellman_updates");
-  settings.outcome_selection = parameters.get_string("outcome_selection") == "weighted_margin"
-                                   ? OutcomeSelection::kWeightedMargin
-                                   : OutcomeSelection::kSample;
-  settings.seed = static_cast<std::uint64_t>(parameters.get_int("seed"));
-  settings.lower_init = parameters.get_double("lower_init");
-  settings.upper_init = parameters.get_double("upper_init");
-  if (settings.lower_init > settings.upper_init) {
-    throw ParameterError("lower_init (" + std::to_string(settings.lower_init) +
-                         ") must not exceed upper_init (" + std::to_string(settings.upper_init) +
-                         ")");
-  }
-  heuristic_ =
-      parameters.get_string("heuristic") == "manhattan" ? Heuristic::kManhattan : Heuristic::kNone;
-  settings.use_mdp_upper_bound = heuristic_ == Heuristic::kManhattan;
-  max_plan_steps_ = static_cast<int>(parameters.get_int("max_plan_steps"));
-  solver_ = std::make_unique<BoundedRtdp>(settings);
+  const BrtdpParams params = BrtdpParams::read(parameters);
+  heuristic_ = params.solver.use_mdp_upper_bound ? Heuristic::kManhattan : Heuristic::kNone;
+  max_plan_steps_ = params.max_plan_steps;
+  solver_ = std::make_unique<BoundedRtdp>(params.solver);
 }
 
 std::unique_ptr<MdpPolicy> BrtdpPlanner::solve(const Mdp& mdp, const SolveLimits& limits) {

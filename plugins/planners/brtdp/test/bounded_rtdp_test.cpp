@@ -190,6 +190,16 @@ TEST(BoundedRtdp, AdmissibleHeuristicGivesTheSameAnswerWithFewerBackups) {
   EXPECT_NEAR(informed_policy->lower(mdp.initial_state()), blind_policy->lower(mdp.initial_state()),
               1e-12);
   EXPECT_LT(informed_policy->bellman_updates(), blind_policy->bellman_updates());
+  // The same heuristic asked for by one solve's SolveLimits (as AMDP asks its subtask solver),
+  // and only for that solve.
+  SolveLimits with_heuristic;
+  with_heuristic.heuristic = Heuristic::kManhattan;
+  const auto overridden = blind.solve(mdp, with_heuristic);
+  EXPECT_EQ(overridden->bellman_updates(), informed_policy->bellman_updates());
+  EXPECT_EQ(blind.solve(mdp, SolveLimits{})->bellman_updates(), blind_policy->bellman_updates());
+  SolveLimits loose;
+  loose.max_diff = 0.5;
+  EXPECT_LT(blind.solve(mdp, loose)->bellman_updates(), blind_policy->bellman_updates());
 }
 
 TEST(BoundedRtdp, SlipperyMazeBoundsBracketValueIterationAndPolicyIsNearOptimal) {

@@ -7,13 +7,9 @@
 #include <string>
 
 #include "strata/planner.hpp"
+#include "strata_amdp/amdp_params.hpp"
 
 namespace strata::amdp {
-
-/// Per-level limits of a subtask solve, index = level.
-struct LevelLimits {
-  std::array<SolveLimits, kNumLevels> solve;
-};
 
 class AmdpPlanner final : public Planner {
  public:
@@ -27,11 +23,7 @@ class AmdpPlanner final : public Planner {
 
   PluginPtr<Planner> subtask_planner_;
   MdpSolver* solver_ = nullptr;  // owned by subtask_planner_
-  Heuristic heuristic_ = Heuristic::kManhattan;
-  LevelLimits limits_;
-  bool end_subtasks_outside_ = true;
-  int max_steps_ = 255;
-  int max_abstract_actions_ = 64;
+  AmdpParams params_;
 };
 
 }  // namespace strata::amdp

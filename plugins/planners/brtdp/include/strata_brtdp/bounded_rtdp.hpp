@@ -88,7 +88,8 @@ class BoundedRtdp {
 
   const BrtdpSettings& settings() const { return settings_; }
 
-  /// Solves from mdp.initial_state(). `limits` fields that are 0 take the settings' values.
+  /// Solves from mdp.initial_state(). `limits` fields that are 0 or unset take the settings'
+  /// values.
   /// `cancelled` (optional) is polled between rollouts.
   std::unique_ptr<BrtdpPolicy> solve(const Mdp& mdp, const SolveLimits& limits,
                                      const std::function<bool()>& cancelled = {});
@@ -106,6 +107,7 @@ class BoundedRtdp {
   bool select_next_state(StateId* next);
 
   BrtdpSettings settings_;
+  BrtdpSettings active_;  // settings_ with the running solve's SolveLimits overrides
   std::unique_ptr<BoundTable> table_;
   std::vector<Edge> edges_;
   std::shared_ptr<WorkspacePool> pool_ = std::make_shared<WorkspacePool>();

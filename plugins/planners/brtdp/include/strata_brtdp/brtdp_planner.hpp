@@ -6,6 +6,7 @@
 
 #include "strata/planner.hpp"
 #include "strata_brtdp/bounded_rtdp.hpp"
+#include "strata_brtdp/brtdp_params.hpp"
 
 namespace strata::brtdp {
 
