@@ -14,4 +14,8 @@ if(STRATA_WITH_TESTS)
   strata_add_test(planners_reachable_goals_test
     SOURCES test/cleanup_fixture.cpp test/reachable_goals_test.cpp
     PLUGINS amdp brtdp TIMEOUT 900 LABELS planners)
+  # Issue 14: generated buildings of 36 and 100 rooms.
+  strata_add_test(planners_building_test
+    SOURCES test/cleanup_fixture.cpp test/building_planning_test.cpp
+    PLUGINS amdp brtdp TIMEOUT 900 LABELS planners)
 endif()

@@ -116,11 +116,11 @@ class AmdpPlanner::Run {
  private:
   // Solves `goal` at `level`; depth 0 is the command itself, deeper ones are subtasks.
   bool solve(Level level, const Goal& goal, int depth, std::unique_ptr<LevelMdp>* mdp,
-             std::unique_ptr<MdpPolicy>* policy) {
+             std::unique_ptr<MdpPolicy>* policy, bool bounded = true) {
     if (problem_.cancelled && problem_.cancelled())
       return fail(FailureKind::kPreempted, "cancelled");
     std::unique_ptr<LevelMdp> fresh_mdp =
-        depth > 0 && planner_.params_.end_subtasks_outside
+        bounded && depth > 0 && planner_.params_.end_subtasks_outside
             ? hierarchy_.make_subtask_mdp(level, goal, state_, planner_.params_.heuristic)
             : hierarchy_.make_mdp(level, goal, state_, planner_.params_.heuristic);
     std::unique_ptr<MdpPolicy> fresh_policy;
@@ -139,10 +139,13 @@ class AmdpPlanner::Run {
     return true;
   }
 
-  bool achieve_with_primitives(const Goal& goal, int depth) {
+  // `bounded`: the subtask ends where it leaves its abstract state (when so configured). A
+  // bounded subtask that cannot even start (another block stands in its way beyond the door)
+  // is tried once more unbounded, free to clear the way through the rest of the level.
+  bool achieve_with_primitives(const Goal& goal, int depth, bool bounded = true) {
     std::unique_ptr<LevelMdp> mdp;
     std::unique_ptr<MdpPolicy> policy;
-    if (!solve(Level::kL0, goal, depth, &mdp, &policy)) return false;
+    if (!solve(Level::kL0, goal, depth, &mdp, &policy, bounded)) return false;
     StateKey key = mdp->initial_state();
     const std::size_t first_step = plan_.steps.size();
     while (!mdp->is_terminal(key)) {
@@ -152,6 +155,13 @@ class AmdpPlanner::Run {
                                                       to_string(goal));
       }
       if (policy->lower(key) <= 0.0) {
+        const bool may_retry = bounded && depth > 0 && planner_.params_.end_subtasks_outside &&
+                               plan_.steps.size() == first_step;
+        if (may_retry && !policy->stopped_on_limit()) {
+          plan_.trace.push_back(std::string(2 * depth, ' ') + "L0 " + label_of(goal) +
+                                ": blocked inside its abstract state, planned over the level");
+          return achieve_with_primitives(goal, depth, false);
+        }
         return fail_without_path(Level::kL0, goal, *mdp, *policy, key);
       }
       const int action = policy->action(key);

@@ -41,6 +41,10 @@ PlanningWorld::PlanningWorld(const std::string& world_name)
     : config_(load_world_config(world_file(world_name), &loader_)),
       hierarchy_(std::make_unique<CleanupHierarchy>(config_.map, ActionSet::kCardinal)) {}
 
+PlanningWorld::PlanningWorld(const std::string& yaml_text, const std::string& name)
+    : config_(parse_world_config(yaml_text, name, &loader_)),
+      hierarchy_(std::make_unique<CleanupHierarchy>(config_.map, ActionSet::kCardinal)) {}
+
 PluginContext PlanningWorld::context() {
   PluginContext context;
   context.map = &config_.map;

@@ -28,6 +28,8 @@ std::filesystem::path world_file(const std::string& name);
 class PlanningWorld {
  public:
   explicit PlanningWorld(const std::string& world_name);
+  /// A world from YAML text (e.g. a generated building); `name` is used in messages.
+  PlanningWorld(const std::string& yaml_text, const std::string& name);
   const WorldConfig& config() const { return config_; }
   const CleanupHierarchy& hierarchy() const { return *hierarchy_; }
   WorldState start() const { return initial_state(config_.map); }
