@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "bench_planning_scale.hpp"
 #include "cli_command.hpp"
 #include "strata/planner.hpp"
 #include "strata/runtime/binder.hpp"
@@ -42,7 +43,16 @@ const char* kUsage =
     "Times are plan() times only (no grounding), per-goal medians over the trials; a trial is\n"
     "the mean of a batch of identical plans lasting >= 0.5 ms, so clock reads stay negligible.\n"
     "Floors: doubled map, BASE/AMDP >= 20x at the median and AMDP p90 <= 10 ms; paper's map,\n"
-    "AMDP p90 <= 2 ms.";
+    "AMDP p90 <= 2 ms.\n"
+    "\n"
+    "usage: strata bench planning --scale [--rooms 4,16,36,64,100] [--blocks 1..3] [--trials N]\n"
+    "                             [--clock wall|cpu] [--json] [--png FILE]\n"
+    "  Generated buildings (strata world building): far agent, block and conjunctive goals\n"
+    "  with AMDP and BASE (BASE up to 100 rooms), and with one block the agent and the block to\n"
+    "  every room with AMDP; the log-log slope of time in rooms; --png charts time per size.\n"
+    "  Floors: 100 rooms, 1 block: every goal reached, AMDP p90 <= 20 ms, length within 10 %\n"
+    "  of the walking bound on average; 36 rooms, 2 blocks: conjunction in <= 200 ms; AMDP\n"
+    "  slope <= 1.5 from 4 to 100 rooms.";
 
 const std::vector<std::string> kPlannerIds = {"amdp", "nh", "base"};
 // Each trial lasts at least this long (a batch of identical plans), at most kMaxBatch plans.
@@ -129,8 +139,15 @@ std::string pad(const std::string& text, std::size_t width) {
 }
 
 int run_bench_planning(const std::vector<std::string>& args) {
-  const Arguments arguments(
-      args, {"--trials", "--base-trials", "--corpus", "--png", "--only", "--clock"}, {"--json"});
+  const Arguments arguments(args,
+                            {"--trials", "--base-trials", "--corpus", "--png", "--only", "--clock",
+                             "--rooms", "--blocks"},
+                            {"--json", "--scale"});
+  if (arguments.has("--scale")) {
+    if (!arguments.positionals().empty())
+      throw UsageError{"--scale generates its worlds: no world file"};
+    return run_bench_planning_scale(arguments);
+  }
   if (arguments.positionals().size() != 1) throw UsageError{"expected exactly one world file"};
   const long long trials = arguments.integer("--trials", 20);
   const long long base_trials = arguments.integer("--base-trials", trials);
