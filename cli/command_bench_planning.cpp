@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "bench_planning_scale.hpp"
 #include "cli_command.hpp"
 #include "strata/domain/binder.hpp"
 #include "strata/domain/cleanup_domain.hpp"
@@ -43,7 +44,16 @@ const char* kUsage =
     "Times are plan() times only (no grounding), per-goal medians over the trials; a trial is\n"
     "the mean of a batch of identical plans lasting >= 0.5 ms, so clock reads stay negligible.\n"
     "Floors: doubled map, BASE/AMDP >= 20x at the median and AMDP p90 <= 10 ms; paper's map,\n"
-    "AMDP p90 <= 2 ms.";
+    "AMDP p90 <= 2 ms.\n"
+    "\n"
+    "usage: strata bench planning --scale [--rooms 4,16,36,64,100] [--blocks 1..3] [--trials N]\n"
+    "                             [--clock wall|cpu] [--json] [--png FILE]\n"
+    "  Generated buildings (strata world building): far agent, block and conjunctive goals\n"
+    "  with AMDP and BASE (BASE up to 100 rooms), and with one block the agent and the block to\n"
+    "  every room with AMDP; the log-log slope of time in rooms; --png charts time per size.\n"
+    "  Floors: 100 rooms, 1 block: every goal reached, AMDP p90 <= 20 ms, length within 10 %\n"
+    "  of the walking bound on average; 36 rooms, 2 blocks: conjunction in <= 200 ms; AMDP\n"
+    "  slope <= 1.5 from 4 to 100 rooms.";
 
 const std::vector<std::string> kPlannerIds = {"amdp", "nh", "base"};
 // Each trial lasts at least this long (a batch of identical plans), at most kMaxBatch plans.
@@ -104,7 +114,7 @@ struct Measurement {
   int steps = -1;
   std::int64_t bellman_updates = 0;
   int subtasks = 0;
-  std::string failure;
+  Failure failure;
 };
 
 struct RatioSummary {
@@ -141,9 +151,7 @@ struct PlanningBenchOptions {
   std::string only;
 };
 
-PlanningBenchOptions parse_options(const std::vector<std::string>& args) {
-  const Arguments arguments(
-      args, {"--trials", "--base-trials", "--corpus", "--png", "--only", "--clock"}, {"--json"});
+PlanningBenchOptions parse_options(const Arguments& arguments) {
   if (arguments.positionals().size() != 1) throw UsageError{"expected exactly one world file"};
   PlanningBenchOptions options;
   options.world = arguments.positionals()[0];
@@ -371,7 +379,9 @@ nlohmann::json planning_json(const PlanningRun& run) {
           {"steps", m.steps},
           {"bellman_updates", m.bellman_updates},
           {"subtasks", m.subtasks},
-          {"failure", m.failure}};
+          {"failure", m.failure ? nlohmann::json{{"kind", to_string(m.failure.kind)},
+                                                 {"detail", m.failure.detail}}
+                                : nlohmann::json()}};
     }
     for (const RatioSummary& ratio : summary.ratios) goal["ratios"][ratio.name] = ratio.per_goal[g];
     out["goals"].push_back(goal);
@@ -471,13 +481,23 @@ void print_summary(const PlanningRun& run) {
       for (std::size_t p = 0; p < kPlannerIds.size(); ++p)
         if (!run.results[g][p].solved)
           std::cout << "  " << kPlannerIds[p] << " " << to_string(run.goals.goals[g].grounded)
-                    << ": " << run.results[g][p].failure << "\n";
+                    << ": " << to_string(run.results[g][p].failure.kind) << ": "
+                    << run.results[g][p].failure.detail << "\n";
   }
   if (!run.options.png_file.empty()) std::cout << "box plot: " << run.options.png_file << "\n";
 }
 
 int run_bench_planning(const std::vector<std::string>& args) {
-  const PlanningBenchOptions options = parse_options(args);
+  const Arguments arguments(args,
+                            {"--trials", "--base-trials", "--corpus", "--png", "--only", "--clock",
+                             "--rooms", "--blocks"},
+                            {"--json", "--scale"});
+  if (arguments.has("--scale")) {
+    if (!arguments.positionals().empty())
+      throw UsageError{"--scale generates its worlds: no world file"};
+    return run_bench_planning_scale(arguments);
+  }
+  const PlanningBenchOptions options = parse_options(arguments);
   PluginLoader loader;
   const WorldConfig config = load_world_config(options.world, &loader);
   const CleanupHierarchy hierarchy(config.map, ActionSet::kCardinal);

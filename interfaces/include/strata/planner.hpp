@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "strata/export.hpp"
+#include "strata/failure.hpp"
 #include "strata/goal.hpp"
 #include "strata/hierarchy.hpp"
 #include "strata/mdp.hpp"
@@ -39,17 +41,24 @@ struct PlanStats {
 /// A primitive plan from the start state, and what happened while making it.
 struct Plan {
   bool solved = false;
-  std::string failure;  ///< why not, when !solved
+  /// Why not, when !solved: kGoalUnreachable when the planner proved no plan exists,
+  /// kNoPlanInBudget when it stopped first (detail gives the budget used and its limit).
+  Failure failure;
   std::vector<PlanStep> steps;
   std::vector<std::string> trace;  ///< human-readable subtask trace (AMDP)
   PlanStats stats;
 };
 
-/// Limits for one flat solve; 0 means the solver's configured default.
+/// Limits and settings for one flat solve, so a hierarchical planner tells its subtask solver
+/// what each solve needs without knowing the solver's parameter names. 0 / nullopt means the
+/// solver's configured value; a solver ignores settings it has no use for.
 struct SolveLimits {
   std::int64_t max_bellman_updates = 0;
   int max_depth = 0;
   int max_rollouts = 0;
+  std::optional<Heuristic> heuristic;  ///< initialise upper bounds with Mdp::upper_bound or not
+  std::optional<double> max_diff;      ///< the bound gap at which a solve stops
+  std::optional<std::uint64_t> seed;   ///< seed of the solver's outcome sampler
 };
 
 /// A solved MDP: greedy action choice and the bounds at any state it saw.
@@ -62,6 +71,9 @@ class STRATA_EXPORT MdpPolicy {
   virtual double upper(StateKey state) const = 0;
   virtual std::int64_t bellman_updates() const = 0;
   virtual std::int64_t rollouts() const = 0;
+  /// True when the solve stopped on a limit (backups, rollouts) before its bounds converged,
+  /// so a state without a known path may still have one.
+  virtual bool stopped_on_limit() const { return false; }
 };
 
 /// A flat planner that solves any Mdp (BRTDP does).

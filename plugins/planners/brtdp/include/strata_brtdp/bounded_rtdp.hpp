@@ -61,6 +61,9 @@ class BrtdpPolicy final : public MdpPolicy {
   std::int64_t bellman_updates() const override { return bellman_updates_; }
   std::int64_t rollouts() const override { return rollouts_; }
   StopReason stop_reason() const { return stop_reason_; }
+  bool stopped_on_limit() const override {
+    return stop_reason_ == StopReason::kRolloutLimit || stop_reason_ == StopReason::kBellmanLimit;
+  }
   std::size_t states_seen() const { return table_->size(); }
 
  private:
@@ -85,7 +88,8 @@ class BoundedRtdp {
 
   const BrtdpSettings& settings() const { return settings_; }
 
-  /// Solves from mdp.initial_state(). `limits` fields that are 0 take the settings' values.
+  /// Solves from mdp.initial_state(). `limits` fields that are 0 or unset take the settings'
+  /// values.
   /// `cancelled` (optional) is polled between rollouts.
   std::unique_ptr<BrtdpPolicy> solve(const Mdp& mdp, const SolveLimits& limits,
                                      const std::function<bool()>& cancelled = {});
@@ -103,6 +107,7 @@ class BoundedRtdp {
   bool select_next_state(StateId* next);
 
   BrtdpSettings settings_;
+  BrtdpSettings active_;  // settings_ with the running solve's SolveLimits overrides
   std::unique_ptr<BoundTable> table_;
   std::vector<Edge> edges_;
   std::shared_ptr<WorkspacePool> pool_ = std::make_shared<WorkspacePool>();
