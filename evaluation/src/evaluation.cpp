@@ -587,7 +587,7 @@ EvaluationResult evaluate_unseen_goal(const Corpus& corpus, const std::string& g
   }
   const int jobs = options.trials * static_cast<int>(tasks.size());
   ProgressCounter progress(options.progress, jobs);
-  run_parallel(jobs, options.threads, [&](int job) {
+  parallel_for(jobs, options.threads, [&](int job) {
     const int trial = job / static_cast<int>(tasks.size());
     const int task = job % static_cast<int>(tasks.size());
     TrainingData data;
