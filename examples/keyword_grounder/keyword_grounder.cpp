@@ -11,20 +11,27 @@
 
 namespace example {
 
+/// The grounder's parameters, declared once: the schema and the typed values read in configure().
+struct KeywordGrounderParams {
+  /// The level every answer is at: L1 or L2. Default L2.
+  strata::Level level = strata::Level::kL2;
+
+  static strata::ParameterSchema schema() {
+    return {strata::ParameterSpec::text("level", "level to answer at", "L2", {"L1", "L2"})};
+  }
+  static KeywordGrounderParams from(const strata::ParameterValues& values) {
+    KeywordGrounderParams params;
+    params.level = *strata::parse_level(values.get_string("level"));
+    return params;
+  }
+};
+
 class KeywordGrounder : public strata::Grounder {
  public:
-  static strata::ParameterSchema parameter_schema() {
-    strata::ParameterSpec level;
-    level.name = "level";
-    level.type = strata::ParameterType::kString;
-    level.description = "level to answer at";
-    level.default_value = std::string("L2");
-    level.choices = {"L1", "L2"};
-    return {level};
-  }
+  static strata::ParameterSchema parameter_schema() { return KeywordGrounderParams::schema(); }
 
   void configure(const strata::PluginContext&, const strata::ParameterValues& parameters) override {
-    level_ = *strata::parse_level(parameters.get_string("level"));
+    params_ = KeywordGrounderParams::from(parameters);
   }
 
   // "Training" learns which colour words occur in labels: roomIsRed -> red.
@@ -37,7 +44,8 @@ class KeywordGrounder : public strata::Grounder {
         if (token.rfind("roomIs", 0) == 0 && token.size() > 6) {
           std::string colour = token.substr(6);
           std::transform(colour.begin(), colour.end(), colour.begin(), ::tolower);
-          if (std::find(colours_.begin(), colours_.end(), colour) == colours_.end()) colours_.push_back(colour);
+          if (std::find(colours_.begin(), colours_.end(), colour) == colours_.end())
+            colours_.push_back(colour);
         }
       }
     }
@@ -62,26 +70,32 @@ class KeywordGrounder : public strata::Grounder {
   }
 
   std::vector<strata::GroundingHypothesis> ground(std::string_view text, int k) const override {
-    const std::vector<std::string> tokens = strata::tokenize(text, strata::TokenizerMode::kNormalized);
-    const auto has = [&](const std::string& word) { return std::find(tokens.begin(), tokens.end(), word) != tokens.end(); };
+    const std::vector<std::string> tokens =
+        strata::tokenize(text, strata::TokenizerMode::kNormalized);
+    const auto has = [&](const std::string& word) {
+      return std::find(tokens.begin(), tokens.end(), word) != tokens.end();
+    };
     const bool block = has("chair") || has("block") || has("box");
     std::vector<strata::GroundingHypothesis> hypotheses;
     for (const std::string& colour : colours_) {
       if (!has(colour)) continue;
       std::string attribute = colour;
       attribute[0] = static_cast<char>(::toupper(attribute[0]));
-      const std::string label = std::string(block ? "blockInRegion block0" : "agentInRegion agent0") + " roomIs" + attribute;
-      hypotheses.push_back({level_, label, 0.9});
+      const std::string label =
+          std::string(block ? "blockInRegion block0" : "agentInRegion agent0") + " roomIs" +
+          attribute;
+      hypotheses.push_back({params_.level, label, 0.9});
     }
     if (hypotheses.empty()) return {};
     const double share = 0.9 / static_cast<double>(hypotheses.size());
     for (strata::GroundingHypothesis& hypothesis : hypotheses) hypothesis.probability = share;
-    if (static_cast<int>(hypotheses.size()) > k) hypotheses.resize(static_cast<std::size_t>(std::max(k, 0)));
+    if (static_cast<int>(hypotheses.size()) > k)
+      hypotheses.resize(static_cast<std::size_t>(std::max(k, 0)));
     return hypotheses;
   }
 
  private:
-  strata::Level level_ = strata::Level::kL2;
+  KeywordGrounderParams params_;
   std::vector<std::string> colours_;
   bool trained_ = false;
 };

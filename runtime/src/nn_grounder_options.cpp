@@ -3,34 +3,6 @@
 
 namespace strata::nn {
 
-namespace {
-
-ParameterSpec int_spec(const std::string& name, const std::string& description, int value,
-                       double minimum, double maximum) {
-  ParameterSpec spec;
-  spec.name = name;
-  spec.type = ParameterType::kInt;
-  spec.description = description;
-  spec.default_value = static_cast<std::int64_t>(value);
-  spec.minimum = minimum;
-  spec.maximum = maximum;
-  return spec;
-}
-
-ParameterSpec double_spec(const std::string& name, const std::string& description, double value,
-                          double minimum, double maximum) {
-  ParameterSpec spec;
-  spec.name = name;
-  spec.type = ParameterType::kDouble;
-  spec.description = description;
-  spec.default_value = value;
-  spec.minimum = minimum;
-  spec.maximum = maximum;
-  return spec;
-}
-
-}  // namespace
-
 std::string tokenizer_name(TokenizerMode mode) {
   return mode == TokenizerMode::kWhitespace ? "whitespace" : "normalized";
 }
@@ -40,50 +12,52 @@ ParameterSchema GrounderOptions::schema(NeuralModel model) {
   const bool recurrent = model != NeuralModel::kMultiNn;
   const bool multi = model != NeuralModel::kSingleRnn;
   ParameterSchema schema;
-  schema.push_back(
-      int_spec("embedding_size", "word embedding width", defaults.embedding_size, 1, 4096));
+  schema.push_back(ParameterSpec::integer("embedding_size", "word embedding width",
+                                          defaults.embedding_size, 1, 4096));
   if (recurrent) {
-    schema.push_back(int_spec("gru_size", "GRU state width", defaults.gru_size, 1, 4096));
+    schema.push_back(
+        ParameterSpec::integer("gru_size", "GRU state width", defaults.gru_size, 1, 4096));
   }
-  schema.push_back(int_spec("hidden1_size", "first hidden layer (shared in the Multi models)",
-                            defaults.hidden1_size, 1, 4096));
-  schema.push_back(int_spec("hidden2_size", "second hidden layer (per level in the Multi models)",
-                            defaults.hidden2_size, 1, 4096));
+  schema.push_back(ParameterSpec::integer("hidden1_size",
+                                          "first hidden layer (shared in the Multi models)",
+                                          defaults.hidden1_size, 1, 4096));
+  schema.push_back(ParameterSpec::integer("hidden2_size",
+                                          "second hidden layer (per level in the Multi models)",
+                                          defaults.hidden2_size, 1, 4096));
   if (multi) {
-    schema.push_back(int_spec("level_hidden_size", "hidden layer of the level head",
-                              defaults.level_hidden_size, 1, 4096));
+    schema.push_back(ParameterSpec::integer("level_hidden_size", "hidden layer of the level head",
+                                            defaults.level_hidden_size, 1, 4096));
   }
-  schema.push_back(double_spec("keep_probability", "dropout keep probability in training",
-                               defaults.keep_probability, 0.01, 1.0));
-  schema.push_back(int_spec("batch_size", "minibatch size", defaults.batch_size, 1, 65536));
+  schema.push_back(ParameterSpec::real("keep_probability", "dropout keep probability in training",
+                                       defaults.keep_probability, 0.01, 1.0));
   schema.push_back(
-      int_spec("epochs", "training epochs (the paper: 5 x 10)", defaults.epochs, 0, 100000));
-  schema.push_back(
-      double_spec("learning_rate", "Adam learning rate", defaults.learning_rate, 1e-9, 10.0));
-  schema.push_back(double_spec("init_stddev",
-                               "truncated-normal stddev of embeddings and dense "
-                               "layers",
-                               defaults.init_stddev, 1e-6, 100.0));
-  schema.push_back(
-      int_spec("seed", "seed of initialisation and dropout (0 = 1)", 1, 0, 4294967295.0));
+      ParameterSpec::integer("batch_size", "minibatch size", defaults.batch_size, 1, 65536));
+  schema.push_back(ParameterSpec::integer("epochs", "training epochs (the paper: 5 x 10)",
+                                          defaults.epochs, 0, 100000));
+  schema.push_back(ParameterSpec::real("learning_rate", "Adam learning rate",
+                                       defaults.learning_rate, 1e-9, 10.0));
+  schema.push_back(ParameterSpec::real("init_stddev",
+                                       "truncated-normal stddev of embeddings and dense "
+                                       "layers",
+                                       defaults.init_stddev, 1e-6, 100.0));
+  schema.push_back(ParameterSpec::integer("seed", "seed of initialisation and dropout (0 = 1)",
+                                          static_cast<std::int64_t>(defaults.seed), 0,
+                                          4294967295.0));
   if (model == NeuralModel::kSingleRnn) {
-    schema.push_back(int_spec("shuffle_seed",
-                              "seed of the one Python-2 shuffle of the training "
-                              "list (the paper: 21)",
-                              defaults.shuffle_seed, 0, 4294967295.0));
+    schema.push_back(ParameterSpec::integer("shuffle_seed",
+                                            "seed of the one Python-2 shuffle of the training "
+                                            "list (the paper: 21)",
+                                            defaults.shuffle_seed, 0, 4294967295.0));
   }
-  ParameterSpec tokenizer;
-  tokenizer.name = "tokenizer";
-  tokenizer.type = ParameterType::kString;
-  tokenizer.description =
-      "whitespace (the paper's protocol) or normalized (raw user text: case, punctuation, digits)";
-  tokenizer.default_value = tokenizer_name(defaults.tokenizer);
-  tokenizer.choices = {"whitespace", "normalized"};
-  schema.push_back(tokenizer);
-  schema.push_back(int_spec("ensemble",
-                            "members averaged at grounding, trained in parallel "
-                            "(1 = the paper)",
-                            defaults.ensemble, 1, 64));
+  schema.push_back(ParameterSpec::text("tokenizer",
+                                       "whitespace (the paper's protocol) or normalized (raw user "
+                                       "text: case, punctuation, digits)",
+                                       tokenizer_name(defaults.tokenizer),
+                                       {"whitespace", "normalized"}));
+  schema.push_back(ParameterSpec::integer("ensemble",
+                                          "members averaged at grounding, trained in parallel "
+                                          "(1 = the paper)",
+                                          defaults.ensemble, 1, 64));
   return schema;
 }
 

@@ -141,4 +141,43 @@ TEST(CliPlugins, ListsTheBuiltInPlugins) {
   }
 }
 
+// Issue 9 item 4: a plugin's schema with its docs and defaults, for a user writing a world file.
+TEST(CliPlugins, ParamsPrintsAPluginsSchemaWithDefaultsRangesAndDocs) {
+  const Result human = run("plugins --params grid");
+  ASSERT_EQ(human.status, 0) << human.out;
+  EXPECT_NE(human.out.find("grid (body"), std::string::npos) << human.out;
+  for (const char* expected : {"slip", "double", "[0, 0.999999]", "probability that a move", "seed",
+                               "int", "re-seeded on every reset"}) {
+    EXPECT_NE(human.out.find(expected), std::string::npos) << expected << "\n" << human.out;
+  }
+
+  const Result json_result = run("plugins --params brtdp --json");
+  ASSERT_EQ(json_result.status, 0) << json_result.out;
+  const nlohmann::json json = nlohmann::json::parse(json_result.out);
+  ASSERT_EQ(json.size(), 1u);
+  EXPECT_EQ(json[0]["kind"], "planner");
+  EXPECT_EQ(json[0]["name"], "brtdp");
+  ASSERT_FALSE(json[0]["parameters"].empty());
+  for (const auto& parameter : json[0]["parameters"]) {
+    EXPECT_FALSE(parameter["name"].get<std::string>().empty());
+    EXPECT_FALSE(parameter["description"].get<std::string>().empty()) << parameter.dump();
+    EXPECT_TRUE(parameter["required"].get<bool>() || parameter.contains("default"))
+        << parameter.dump();
+  }
+}
+
+TEST(CliPlugins, ParamsOfAnUnknownPluginIsAUsageErrorNamingTheKnownOnes) {
+  const std::string command =
+      std::string(std::getenv("STRATA_CLI")) + " plugins --params nosuch 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  EXPECT_NE(out.find("no plugin named 'nosuch'"), std::string::npos) << out;
+  EXPECT_NE(out.find("grid"), std::string::npos) << out;
+}
+
 }  // namespace

@@ -1,7 +1,7 @@
 # The "ibm2" grounder: IBM Model 2 trained as in Arumugam et al. (RSS 2017), reranking the
 # level-tagged candidate goals.
 strata_add_plugin(ibm2
-  SOURCES src/ibm2_grounder.cpp src/ibm2_model.cpp src/ibm2_model_file.cpp src/ibm2_scoring.cpp
+  SOURCES src/ibm2_grounder.cpp src/ibm2_params.cpp src/ibm2_model.cpp src/ibm2_model_file.cpp src/ibm2_scoring.cpp
           src/ibm2_training.cpp)
 target_include_directories(ibm2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 

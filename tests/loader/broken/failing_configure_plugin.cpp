@@ -7,14 +7,7 @@ namespace {
 class FailingConfigurePlanner : public strata::Planner {
  public:
   static strata::ParameterSchema parameter_schema() {
-    strata::ParameterSpec depth;
-    depth.name = "depth";
-    depth.type = strata::ParameterType::kInt;
-    depth.description = "search depth";
-    depth.default_value = std::int64_t{3};
-    depth.minimum = 1;
-    depth.maximum = 10;
-    return {depth};
+    return {strata::ParameterSpec::integer("depth", "search depth", 3, 1, 10)};
   }
   void configure(const strata::PluginContext&, const strata::ParameterValues& parameters) override {
     if (parameters.get_int("depth") == 7) throw std::runtime_error("depth 7 is unlucky");

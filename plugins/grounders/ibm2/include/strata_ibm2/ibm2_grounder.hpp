@@ -7,15 +7,13 @@
 
 #include "strata/grounder.hpp"
 #include "strata_ibm2/ibm2_model.hpp"
+#include "strata_ibm2/ibm2_params.hpp"
 
 namespace strata::ibm2 {
 
 class Ibm2Grounder final : public Grounder {
  public:
-  /// scorer (likelihood | additive | sampled; default likelihood, the better one; the paper's
-  /// Fig. 5 used additive, Fig. 4 sampled), ibm1_iterations 10, ibm2_iterations 15,
-  /// shuffle_seed 21, tokenizer (normalized | whitespace; the paper's protocol = whitespace),
-  /// level_tag true, samples 500.
+  /// See Ibm2Params.
   static ParameterSchema parameter_schema();
 
   void configure(const PluginContext& context, const ParameterValues& parameters) override;
@@ -26,9 +24,7 @@ class Ibm2Grounder final : public Grounder {
   std::vector<GroundingHypothesis> ground(std::string_view text, int k) const override;
 
  private:
-  ModelSettings settings_;
-  ScorerKind scorer_ = ScorerKind::kLikelihood;
-  int samples_ = 500;
+  Ibm2Params params_;
   std::optional<Ibm2Model> model_;
 };
 
