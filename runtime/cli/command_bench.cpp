@@ -16,18 +16,24 @@ BenchRegistration::BenchRegistration(const std::string& name, Command command) {
 
 namespace {
 
-std::string bench_usage() {
-  std::string usage = "usage: strata bench <benchmark> [options]\n\nbenchmarks:\n";
+/// The registered benchmarks, one a line with its summary.
+std::string bench_list() {
+  std::string list = "benchmarks:\n";
   for (const auto& [name, command] : bench_registry()) {
-    usage += "  " + name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') + command.summary + "\n";
+    list += "  " + name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') +
+            command.summary + "\n";
   }
-  return usage + "\n`strata bench <benchmark> --help` shows its options.";
+  return list + "\n`strata bench <benchmark> --help` shows its options.";
 }
 
 int run_bench(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError{"which benchmark?"};
+  if (args.empty() || args[0] == "--list") {
+    std::cout << "usage: strata bench <benchmark> [options]\n\n" << bench_list() << "\n";
+    return 0;
+  }
   const auto it = bench_registry().find(args[0]);
-  if (it == bench_registry().end()) throw UsageError{"unknown benchmark '" + args[0] + "'"};
+  if (it == bench_registry().end())
+    throw UsageError{"unknown benchmark '" + args[0] + "'\n\n" + bench_list()};
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
     std::cout << it->second.usage << "\n";
@@ -36,14 +42,16 @@ int run_bench(const std::vector<std::string>& args) {
   try {
     return it->second.run(rest);
   } catch (const UsageError& error) {
-    std::cerr << "strata bench " << args[0] << ": " << error.message << "\n\n" << it->second.usage << "\n";
+    std::cerr << "strata bench " << args[0] << ": " << error.message << "\n\n"
+              << it->second.usage << "\n";
     return 2;
   }
 }
 
-const Registration registration("bench", Command{"timings: planning, grounding, sim, bridge",
-                                                 "usage: strata bench <benchmark> [options]  (strata bench lists them)",
-                                                 run_bench});
+const Registration registration(
+    "bench", Command{"timings: planning, grounding, sim, bridge",
+                     "usage: strata bench <benchmark> [options]  (`strata bench` alone lists them)",
+                     run_bench});
 
 }  // namespace
 

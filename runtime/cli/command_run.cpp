@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -34,14 +35,33 @@ constexpr const char* kUsage =
     "  --realtime           pace a simulated body to real time\n"
     "  exit status: 0 when every goal was reached, 1 when one was not, 2 on bad usage";
 
+/// One JSON line; bytes that are not UTF-8 (a command is user text) become U+FFFD instead of
+/// aborting the run.
+std::string json_line(const nlohmann::json& json) {
+  return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+/// --min-confidence: a probability, like the world's min_confidence key.
+double confidence_flag(const Arguments& arguments) {
+  const double value = arguments.number("--min-confidence", 0.0);
+  if (!std::isfinite(value) || value < 0.0 || value > 1.0) {
+    throw UsageError{"--min-confidence: expected a probability in [0, 1], got '" +
+                     arguments.value("--min-confidence") + "'"};
+  }
+  return value;
+}
+
 nlohmann::json goal_json(const Goal& lifted, const Goal& grounded) {
-  return {{"level", to_string(lifted.level)}, {"lifted", label_of(lifted)}, {"grounded", label_of(grounded)}};
+  return {{"level", to_string(lifted.level)},
+          {"lifted", label_of(lifted)},
+          {"grounded", label_of(grounded)}};
 }
 
 nlohmann::json report_json(const RunReport& report, const std::string& text, double wall_s) {
   nlohmann::json json;
   json["input"] = text;
-  json["goal"] = report.grounded.atoms.empty() ? nlohmann::json() : goal_json(report.lifted, report.grounded);
+  json["goal"] =
+      report.grounded.atoms.empty() ? nlohmann::json() : goal_json(report.lifted, report.grounded);
   json["planner"] = report.planner_id;
   json["body"] = report.body_id;
   json["plan_ms"] = report.plan_ms;
@@ -59,7 +79,8 @@ nlohmann::json report_json(const RunReport& report, const std::string& text, dou
   for (const auto& [key, value] : report.telemetry) {
     if (!json.contains(key)) json[key] = value;  // the run's own figures win over the body's
   }
-  json["final_pose"] = {{"x_m", report.final_pose.x_m}, {"y_m", report.final_pose.y_m},
+  json["final_pose"] = {{"x_m", report.final_pose.x_m},
+                        {"y_m", report.final_pose.y_m},
                         {"yaw_rad", report.final_pose.yaw_rad}};
   if (!report.states.empty()) {
     const WorldState& last = report.states.back();
@@ -69,8 +90,9 @@ nlohmann::json report_json(const RunReport& report, const std::string& text, dou
     const GroundingReport& grounding = *report.grounding;
     nlohmann::json alternatives = nlohmann::json::array();
     for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
-      alternatives.push_back(
-          {{"level", to_string(hypothesis.level)}, {"lifted", hypothesis.label}, {"probability", hypothesis.probability}});
+      alternatives.push_back({{"level", to_string(hypothesis.level)},
+                              {"lifted", hypothesis.label},
+                              {"probability", hypothesis.probability}});
     }
     json["grounding"] = {{"level", to_string(grounding.lifted.level)},
                          {"lifted", label_of(grounding.lifted)},
@@ -95,8 +117,9 @@ void print_human(const RunReport& report, const std::string& text, double wall_s
                 << grounding.hypotheses.front().label << "  p=" << grounding.probability << "  ("
                 << grounding.ground_ms << " ms)\n";
       for (std::size_t i = 1; i < grounding.hypotheses.size() && i < 3; ++i) {
-        std::cout << "          or " << to_string(grounding.hypotheses[i].level) << " " << grounding.hypotheses[i].label
-                  << "  p=" << grounding.hypotheses[i].probability << "\n";
+        std::cout << "          or " << to_string(grounding.hypotheses[i].level) << " "
+                  << grounding.hypotheses[i].label << "  p=" << grounding.hypotheses[i].probability
+                  << "\n";
       }
     }
     if (!grounding.accepted) {
@@ -108,9 +131,11 @@ void print_human(const RunReport& report, const std::string& text, double wall_s
     std::cout << "error     " << report.failure << "\n";
     return;
   }
-  std::cout << "goal      " << to_string(report.lifted) << "  ->  " << to_string(report.grounded) << "\n";
+  std::cout << "goal      " << to_string(report.lifted) << "  ->  " << to_string(report.grounded)
+            << "\n";
   std::cout << "planner   " << report.planner_id << ": " << report.plan_ms << " ms"
-            << (report.replans > 0 ? " (" + std::to_string(report.replans) + " replans)" : "") << "\n";
+            << (report.replans > 0 ? " (" + std::to_string(report.replans) + " replans)" : "")
+            << "\n";
   std::cout << "body      " << report.body_id << ": " << report.steps << " steps";
   if (const auto it = report.telemetry.find("sim_s"); it != report.telemetry.end()) {
     std::cout << ", " << it->second << " s simulated";
@@ -128,11 +153,18 @@ void print_human(const RunReport& report, const std::string& text, double wall_s
 
 int run_world(const std::vector<std::string>& args) {
   const Arguments arguments(args,
-                            {"--goal", "--command", "--planner", "--body", "--grounder", "--min-confidence", "--corpus",
-                             "--png", "--video"},
+                            {"--goal", "--command", "--planner", "--body", "--grounder",
+                             "--min-confidence", "--corpus", "--png", "--video"},
                             {"--json", "--realtime"});
   if (arguments.positionals().size() != 1) throw UsageError{"give exactly one world file"};
-  if (arguments.has("--goal") && arguments.has("--command")) throw UsageError{"give --goal or --command, not both"};
+  if (arguments.has("--goal") && arguments.has("--command"))
+    throw UsageError{"give --goal or --command, not both"};
+  for (const char* flag : {"--goal", "--command"}) {
+    if (arguments.has(flag) &&
+        arguments.value(flag).find_first_not_of(" \t\r\n") == std::string::npos) {
+      throw UsageError{std::string(flag) + " is empty: give the text to run"};
+    }
+  }
   SessionOptions options;
   options.body_id = arguments.value("--body");
   options.grounder_id = arguments.value("--grounder");
@@ -151,7 +183,9 @@ int run_world(const std::vector<std::string>& args) {
     }
   }
   std::optional<double> min_confidence;
-  if (arguments.has("--min-confidence")) min_confidence = arguments.number("--min-confidence", 0.0);
+  if (arguments.has("--min-confidence")) min_confidence = confidence_flag(arguments);
+  // Load (or train) the grounder before any command is timed: its training is not the body's.
+  if (!arguments.has("--goal")) session->grounder();
   const bool json = arguments.has("--json");
   bool all_reached = true;
   std::vector<WorldState> all_states;
@@ -161,16 +195,20 @@ int run_world(const std::vector<std::string>& args) {
     request.min_confidence = min_confidence;
     const auto start = std::chrono::steady_clock::now();
     const RunReport report = session->run(request);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (json) {
-      std::cout << report_json(report, text, wall_s).dump() << std::endl;
+      std::cout << json_line(report_json(report, text, wall_s)) << std::endl;
     } else {
       print_human(report, text, wall_s);
     }
     all_reached = all_reached && report.reached;
     last_input = text;
-    if (all_states.empty()) all_states = report.states;
-    else if (report.states.size() > 1) all_states.insert(all_states.end(), report.states.begin() + 1, report.states.end());
+    if (!arguments.has("--png")) return;  // the states are kept only to draw them
+    if (all_states.empty())
+      all_states = report.states;
+    else if (report.states.size() > 1)
+      all_states.insert(all_states.end(), report.states.begin() + 1, report.states.end());
   };
   if (arguments.has("--goal")) {
     RunRequest request;
@@ -182,13 +220,25 @@ int run_world(const std::vector<std::string>& args) {
     run_one(request, request.command);
   } else {
     const bool interactive = ::isatty(STDIN_FILENO) != 0;
-    if (interactive) std::cerr << "strata: type commands, one per line (Ctrl-D to end)\n> " << std::flush;
+    if (interactive)
+      std::cerr << "strata: type commands, one per line (Ctrl-D to end)\n> " << std::flush;
     std::string line;
     while (std::getline(std::cin, line)) {
       if (line.find_first_not_of(" \t\r") != std::string::npos) {
         RunRequest request;
         request.command = line;
-        run_one(request, line);
+        // Each line stands alone: one that fails to run is reported and the next one is read.
+        try {
+          run_one(request, line);
+        } catch (const std::exception& error) {
+          all_reached = false;
+          if (json) {
+            std::cout << json_line({{"input", line}, {"reached", false}, {"error", error.what()}})
+                      << std::endl;
+          } else {
+            std::cout << "input     " << line << "\nerror     " << error.what() << "\n";
+          }
+        }
         if (!json) std::cout << "\n";
       }
       if (interactive) std::cerr << "> " << std::flush;
@@ -199,13 +249,17 @@ int run_world(const std::vector<std::string>& args) {
     RenderOptions render;
     render.title = fs::path(arguments.positionals()[0]).filename().string() + ": " + last_input;
     const std::vector<BodyPose> trajectory = session->body().trajectory();
-    render_run_png(arguments.value("--png"), session->hierarchy(), all_states,
-                   session->body().action_set() == ActionSet::kCardinal ? std::vector<BodyPose>{} : trajectory, render);
+    render_run_png(
+        arguments.value("--png"), session->hierarchy(), all_states,
+        session->body().action_set() == ActionSet::kCardinal ? std::vector<BodyPose>{} : trajectory,
+        render);
   }
   return all_reached ? 0 : 1;
 }
 
-const Registration registration("run", Command{"interpret and execute a goal or commands in a world", kUsage, run_world});
+const Registration registration("run",
+                                Command{"interpret and execute a goal or commands in a world",
+                                        kUsage, run_world});
 
 }  // namespace
 }  // namespace strata::cli

@@ -13,7 +13,17 @@ void notify(const ExecutionOptions& options, CommandStatus status, const std::st
   if (options.on_status) options.on_status(status, message);
 }
 
+Failure preempted() {
+  return {FailureKind::kPreempted, "preempted"};
+}
+
 }  // namespace
+
+Failure failure_of(const Plan& plan) {
+  // Plans say why in prose; an unsolved plan is one the planner could not find within its
+  // budget (it cannot tell an unreachable goal from an exhausted search).
+  return {FailureKind::kNoPlanInBudget, "planner found no plan: " + plan.failure};
+}
 
 ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, Body& body,
                              const Goal& grounded_goal, const ExecutionOptions& options) {
@@ -28,8 +38,7 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
   int plans = 0;
   while (true) {
     if (is_cancelled()) {
-      report.preempted = true;
-      report.failure = "preempted";
+      report.failure = preempted();
       return report;
     }
     notify(options, CommandStatus::kPlanning,
@@ -50,17 +59,17 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
                              std::to_string(plan.steps.size()) + " steps from " + to_string(state));
     }
     if (is_cancelled()) {
-      report.preempted = true;
-      report.failure = "preempted";
+      report.failure = preempted();
       return report;
     }
     if (!plan.solved) {
-      report.failure = "planner found no plan: " + plan.failure;
+      report.failure = failure_of(plan);
       return report;
     }
     if (plan.steps.empty()) {
-      report.failure =
-          "planner returned an empty plan but the goal does not hold in " + to_string(state);
+      report.failure = {
+          FailureKind::kInternal,
+          "planner returned an empty plan but the goal does not hold in " + to_string(state)};
       return report;
     }
     notify(options, CommandStatus::kExecuting, std::to_string(plan.steps.size()) + " steps");
@@ -69,14 +78,14 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
     for (const PlanStep& step : plan.steps) {
       if (is_cancelled()) {
         report.execute_ms += milliseconds_since(execute_start);
-        report.preempted = true;
-        report.failure = "preempted";
+        report.failure = preempted();
         return report;
       }
       if (report.steps >= options.max_steps) {
         report.execute_ms += milliseconds_since(execute_start);
-        report.failure =
-            "step limit of " + std::to_string(options.max_steps) + " primitives reached";
+        report.failure = {
+            FailureKind::kStepLimit,
+            "step limit of " + std::to_string(options.max_steps) + " primitives reached"};
         return report;
       }
       const BodyStepResult result = body.execute(step.action);
@@ -85,9 +94,10 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
       report.executed.push_back(PlanStep{step.action, state});
       report.states.push_back(state);
       if (options.on_step) options.on_step(state);
-      if (!result.ok) {
+      if (!result.ok()) {
         report.execute_ms += milliseconds_since(execute_start);
-        report.failure = "body failed on " + to_string(step.action) + ": " + result.failure;
+        report.failure = {result.failure.kind, "body failed on " + to_string(step.action) + ": " +
+                                                   result.failure.detail};
         return report;
       }
       if (hierarchy.holds(grounded_goal, state)) {
@@ -104,9 +114,12 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
     // Either the state drifted from the plan's expectation or the plan ran out: replan.
     ++report.replans;
     if (report.replans > options.max_replans) {
-      report.failure = std::string(drifted ? "the body kept drifting from the plan"
-                                           : "plans kept ending short of the goal") +
-                       "; gave up after " + std::to_string(options.max_replans) + " replans";
+      // Drifting on every plan means the body cannot follow them; plans that keep ending short
+      // hit the executor's replan limit.
+      report.failure = {drifted ? FailureKind::kBodyStuck : FailureKind::kStepLimit,
+                        std::string(drifted ? "the body kept drifting from the plan"
+                                            : "plans kept ending short of the goal") +
+                            "; gave up after " + std::to_string(options.max_replans) + " replans"};
       return report;
     }
   }

@@ -313,8 +313,9 @@ RunReport Session::run(const RunRequest& request) {
   impl_->body->set_observer({});
   impl_->set_snapshot(impl_->body->observe());
   report.reached = execution.reached;
-  report.preempted = execution.preempted;
-  report.failure = execution.failure;
+  report.preempted = execution.preempted();
+  report.failure = execution.failure.detail;
+  report.failure_kind = execution.failure.kind;
   report.plan_ms = execution.plan_ms;
   report.execute_ms = execution.execute_ms;
   report.steps = execution.steps;

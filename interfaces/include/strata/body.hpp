@@ -2,6 +2,7 @@
 /// @file
 /// Body plugins: execute primitive actions and report the observed discrete state.
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -10,6 +11,7 @@
 
 #include "strata/action.hpp"
 #include "strata/export.hpp"
+#include "strata/failure.hpp"
 #include "strata/plugin.hpp"
 #include "strata/world.hpp"
 
@@ -25,15 +27,32 @@ struct BodyPose {
 /// What a body reports while it moves (for bridges and recorders).
 struct BodySample {
   double sim_time_s = 0.0;
-  BodyPose pose;                       ///< ground truth
-  double linear_velocity_mps = 0.0;    ///< commanded
-  double angular_velocity_radps = 0.0; ///< commanded
+  BodyPose pose;                        ///< ground truth
+  double linear_velocity_mps = 0.0;     ///< commanded
+  double angular_velocity_radps = 0.0;  ///< commanded
 };
 
+/// A body keeps the latest poses of its trajectory, not all of them: a session that runs
+/// commands for days (stdin, `strata serve`) must not grow with their number. Once it holds
+/// 2 * kMaxTrajectoryPoses poses, the oldest kMaxTrajectoryPoses are dropped.
+inline constexpr std::size_t kMaxTrajectoryPoses = 50000;
+
+/// Appends `pose` to a body's trajectory, keeping it within 2 * kMaxTrajectoryPoses.
+inline void append_trajectory_pose(std::vector<BodyPose>& trajectory, const BodyPose& pose) {
+  if (trajectory.size() >= 2 * kMaxTrajectoryPoses) {
+    trajectory.erase(trajectory.begin(),
+                     trajectory.begin() + static_cast<std::ptrdiff_t>(kMaxTrajectoryPoses));
+  }
+  trajectory.push_back(pose);
+}
+
+/// What one primitive did. A failed primitive says why as a kind the executor (and a DDS client)
+/// can branch on: kBodyStuck (blocked, jammed, drifted off the cell), kPrimitiveTimeout,
+/// kCollision, kBadInput (a primitive this body does not execute) or kInternal.
 struct BodyStepResult {
-  bool ok = true;
-  std::string failure;   ///< when !ok: e.g. "block jammed at (3,4)"
-  WorldState observed;   ///< the discrete state after the primitive
+  Failure failure;      ///< kNone on success; else the kind and e.g. "block0 jammed at (3,4)"
+  WorldState observed;  ///< the discrete state after the primitive
+  bool ok() const { return !failure; }
 };
 
 class STRATA_EXPORT Body : public Plugin {
@@ -48,7 +67,8 @@ class STRATA_EXPORT Body : public Plugin {
   virtual WorldState observe() const = 0;
   /// Ground-truth continuous pose (the grid body reports the cell centre).
   virtual BodyPose pose() const = 0;
-  /// Poses since reset, densely sampled where the body is continuous.
+  /// Poses since reset (the latest, see kMaxTrajectoryPoses), densely sampled where the body
+  /// is continuous.
   virtual std::vector<BodyPose> trajectory() const = 0;
   /// Extra figures for --json, e.g. {"sim_s": 12.5}.
   virtual std::map<std::string, double> telemetry() const;

@@ -27,7 +27,7 @@ target_link_libraries(turtlebot_body_core PUBLIC strata PkgConfig::BULLET urdfdo
   opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE yaml-cpp)
 set_target_properties(turtlebot_body_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-strata_add_plugin(turtlebot SOURCES src/turtlebot_body.cpp LINK turtlebot_body_core ${CMAKE_DL_LIBS})
+strata_add_plugin(turtlebot SOURCES src/turtlebot_body.cpp src/turtlebot_body_params.cpp LINK turtlebot_body_core ${CMAKE_DL_LIBS})
 target_compile_definitions(turtlebot PRIVATE STRATA_TURTLEBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(STRATA_WITH_TESTS)

@@ -25,26 +25,14 @@ double yaw_of(Facing facing) {
 }  // namespace
 
 ParameterSchema GridBody::parameter_schema() {
-  ParameterSpec slip;
-  slip.name = "slip";
-  slip.type = ParameterType::kDouble;
-  slip.description = "probability that a move is replaced by a random other cardinal move";
-  slip.default_value = 0.0;
-  slip.minimum = 0.0;
-  slip.maximum = 0.999999;
-  ParameterSpec seed;
-  seed.name = "seed";
-  seed.type = ParameterType::kInt;
-  seed.description = "seed of the slip random stream (re-seeded on every reset)";
-  seed.default_value = std::int64_t{1};
-  return {slip, seed};
+  return GridBodyParams::schema();
 }
 
 void GridBody::configure(const PluginContext& context, const ParameterValues& parameters) {
-  slip_ = parameters.get_double("slip");
-  seed_ = parameters.get_int("seed");
-  if (!(slip_ >= 0.0 && slip_ < 1.0)) {
-    throw std::invalid_argument("grid body: slip " + std::to_string(slip_) + " is not in [0, 1)");
+  params_ = GridBodyParams::from(parameters);
+  if (!(params_.slip >= 0.0 && params_.slip < 1.0)) {
+    throw std::invalid_argument("grid body: slip " + std::to_string(params_.slip) +
+                                " is not in [0, 1)");
   }
   if (context.map != nullptr) reset(*context.map, initial_state(*context.map));
 }
@@ -68,7 +56,7 @@ void GridBody::reset(const WorldMap& map, const WorldState& start) {
   }
   hierarchy_ = std::move(hierarchy);
   state_ = start;
-  rng_state_ = static_cast<std::uint64_t>(seed_);
+  rng_state_ = static_cast<std::uint64_t>(params_.seed);
   steps_ = 0;
   slips_ = 0;
   trajectory_.assign(1, pose_of(state_));
@@ -86,19 +74,18 @@ double GridBody::next_uniform() {
 BodyStepResult GridBody::execute(PrimitiveAction action) {
   BodyStepResult result;
   if (hierarchy_ == nullptr) {
-    result.ok = false;
-    result.failure = "grid body: execute before reset (no world placed)";
+    result.failure = {FailureKind::kInternal, "grid body: execute before reset (no world placed)"};
     return result;
   }
   if (!is_cardinal_move(action) && action != PrimitiveAction::kPull) {
-    result.ok = false;
-    result.failure = "grid body: '" + to_string(action) +
-                     "' is not a cardinal primitive (north, south, east, west, pull)";
+    result.failure = {FailureKind::kBadInput,
+                      "grid body: '" + to_string(action) +
+                          "' is not a cardinal primitive (north, south, east, west, pull)"};
     result.observed = state_;
     return result;
   }
   PrimitiveAction executed = action;
-  if (slip_ > 0.0 && is_cardinal_move(action) && next_uniform() < slip_) {
+  if (params_.slip > 0.0 && is_cardinal_move(action) && next_uniform() < params_.slip) {
     // One of the three other moves, uniformly.
     const int pick = static_cast<int>(next_uniform() * 3.0);
     int other = 0;
@@ -110,10 +97,18 @@ BodyStepResult GridBody::execute(PrimitiveAction action) {
     executed = static_cast<PrimitiveAction>(other);
     ++slips_;
   }
+  const WorldState before = state_;
   state_ = hierarchy_->step(state_, executed);
   ++steps_;
+  // A move the dynamics refuse (a wall, or a block that cannot be pushed) leaves the state as it
+  // was: the body is stuck. A slipped move that is blocked is just slip.
+  if (executed == action && is_cardinal_move(action) && state_ == before) {
+    result.failure = {FailureKind::kBodyStuck, "grid body: " + to_string(action) + " from (" +
+                                                   std::to_string(before.agent.x) + "," +
+                                                   std::to_string(before.agent.y) + ") is blocked"};
+  }
   const BodyPose pose = pose_of(state_);
-  trajectory_.push_back(pose);
+  append_trajectory_pose(trajectory_, pose);
   if (observer_) {
     BodySample sample;
     sample.sim_time_s = static_cast<double>(steps_);

@@ -46,18 +46,47 @@ TEST_F(GridBodyTest, ExecutesTheExactDynamics) {
   EXPECT_EQ(body->action_set(), ActionSet::kCardinal);
   body->reset(map, initial_state(map));
   BodyStepResult result = body->execute(PrimitiveAction::kSouth);
-  ASSERT_TRUE(result.ok);
+  ASSERT_TRUE(result.ok()) << result.failure.detail;
   EXPECT_EQ(result.observed.agent, (AgentState{6, 5, Facing::kSouth}));
   body->execute(PrimitiveAction::kSouth);
   result = body->execute(PrimitiveAction::kSouth);
   EXPECT_EQ(result.observed.agent, (AgentState{6, 3, Facing::kSouth}));
   EXPECT_EQ(body->observe(), result.observed);
   result = body->execute(PrimitiveAction::kEast);
+  EXPECT_TRUE(result.ok()) << result.failure.detail;
   EXPECT_EQ(result.observed.agent, (AgentState{7, 3, Facing::kEast}));
   result = body->execute(PrimitiveAction::kEast);  // the east wall
   EXPECT_EQ(result.observed.agent, (AgentState{7, 3, Facing::kEast}));
   EXPECT_EQ(body->trajectory().size(), 6u);
   EXPECT_EQ(body->telemetry().at("slips"), 0.0);
+}
+
+// Issue 9 item 5: a blocked move is a typed failure the executor can branch on.
+TEST_F(GridBodyTest, ABlockedMoveReportsBodyStuck) {
+  PluginPtr<Body> body = make_body(0.0, 1);
+  body->reset(map, initial_state(map));
+  for (int step = 0; step < 3; ++step) ASSERT_TRUE(body->execute(PrimitiveAction::kSouth).ok());
+  ASSERT_TRUE(body->execute(PrimitiveAction::kEast).ok());
+  const BodyStepResult blocked = body->execute(PrimitiveAction::kEast);  // the east wall
+  EXPECT_EQ(blocked.failure.kind, FailureKind::kBodyStuck) << blocked.failure.detail;
+  EXPECT_NE(blocked.failure.detail.find("(7,3)"), std::string::npos) << blocked.failure.detail;
+  EXPECT_EQ(blocked.observed.agent, (AgentState{7, 3, Facing::kEast}));
+}
+
+// Issue 11 item 10: a session that runs commands for days keeps a bounded trajectory.
+TEST_F(GridBodyTest, Item10TrajectoryStaysBoundedOverALongSession) {
+  PluginPtr<Body> body = make_body(0.0, 1);
+  body->reset(map, initial_state(map));
+  const std::size_t steps = 3 * kMaxTrajectoryPoses;
+  for (std::size_t step = 0; step < steps; ++step) {
+    body->execute(step % 2 == 0 ? PrimitiveAction::kNorth : PrimitiveAction::kSouth);
+  }
+  const std::vector<BodyPose> trajectory = body->trajectory();
+  EXPECT_LE(trajectory.size(), 2 * kMaxTrajectoryPoses);
+  EXPECT_GE(trajectory.size(), kMaxTrajectoryPoses);
+  EXPECT_EQ(trajectory.back().x_m, body->pose().x_m);
+  EXPECT_EQ(trajectory.back().y_m, body->pose().y_m);
+  EXPECT_EQ(body->telemetry().at("steps"), static_cast<double>(steps));
 }
 
 TEST_F(GridBodyTest, PoseIsTheCellCentreInMetres) {
@@ -73,8 +102,8 @@ TEST_F(GridBodyTest, RejectsNonCardinalPrimitives) {
   PluginPtr<Body> body = make_body(0.0, 1);
   body->reset(map, initial_state(map));
   const BodyStepResult result = body->execute(PrimitiveAction::kForward);
-  EXPECT_FALSE(result.ok);
-  EXPECT_NE(result.failure.find("forward"), std::string::npos);
+  EXPECT_EQ(result.failure.kind, FailureKind::kBadInput);
+  EXPECT_NE(result.failure.detail.find("forward"), std::string::npos);
   EXPECT_EQ(result.observed, initial_state(map));
 }
 

@@ -19,7 +19,6 @@ namespace strata::turtlebot {
 
 namespace {
 
-constexpr const char* kDefaultUrdf = "robots/turtlebot/turtlebot3_burger.urdf";
 constexpr double kSampleRateHz = 30.0;
 constexpr double kVideoFps = 10.0;
 // After a motion, wait this long at most for a pushed block to come to rest.
@@ -92,111 +91,21 @@ TurtlebotBody::~TurtlebotBody() {
 }
 
 ParameterSchema TurtlebotBody::parameter_schema() {
-  ParameterSchema schema;
-  schema.push_back(
-      {"urdf",
-       ParameterType::kString,
-       "robot URDF; relative paths resolve against the world file's folder, the source tree "
-       "and the installed share folder",
-       ParameterValue(std::string(kDefaultUrdf)),
-       std::nullopt,
-       std::nullopt,
-       {}});
-  schema.push_back({"controller",
-                    ParameterType::kString,
-                    "controller YAML; empty = <urdf stem>_controller.yaml beside the URDF",
-                    ParameterValue(std::string()),
-                    std::nullopt,
-                    std::nullopt,
-                    {}});
-  schema.push_back({"odometry_noise",
-                    ParameterType::kDouble,
-                    "std. dev. of each wheel-encoder increment, as a fraction of it",
-                    ParameterValue(0.0),
-                    0.0,
-                    0.5,
-                    {}});
-  schema.push_back({"seed",
-                    ParameterType::kInt,
-                    "seed of the odometry noise",
-                    ParameterValue(std::int64_t{0}),
-                    0.0,
-                    std::nullopt,
-                    {}});
-  schema.push_back({"realtime",
-                    ParameterType::kBool,
-                    "pace the simulation to the wall clock",
-                    ParameterValue(false),
-                    std::nullopt,
-                    std::nullopt,
-                    {}});
-  schema.push_back({"physics_hz",
-                    ParameterType::kDouble,
-                    "fixed physics step rate",
-                    ParameterValue(240.0),
-                    60.0,
-                    2000.0,
-                    {}});
-  schema.push_back({"block_mass_kg",
-                    ParameterType::kDouble,
-                    "mass of each block",
-                    ParameterValue(0.3),
-                    0.01,
-                    20.0,
-                    {}});
-  schema.push_back({"block_friction",
-                    ParameterType::kDouble,
-                    "Coulomb friction of the blocks on the floor",
-                    ParameterValue(0.4),
-                    0.0,
-                    2.0,
-                    {}});
-  schema.push_back({"block_size_fraction",
-                    ParameterType::kDouble,
-                    "block edge as a fraction of the cell",
-                    ParameterValue(0.6),
-                    0.3,
-                    0.95,
-                    {}});
-  schema.push_back(
-      {"start_position_noise_m",
-       ParameterType::kDouble,
-       "std. dev. of the start position around the agent's cell centre (robustness tests); "
-       "the odometry starts at the true pose",
-       ParameterValue(0.0),
-       0.0,
-       0.05,
-       {}});
-  schema.push_back({"start_heading_noise_rad",
-                    ParameterType::kDouble,
-                    "std. dev. of the start heading around the agent's facing",
-                    ParameterValue(0.0),
-                    0.0,
-                    0.3,
-                    {}});
-  schema.push_back({"primitive_timeout_s",
-                    ParameterType::kDouble,
-                    "simulated seconds after which a primitive fails",
-                    ParameterValue(20.0),
-                    1.0,
-                    600.0,
-                    {}});
-  return schema;
+  return TurtlebotBodyParams::schema();
 }
 
 void TurtlebotBody::configure(const PluginContext& context, const ParameterValues& parameters) {
-  const std::filesystem::path urdf =
-      resolve_resource("urdf", parameters.get_string("urdf"), context.config_dir);
+  params_ = TurtlebotBodyParams::from(parameters);
+  const std::filesystem::path urdf = resolve_resource("urdf", params_.urdf, context.config_dir);
   std::filesystem::path controller;
-  if (parameters.get_string("controller").empty()) {
+  if (params_.controller.empty()) {
     controller = urdf.parent_path() / (urdf.stem().string() + "_controller.yaml");
     if (!std::filesystem::exists(controller)) {
       throw std::runtime_error("parameter 'controller' is empty and '" + controller.string() +
                                "' (the default beside the URDF) does not exist");
     }
   } else {
-    controller =
-        resolve_resource("controller", parameters.get_string("controller"), context.config_dir);
+    controller = resolve_resource("controller", params_.controller, context.config_dir);
   }
   description_ = load_robot_description(urdf);
   controller_config_ = load_controller_config(controller);
@@ -214,18 +123,11 @@ void TurtlebotBody::configure(const PluginContext& context, const ParameterValue
   check_matches("wheel_separation_m", controller_config_.wheel_separation_m,
                 geometry_.wheel_separation_m);
 
-  odometry_noise_ = parameters.get_double("odometry_noise");
-  seed_ = static_cast<std::uint64_t>(parameters.get_int("seed"));
-  realtime_ = parameters.get_bool("realtime");
-  primitive_timeout_s_ = parameters.get_double("primitive_timeout_s");
-  start_position_noise_m_ = parameters.get_double("start_position_noise_m");
-  start_heading_noise_rad_ = parameters.get_double("start_heading_noise_rad");
-  start_generator_.seed(seed_ ^ 0x5eed5eedULL);
-  physics_options_.physics_hz = parameters.get_double("physics_hz");
+  start_generator_.seed(static_cast<std::uint64_t>(params_.seed) ^ 0x5eed5eedULL);
+  physics_options_.physics_hz = params_.physics_hz;
   physics_options_.floor_friction = controller_config_.floor_friction;
-  physics_options_.block_mass_kg = parameters.get_double("block_mass_kg");
-  physics_options_.block_friction = parameters.get_double("block_friction");
-  block_size_fraction_ = parameters.get_double("block_size_fraction");
+  physics_options_.block_mass_kg = params_.block_mass_kg;
+  physics_options_.block_friction = params_.block_friction;
 }
 
 void TurtlebotBody::require_reset() const {
@@ -269,24 +171,25 @@ void TurtlebotBody::reset(const WorldMap& map, const WorldState& start) {
   stop_recording();
   map_ = map;
   PhysicsWorldOptions options = physics_options_;
-  options.block_size_m = block_size_fraction_ * map.cell_size_m;
+  options.block_size_m = params_.block_size_fraction * map.cell_size_m;
   physics_ = std::make_unique<PhysicsWorld>(placed, options);
   std::vector<double> friction(description_.bodies.size(), controller_config_.chassis_friction);
   friction[geometry_.left_wheel_body] = controller_config_.wheel_friction;
   friction[geometry_.right_wheel_body] = controller_config_.wheel_friction;
   BodyPose start_pose =
       cell_centre_pose(start.agent.x, start.agent.y, start.agent.facing, map.cell_size_m);
-  if (start_position_noise_m_ > 0.0 || start_heading_noise_rad_ > 0.0) {
+  if (params_.start_position_noise_m > 0.0 || params_.start_heading_noise_rad > 0.0) {
     std::normal_distribution<double> unit(0.0, 1.0);
-    start_pose.x_m += start_position_noise_m_ * unit(start_generator_);
-    start_pose.y_m += start_position_noise_m_ * unit(start_generator_);
-    start_pose.yaw_rad += start_heading_noise_rad_ * unit(start_generator_);
+    start_pose.x_m += params_.start_position_noise_m * unit(start_generator_);
+    start_pose.y_m += params_.start_position_noise_m * unit(start_generator_);
+    start_pose.yaw_rad += params_.start_heading_noise_rad * unit(start_generator_);
   }
   physics_->add_robot(description_, friction, start_pose);
   physics_->robot().add_velocity_motor(geometry_.left_wheel_body);
   physics_->robot().add_velocity_motor(geometry_.right_wheel_body);
   odometry_ = std::make_unique<WheelOdometry>(geometry_.wheel_radius_m,
-                                              geometry_.wheel_separation_m, odometry_noise_, seed_);
+                                              geometry_.wheel_separation_m, params_.odometry_noise,
+                                              static_cast<std::uint64_t>(params_.seed));
   controller_ = std::make_unique<GoToPoseController>(controller_config_);
   renderer_ =
       std::make_unique<TopDownRenderer>(map, geometry_.footprint_radius_m, options.block_size_m);
@@ -331,7 +234,7 @@ void TurtlebotBody::sample_outputs() {
   if (now + 1e-9 >= next_sample_s_) {
     next_sample_s_ = now + 1.0 / kSampleRateHz;
     const BodyPose truth = physics_->robot_pose();
-    trajectory_.push_back(truth);
+    append_trajectory_pose(trajectory_, truth);
     if (observer_) observer_(BodySample{now, truth, command_.linear_mps, command_.angular_radps});
   }
   if (video_.is_open() && now + 1e-9 >= next_frame_s_) {
@@ -361,7 +264,7 @@ void TurtlebotBody::advance(const Twist& command) {
                     geometry_.right_forward_sign * robot.joint_position(geometry_.right_wheel_body),
                     dt);
   sample_outputs();
-  if (realtime_) {
+  if (params_.realtime) {
     const auto due = pace_wall_start_ +
                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                          std::chrono::duration<double>(physics_->time_s() - pace_sim_start_s_));
@@ -369,7 +272,7 @@ void TurtlebotBody::advance(const Twist& command) {
   }
 }
 
-std::string TurtlebotBody::contact_failure(int pushed_block) {
+Failure TurtlebotBody::contact_failure(int pushed_block) {
   const ContactSummary contacts = physics_->contacts();
   const auto block_name = [this](int index) { return map_->blocks[index].name; };
   const auto block_cell = [this](int index) {
@@ -377,11 +280,12 @@ std::string TurtlebotBody::contact_failure(int pushed_block) {
     return Cell{cell_of(pose.x_m, map_->cell_size_m), cell_of(pose.y_m, map_->cell_size_m)};
   };
   if (contacts.robot_wall_cell)
-    return "collided with the wall at " + cell_text(*contacts.robot_wall_cell);
+    return {FailureKind::kCollision,
+            "collided with the wall at " + cell_text(*contacts.robot_wall_cell)};
   for (std::size_t index = 0; index < contacts.robot_touches_block.size(); ++index) {
     if (contacts.robot_touches_block[index] && static_cast<int>(index) != pushed_block) {
-      return "bumped into " + block_name(static_cast<int>(index)) + " at " +
-             cell_text(block_cell(static_cast<int>(index)));
+      return {FailureKind::kCollision, "bumped into " + block_name(static_cast<int>(index)) +
+                                           " at " + cell_text(block_cell(static_cast<int>(index)))};
     }
   }
   if (pushed_block < 0) return {};
@@ -393,9 +297,10 @@ std::string TurtlebotBody::contact_failure(int pushed_block) {
   for (std::size_t other = 0; other < map_->blocks.size(); ++other) {
     if (static_cast<int>(other) != pushed_block &&
         block_cell(static_cast<int>(other)) == *obstacle) {
-      return block_name(pushed_block) + " at " + cell_text(block_cell(pushed_block)) +
-             " ran into " + block_name(static_cast<int>(other)) +
-             " (blocks are not pushed in chains)";
+      return {FailureKind::kBodyStuck, block_name(pushed_block) + " at " +
+                                           cell_text(block_cell(pushed_block)) + " ran into " +
+                                           block_name(static_cast<int>(other)) +
+                                           " (blocks are not pushed in chains)"};
     }
   }
   if (contacts.robot_touches_block[pushed_block] &&
@@ -405,29 +310,30 @@ std::string TurtlebotBody::contact_failure(int pushed_block) {
     jammed_for_s_ = 0.0;
   }
   if (jammed_for_s_ >= controller_config_.jam_time_s) {
-    return block_name(pushed_block) + " jammed at " + cell_text(block_cell(pushed_block)) +
-           " against the wall at " + cell_text(*obstacle);
+    return {FailureKind::kBodyStuck, block_name(pushed_block) + " jammed at " +
+                                         cell_text(block_cell(pushed_block)) +
+                                         " against the wall at " + cell_text(*obstacle)};
   }
   return {};
 }
 
-std::string TurtlebotBody::run_to(const BodyPose& target, int pushed_block,
-                                  const std::string& primitive) {
+Failure TurtlebotBody::run_to(const BodyPose& target, int pushed_block,
+                              const std::string& primitive) {
   controller_->start(target);
   jammed_for_s_ = 0.0;
-  const double deadline_s = physics_->time_s() + primitive_timeout_s_;
+  const double deadline_s = physics_->time_s() + params_.primitive_timeout_s;
   const double dt = physics_->dt_s();
   while (!controller_->done()) {
     if (physics_->time_s() >= deadline_s) {
       std::ostringstream text;
-      text << primitive << " timed out after " << primitive_timeout_s_ << " s (simulated)";
-      return text.str();
+      text << primitive << " timed out after " << params_.primitive_timeout_s << " s (simulated)";
+      return {FailureKind::kPrimitiveTimeout, text.str()};
     }
     const Twist command = controller_->update(odometry_->pose(), odometry_->linear_velocity_mps(),
                                               odometry_->angular_velocity_radps(), dt);
     advance(command);
-    const std::string failure = contact_failure(pushed_block);
-    if (!failure.empty()) return failure;
+    Failure failure = contact_failure(pushed_block);
+    if (failure) return failure;
   }
   return {};
 }
@@ -436,7 +342,7 @@ void TurtlebotBody::recover(const BodyPose& start_centre) {
   // Back to where the primitive started, without contact checks: the robot may still touch
   // what stopped it. A recovery that cannot finish simply ends at its timeout.
   controller_->start(start_centre);
-  const double deadline_s = physics_->time_s() + 0.25 * primitive_timeout_s_;
+  const double deadline_s = physics_->time_s() + 0.25 * params_.primitive_timeout_s;
   while (!controller_->done() && physics_->time_s() < deadline_s) {
     advance(controller_->update(odometry_->pose(), odometry_->linear_velocity_mps(),
                                 odometry_->angular_velocity_radps(), physics_->dt_s()));
@@ -499,7 +405,7 @@ BodyStepResult TurtlebotBody::execute(PrimitiveAction action) {
       if (pushed_block >= 0) {
         // Drive on until the block (touched by the robot's front) is centred on the cell
         // beyond, then back off to this cell's centre, so blocks always end on cell centres.
-        const double block_half = 0.5 * block_size_fraction_ * cell;
+        const double block_half = 0.5 * params_.block_size_fraction * cell;
         const double past_m = cell - block_half - geometry_.front_extent_m;
         targets.push_back(BodyPose{next.x_m + past_m * dx, next.y_m + past_m * dy, next.yaw_rad});
       }
@@ -511,10 +417,10 @@ BodyStepResult TurtlebotBody::execute(PrimitiveAction action) {
       break;
     default: {
       BodyStepResult refused;
-      refused.ok = false;
-      refused.failure =
+      refused.failure = {
+          FailureKind::kBadInput,
           "the turtlebot body executes forward, backward, turn_left and turn_right, not " +
-          to_string(action);
+              to_string(action)};
       refused.observed = observed_;
       return refused;
     }
@@ -522,14 +428,14 @@ BodyStepResult TurtlebotBody::execute(PrimitiveAction action) {
 
   const BodyPose truth_at_start = physics_->robot_pose();
   const BodyPose estimate_at_start = odometry_->pose();
-  std::string failure;
+  Failure failure;
   for (const BodyPose& target : targets) {
     failure = run_to(target, pushed_block, to_string(action));
-    if (!failure.empty()) break;
+    if (failure) break;
   }
   controller_->stop();
   settle(pushed_block);
-  if (!failure.empty()) recover(cell_centre_pose(agent.x, agent.y, agent.facing, cell));
+  if (failure) recover(cell_centre_pose(agent.x, agent.y, agent.facing, cell));
 
   const Discretisation seen = discretise(physics_->robot_pose(), physics_->block_poses(), map,
                                          controller_config_.cardinal_tolerance_rad);
@@ -537,7 +443,7 @@ BodyStepResult TurtlebotBody::execute(PrimitiveAction action) {
   ++primitives_;
   BodyStepResult result;
   result.observed = observed_;
-  if (failure.empty() && seen.problem.empty()) {
+  if (!failure && seen.problem.empty()) {
     // What this primitive added to the error: the end error against its target, less the
     // odometry error the robot already carried when it started (drift is reported apart).
     const BodyPose truth = physics_->robot_pose();
@@ -559,8 +465,8 @@ BodyStepResult TurtlebotBody::execute(PrimitiveAction action) {
     }
   } else {
     ++primitive_failures_;
-    result.ok = false;
-    result.failure = failure.empty() ? seen.problem : failure;
+    // Off the cell or the heading after the motion: the robot drifted and cannot go on.
+    result.failure = failure ? failure : Failure{FailureKind::kBodyStuck, seen.problem};
   }
   wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   cpu_s_ += thread_cpu_seconds() - cpu_start;

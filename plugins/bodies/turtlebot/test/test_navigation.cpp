@@ -58,8 +58,8 @@ TEST(Navigation, ChairIsPushedIntoTheBlueRoom) {
   const std::vector<PrimitiveAction> actions = primitives_of(route);
   for (std::size_t index = 0; index < actions.size(); ++index) {
     const BodyStepResult result = loaded.body->execute(actions[index]);
-    ASSERT_TRUE(result.ok) << "step " << index << ": " << result.failure << " at "
-                           << to_string(result.observed);
+    ASSERT_TRUE(result.ok()) << "step " << index << ": " << result.failure.detail << " at "
+                             << to_string(result.observed);
   }
   const WorldState seen = loaded.body->observe();
   EXPECT_EQ(seen.blocks.at(0), (BlockState{6, 5})) << to_string(seen);  // inside room2 (blue)
@@ -79,8 +79,9 @@ TEST(Navigation, BlockPushedIntoAWallJamsAndFails) {
   start.blocks = {BlockState{2, 1}};  // the wall row y = 0 is behind the block
   loaded.body->reset(map, start);
   const BodyStepResult result = loaded.body->execute(PrimitiveAction::kForward);
-  EXPECT_FALSE(result.ok);
-  EXPECT_NE(result.failure.find("block0 jammed at (2,1)"), std::string::npos) << result.failure;
+  EXPECT_EQ(result.failure.kind, FailureKind::kBodyStuck) << result.failure.detail;
+  EXPECT_NE(result.failure.detail.find("block0 jammed at (2,1)"), std::string::npos)
+      << result.failure.detail;
   EXPECT_EQ(result.observed.blocks.at(0), (BlockState{2, 1}));
   EXPECT_EQ(result.observed.agent.x, 2);
   EXPECT_EQ(result.observed.agent.y, 2);

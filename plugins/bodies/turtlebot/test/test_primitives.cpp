@@ -40,8 +40,8 @@ TEST(Primitives, BodyDeclaresTheDifferentialDriveSet) {
   const WorldMap map = open_room(7);
   loaded.body->reset(map, initial_state(map));
   const BodyStepResult refused = loaded.body->execute(PrimitiveAction::kNorth);
-  EXPECT_FALSE(refused.ok);
-  EXPECT_NE(refused.failure.find("forward"), std::string::npos) << refused.failure;
+  EXPECT_EQ(refused.failure.kind, FailureKind::kBadInput);
+  EXPECT_NE(refused.failure.detail.find("forward"), std::string::npos) << refused.failure.detail;
 }
 
 TEST(Primitives, TurningInPlaceReachesPlusAndMinusNinetyDegrees) {
@@ -50,14 +50,14 @@ TEST(Primitives, TurningInPlaceReachesPlusAndMinusNinetyDegrees) {
   loaded.body->reset(map, initial_state(map));
   const BodyPose start = loaded.body->pose();
   BodyStepResult result = loaded.body->execute(PrimitiveAction::kTurnLeft);
-  ASSERT_TRUE(result.ok) << result.failure;
+  ASSERT_TRUE(result.ok()) << result.failure.detail;
   EXPECT_EQ(result.observed.agent.facing, Facing::kNorth);
   EXPECT_NEAR(wrap_angle(loaded.body->pose().yaw_rad - start.yaw_rad), M_PI / 2,
               kHeadingToleranceRad);
   result = loaded.body->execute(PrimitiveAction::kTurnRight);
-  ASSERT_TRUE(result.ok) << result.failure;
+  ASSERT_TRUE(result.ok()) << result.failure.detail;
   result = loaded.body->execute(PrimitiveAction::kTurnRight);
-  ASSERT_TRUE(result.ok) << result.failure;
+  ASSERT_TRUE(result.ok()) << result.failure.detail;
   EXPECT_EQ(result.observed.agent.facing, Facing::kSouth);
   EXPECT_NEAR(wrap_angle(loaded.body->pose().yaw_rad - start.yaw_rad), -M_PI / 2,
               kHeadingToleranceRad);
@@ -98,7 +98,7 @@ TEST(Primitives, EveryPrimitiveEndsWithinToleranceFromPerturbedStarts) {
             std::hypot(pose.x_m - (expected.x + 0.5) * cell, pose.y_m - (expected.y + 0.5) * cell);
         const double heading_error = std::abs(wrap_angle(pose.yaw_rad - yaw));
         const bool cell_ok =
-            result.ok &&
+            result.ok() &&
             result.observed.agent == (AgentState{expected.x, expected.y, *cardinal_of_yaw(yaw)});
         reached_cell += cell_ok ? 1 : 0;
         const bool ok = cell_ok && position_error <= kPositionToleranceM &&
@@ -107,9 +107,9 @@ TEST(Primitives, EveryPrimitiveEndsWithinToleranceFromPerturbedStarts) {
           ++within;
         } else {
           worst += "seed " + std::to_string(seed) + " " + to_string(facing) + " " +
-                   to_string(action) + ": " + (result.ok ? "" : result.failure + " ") + "error " +
-                   std::to_string(position_error) + " m, " + std::to_string(heading_error) +
-                   " rad\n";
+                   to_string(action) + ": " + (result.ok() ? "" : result.failure.detail + " ") +
+                   "error " + std::to_string(position_error) + " m, " +
+                   std::to_string(heading_error) + " rad\n";
         }
       }
     }
@@ -127,8 +127,9 @@ TEST(Primitives, ForwardIntoAWallIsAReportedFailureNotAHang) {
   start.agent = AgentState{3, 2, Facing::kEast};  // the wall is the next cell east
   loaded.body->reset(map, start);
   const BodyStepResult result = loaded.body->execute(PrimitiveAction::kForward);
-  EXPECT_FALSE(result.ok);
-  EXPECT_NE(result.failure.find("wall at (4,2)"), std::string::npos) << result.failure;
+  EXPECT_EQ(result.failure.kind, FailureKind::kCollision) << result.failure.detail;
+  EXPECT_NE(result.failure.detail.find("wall at (4,2)"), std::string::npos)
+      << result.failure.detail;
   EXPECT_EQ(result.observed.agent.x, 3);
   EXPECT_LT(loaded.body->telemetry().at("sim_s"), 10.0);
 }

@@ -45,9 +45,9 @@ LoadedBody load_turtlebot(const std::map<std::string, ParameterValue>& parameter
 std::string run_primitives(Body& body, const std::vector<PrimitiveAction>& actions) {
   for (std::size_t index = 0; index < actions.size(); ++index) {
     const BodyStepResult result = body.execute(actions[index]);
-    if (!result.ok)
+    if (!result.ok())
       return "step " + std::to_string(index) + " (" + to_string(actions[index]) +
-             "): " + result.failure;
+             "): " + result.failure.detail;
   }
   return {};
 }

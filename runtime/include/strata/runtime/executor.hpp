@@ -10,6 +10,7 @@
 #include "strata/body.hpp"
 #include "strata/bridge.hpp"
 #include "strata/export.hpp"
+#include "strata/failure.hpp"
 #include "strata/goal.hpp"
 #include "strata/hierarchy.hpp"
 #include "strata/planner.hpp"
@@ -24,21 +25,29 @@ struct ExecutionOptions {
   std::function<void(const WorldState&)> on_step;  ///< the observed state after every primitive
 };
 
+/// What executing one goal did. When the goal was not reached, `failure` says why as a kind:
+/// kPreempted (cancelled), kStepLimit (step or replan limit), the body's kind (kBodyStuck,
+/// kPrimitiveTimeout, kCollision, ...) or the planner's (kNoPlanInBudget, kGoalUnreachable,
+/// kInternal for a plan that breaks the contract).
 struct ExecutionReport {
   bool reached = false;
-  bool preempted = false;
-  std::string failure;
+  Failure failure;  ///< kNone when reached
   double plan_ms = 0.0;
   double execute_ms = 0.0;
   int steps = 0;
   int replans = 0;
-  std::vector<PlanStep> executed;   ///< action and observed state
-  std::vector<WorldState> states;   ///< start, then one per step
-  std::vector<std::string> trace;   ///< the first plan's trace, then replan notes
+  std::vector<PlanStep> executed;  ///< action and observed state
+  std::vector<WorldState> states;  ///< start, then one per step
+  std::vector<std::string> trace;  ///< the first plan's trace, then replan notes
+  bool preempted() const { return failure.kind == FailureKind::kPreempted; }
 };
 
+/// The failure an unsolved plan stands for in an ExecutionReport.
+STRATA_EXPORT Failure failure_of(const Plan& plan);
+
 /// Runs a grounded goal to completion on the body from its current state.
-STRATA_EXPORT ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, Body& body,
-                                           const Goal& grounded_goal, const ExecutionOptions& options);
+STRATA_EXPORT ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner,
+                                           Body& body, const Goal& grounded_goal,
+                                           const ExecutionOptions& options);
 
 }  // namespace strata

@@ -14,6 +14,7 @@
 #include "strata/body.hpp"
 #include "strata/bridge.hpp"
 #include "strata/export.hpp"
+#include "strata/failure.hpp"
 #include "strata/goal.hpp"
 #include "strata/grounder.hpp"
 #include "strata/planner.hpp"
@@ -63,6 +64,7 @@ struct RunReport {
   bool reached = false;
   bool preempted = false;
   std::string failure;  ///< why not reached
+  FailureKind failure_kind = FailureKind::kNone;  ///< what kind of failure, when not reached
   std::optional<GroundingReport> grounding;  ///< when a command was given
   Goal lifted;
   Goal grounded;

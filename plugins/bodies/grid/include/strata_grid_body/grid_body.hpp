@@ -11,6 +11,7 @@
 
 #include "strata/body.hpp"
 #include "strata/runtime/cleanup_domain.hpp"
+#include "strata_grid_body/grid_body_params.hpp"
 
 namespace strata::grid_body {
 
@@ -36,8 +37,7 @@ class GridBody : public Body {
   double next_uniform();
   BodyPose pose_of(const WorldState& state) const;
 
-  double slip_ = 0.0;
-  std::int64_t seed_ = 1;
+  GridBodyParams params_;
   std::uint64_t rng_state_ = 0;
   std::unique_ptr<CleanupHierarchy> hierarchy_;
   WorldState state_;

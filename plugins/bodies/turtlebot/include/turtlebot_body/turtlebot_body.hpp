@@ -20,6 +20,7 @@
 #include "turtlebot_body/physics_world.hpp"
 #include "turtlebot_body/robot_description.hpp"
 #include "turtlebot_body/top_down_renderer.hpp"
+#include "turtlebot_body/turtlebot_body_params.hpp"
 
 namespace strata::turtlebot {
 
@@ -50,12 +51,12 @@ class TurtlebotBody final : public Body {
 
  private:
   void require_reset() const;
-  /// Runs the controller to `target`; returns a failure text, empty on success.
-  std::string run_to(const BodyPose& target, int pushed_block, const std::string& primitive);
+  /// Runs the controller to `target`; returns the failure, kNone on success.
+  Failure run_to(const BodyPose& target, int pushed_block, const std::string& primitive);
   /// One physics step under `command`, with odometry, sampling, recording and pacing.
   void advance(const Twist& command);
-  /// A contact that ends the primitive, or empty.
-  std::string contact_failure(int pushed_block);
+  /// A contact that ends the primitive (collision, jam), or kNone.
+  Failure contact_failure(int pushed_block);
   void settle(int pushed_block);
   /// After a failed motion: drive back to the start cell's centre.
   void recover(const BodyPose& start_centre);
@@ -67,13 +68,7 @@ class TurtlebotBody final : public Body {
   ControllerConfig controller_config_;
   DriveGeometry geometry_;
   PhysicsWorldOptions physics_options_;
-  double odometry_noise_ = 0.0;
-  std::uint64_t seed_ = 0;
-  bool realtime_ = false;
-  double primitive_timeout_s_ = 20.0;
-  double block_size_fraction_ = 0.6;
-  double start_position_noise_m_ = 0.0;
-  double start_heading_noise_rad_ = 0.0;
+  TurtlebotBodyParams params_;
   std::mt19937_64 start_generator_;
 
   // World state.
