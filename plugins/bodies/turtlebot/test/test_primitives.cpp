@@ -134,5 +134,17 @@ TEST(Primitives, ForwardIntoAWallIsAReportedFailureNotAHang) {
   EXPECT_LT(loaded.body->telemetry().at("sim_s"), 10.0);
 }
 
+// Issue 9 item 5: a primitive that runs out of time says so as a kind, not only in prose.
+TEST(Primitives, APrimitiveOverItsTimeLimitIsPrimitiveTimeout) {
+  // One cell forward at the Burger's top speed takes well over a simulated second.
+  test::LoadedBody loaded = load_turtlebot({{"primitive_timeout_s", 1.0}});
+  const WorldMap map = open_room(7);
+  loaded.body->reset(map, initial_state(map));
+  const BodyStepResult result = loaded.body->execute(PrimitiveAction::kForward);
+  EXPECT_EQ(result.failure.kind, FailureKind::kPrimitiveTimeout) << result.failure.detail;
+  EXPECT_NE(result.failure.detail.find("timed out after 1 s"), std::string::npos)
+      << result.failure.detail;
+}
+
 }  // namespace
 }  // namespace strata::turtlebot
