@@ -11,20 +11,27 @@
 
 namespace example {
 
+/// The grounder's parameters, declared once: the schema and the typed values read in configure().
+struct KeywordGrounderParams {
+  /// The level every answer is at: L1 or L2. Default L2.
+  strata::Level level = strata::Level::kL2;
+
+  static strata::ParameterSchema schema() {
+    return {strata::ParameterSpec::text("level", "level to answer at", "L2", {"L1", "L2"})};
+  }
+  static KeywordGrounderParams from(const strata::ParameterValues& values) {
+    KeywordGrounderParams params;
+    params.level = *strata::parse_level(values.get_string("level"));
+    return params;
+  }
+};
+
 class KeywordGrounder : public strata::Grounder {
  public:
-  static strata::ParameterSchema parameter_schema() {
-    strata::ParameterSpec level;
-    level.name = "level";
-    level.type = strata::ParameterType::kString;
-    level.description = "level to answer at";
-    level.default_value = std::string("L2");
-    level.choices = {"L1", "L2"};
-    return {level};
-  }
+  static strata::ParameterSchema parameter_schema() { return KeywordGrounderParams::schema(); }
 
   void configure(const strata::PluginContext&, const strata::ParameterValues& parameters) override {
-    level_ = *strata::parse_level(parameters.get_string("level"));
+    params_ = KeywordGrounderParams::from(parameters);
   }
 
   // "Training" learns which colour words occur in labels: roomIsRed -> red.
@@ -90,7 +97,7 @@ class KeywordGrounder : public strata::Grounder {
       const std::string label =
           std::string(block ? "blockInRegion block0" : "agentInRegion agent0") + " roomIs" +
           attribute;
-      result.hypotheses.push_back({level_, label, 0.9, {}});
+      result.hypotheses.push_back({params_.level, label, 0.9, {}});
     }
     if (result.hypotheses.empty()) return result;
     const double share = 0.9 / static_cast<double>(result.hypotheses.size());
@@ -102,7 +109,7 @@ class KeywordGrounder : public strata::Grounder {
   }
 
  private:
-  strata::Level level_ = strata::Level::kL2;
+  KeywordGrounderParams params_;
   std::vector<std::string> colours_;
   bool trained_ = false;
 };
