@@ -68,9 +68,13 @@ int run_send(const std::vector<std::string>& args) {
   dds::ClientOptions options;
   try {
     options.network = dds::network_options_from_flags(given_flags(arguments));
+    options.robot_namespace = dds::robot_namespace_from_flags(given_flags(arguments));
   } catch (const std::invalid_argument& error) {
     throw UsageError{error.what()};
   }
+  // Refused before sending: with --ros there is no id to match the server's rejection on.
+  const auto text_problem = dds::command_text_problem(text, std::string::npos);
+  if (arguments.has("--ros") && text_problem) throw UsageError{"--ros: " + *text_problem};
   options.name = "strata-send";
   dds::BridgeClient client(options);
   if (!client.wait_for_server(
@@ -114,9 +118,18 @@ int run_send(const std::vector<std::string>& args) {
     request.id = arguments.value("--id", client.next_id());
     request.text = text;
     request.is_goal = arguments.has("--goal");
-    const dds::CallOutcome outcome = client.call(request, wait, timeout, print);
+    dds::CallOutcome outcome;
+    try {
+      outcome = client.call(request, wait, timeout, print);
+    } catch (const std::invalid_argument& error) {
+      throw UsageError{error.what()};
+    }
     answered = outcome.answered;
     result = outcome.result;
+    if (outcome.server_lost) {
+      std::cerr << "strata send: " << outcome.problem << "\n";
+      return 3;
+    }
   }
   if (!answered) {
     std::cerr << "strata send: no " << (wait ? "final " : "") << "result within " << timeout_s

@@ -75,6 +75,9 @@ int run_serve(const std::vector<std::string>& args) {
   const std::unique_ptr<Session> session =
       Session::open(arguments.positionals()[0], session_options);
   const WorldConfig& config = session->config();
+  // Load (or train) the grounder now: a bad --grounder or a corrupt model fails here, before
+  // "ready", instead of rejecting every text command later (issue 11 item 13).
+  session->grounder();
 
   PluginInstanceConfig bridge_config;
   if (const PluginInstanceConfig* configured = chosen_bridge(config, arguments.value("--bridge"))) {

@@ -50,6 +50,7 @@ int run_watch(const std::vector<std::string>& args) {
   dds::ClientOptions options;
   try {
     options.network = dds::network_options_from_flags(flags);
+    options.robot_namespace = dds::robot_namespace_from_flags(flags);
   } catch (const std::invalid_argument& error) {
     throw UsageError{error.what()};
   }

@@ -108,6 +108,13 @@ void CommandServer::Impl::handle(CommandRequest request) {
     const std::lock_guard<std::mutex> lock(mutex);
     ++counters.received;
   }
+  if (!request.refusal.empty()) {  // the bridge refused it: answer and count it, run nothing
+    CommandResult answer;
+    answer.id = request.id;
+    answer.text = request.text;
+    reject(std::move(answer), request.refusal);
+    return;
+  }
   if (!request.is_goal && is_stop_text(request.text)) {
     stop_running(request);
     return;

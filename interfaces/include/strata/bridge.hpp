@@ -27,10 +27,13 @@ STRATA_EXPORT std::string to_string(CommandStatus status);
 
 /// A command from a client. `text` is natural language, or a formal goal when `is_goal`.
 struct CommandRequest {
-  std::string id;      ///< client-chosen; generated when the client gave none
+  std::string id;  ///< client-chosen; generated when the client gave none
   std::string text;
   bool is_goal = false;  ///< text is "L2 blockInRegion block0 roomIsBlue"
-  std::string client;  ///< who sent it, for logs
+  std::string client;    ///< who sent it, for logs
+  /// Set by a bridge that refused the request itself (malformed text or id, an id already
+  /// used): the server then only answers it as rejected with this reason (and counts it).
+  std::string refusal;
 };
 
 struct CommandAlternative {

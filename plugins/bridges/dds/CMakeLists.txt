@@ -10,7 +10,9 @@ add_subdirectory("${PROJECT_SOURCE_DIR}/interfaces/idl" "${CMAKE_CURRENT_BINARY_
 get_target_property(strata_idl_sources strata_idl INTERFACE_SOURCES)
 get_target_property(strata_idl_include_dirs strata_idl INTERFACE_INCLUDE_DIRECTORIES)
 add_library(strata_dds_client STATIC
+  src/accepted_ids.cpp
   src/bridge_client.cpp
+  src/bridge_params.cpp
   src/client_flags.cpp
   src/event_format.cpp
   src/cyclone_config.cpp

@@ -13,6 +13,8 @@ namespace strata::dds {
 namespace {
 
 constexpr std::size_t kTakeBatch = 64;
+/// The server's limit on request ids.
+constexpr std::size_t kMaxRequestIdBytes = 256;
 
 double seconds_of(const builtin_interfaces_msg_dds__Time_& stamp) {
   return static_cast<double>(stamp.sec) + 1e-9 * static_cast<double>(stamp.nanosec);
@@ -20,7 +22,8 @@ double seconds_of(const builtin_interfaces_msg_dds__Time_& stamp) {
 
 }  // namespace
 
-BridgeClient::BridgeClient(ClientOptions options) : options_(std::move(options)) {
+BridgeClient::BridgeClient(ClientOptions options)
+    : options_(std::move(options)), names_(topic_names(options_.robot_namespace)) {
   participant_ = std::make_unique<Participant>(options_.network);
   const dds_entity_t pp = participant_->handle();
   // Keep-all readers: a client must not lose the answer it waits for behind other clients'.
@@ -29,32 +32,32 @@ BridgeClient::BridgeClient(ClientOptions options) : options_(std::move(options))
   const auto ros_qos = ros_default_qos();
   request_writer_ = check_dds(
       dds_create_writer(
-          pp, participant_->topic(strata_msgs_msg_dds__CommandRequest__desc, kRequestTopic),
+          pp, participant_->topic(strata_msgs_msg_dds__CommandRequest__desc, names_.request),
           writer_qos->get(), nullptr),
-      "creating the writer of " + std::string(kRequestTopic));
+      "creating the writer of " + names_.request);
   command_writer_ = check_dds(
-      dds_create_writer(pp, participant_->topic(std_msgs_msg_dds__String__desc, kCommandTopic),
+      dds_create_writer(pp, participant_->topic(std_msgs_msg_dds__String__desc, names_.command),
                         ros_qos->get(), nullptr),
-      "creating the writer of " + std::string(kCommandTopic));
-  result_reader_ =
-      check_dds(dds_create_reader(
-                    pp, participant_->topic(strata_msgs_msg_dds__CommandResult__desc, kResultTopic),
-                    answers_qos->get(), nullptr),
-                "creating the reader of " + std::string(kResultTopic));
-  status_reader_ =
-      check_dds(dds_create_reader(
-                    pp, participant_->topic(strata_msgs_msg_dds__CommandStatus__desc, kStatusTopic),
-                    answers_qos->get(), nullptr),
-                "creating the reader of " + std::string(kStatusTopic));
+      "creating the writer of " + names_.command);
+  result_reader_ = check_dds(
+      dds_create_reader(
+          pp, participant_->topic(strata_msgs_msg_dds__CommandResult__desc, names_.result),
+          answers_qos->get(), nullptr),
+      "creating the reader of " + names_.result);
+  status_reader_ = check_dds(
+      dds_create_reader(
+          pp, participant_->topic(strata_msgs_msg_dds__CommandStatus__desc, names_.status),
+          answers_qos->get(), nullptr),
+      "creating the reader of " + names_.status);
   waitset_ = check_dds(dds_create_waitset(pp), "creating a DDS waitset");
   std::vector<dds_entity_t> readers{result_reader_, status_reader_};
   if (options_.listen_to_poses) {
     const auto pose_qos = sensor_data_qos();
-    pose_reader_ =
-        check_dds(dds_create_reader(
-                      pp, participant_->topic(geometry_msgs_msg_dds__PoseStamped__desc, kPoseTopic),
-                      pose_qos->get(), nullptr),
-                  "creating the reader of " + std::string(kPoseTopic));
+    pose_reader_ = check_dds(
+        dds_create_reader(
+            pp, participant_->topic(geometry_msgs_msg_dds__PoseStamped__desc, names_.pose),
+            pose_qos->get(), nullptr),
+        "creating the reader of " + names_.pose);
     readers.push_back(pose_reader_);
   }
   for (const dds_entity_t reader : readers) {
@@ -100,13 +103,17 @@ void BridgeClient::send(const CommandRequest& request) {
   sample.text = const_cast<char*>(request.text.c_str());
   sample.is_goal = request.is_goal;
   sample.client = const_cast<char*>(client.c_str());
-  check_dds(dds_write(request_writer_, &sample), "publishing on " + std::string(kRequestTopic));
+  check_dds(dds_write(request_writer_, &sample), "publishing on " + names_.request);
 }
 
 void BridgeClient::send_text(const std::string& text) {
+  // The size limit is the server's to check; what no server accepts is refused here.
+  if (const auto problem = command_text_problem(text, std::string::npos)) {
+    throw std::invalid_argument("not sent: " + *problem);
+  }
   std_msgs_msg_dds__String_ sample{};
   sample.data = const_cast<char*>(text.c_str());
-  check_dds(dds_write(command_writer_, &sample), "publishing on " + std::string(kCommandTopic));
+  check_dds(dds_write(command_writer_, &sample), "publishing on " + names_.command);
 }
 
 std::vector<ClientEvent> BridgeClient::receive(const std::chrono::milliseconds timeout) {
@@ -187,12 +194,27 @@ void BridgeClient::take_poses(std::vector<ClientEvent>* events) {
 CallOutcome BridgeClient::call(const CommandRequest& request, const bool until_final,
                                const std::chrono::milliseconds timeout,
                                const std::function<void(const ClientEvent&)>& on_event) {
+  if (const auto problem = command_text_problem(request.id, kMaxRequestIdBytes);
+      problem && !request.id.empty()) {
+    throw std::invalid_argument("request id not sent: " + *problem);
+  }
   CallOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
   const auto deadline = start + timeout;
   auto last_heard = start;
+  // Liveliness: the server's participant lease is a few seconds; when it runs out Cyclone
+  // unmatches its endpoints, and waiting longer cannot bring an answer from that server.
+  const bool was_matched = server_matched();
   send(request);
   while (std::chrono::steady_clock::now() < deadline) {
+    if (was_matched && !server_matched()) {
+      outcome.server_lost = true;
+      outcome.problem = "lost the server on DDS domain " + std::to_string(domain_id()) +
+                        " while waiting for " + request.id +
+                        " (its liveliness lease ran out: it stopped or was killed); the "
+                        "command's outcome is unknown";
+      return outcome;
+    }
     const auto now = std::chrono::steady_clock::now();
     const auto wait =
         std::min(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now),
@@ -214,6 +236,8 @@ CallOutcome BridgeClient::call(const CommandRequest& request, const bool until_f
       last_heard = std::chrono::steady_clock::now();
     }
   }
+  outcome.problem =
+      "no " + std::string(until_final ? "final " : "") + "result for " + request.id + " in time";
   return outcome;
 }
 

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "strata_dds/participant.hpp"
+
 namespace strata::dds {
 
 namespace {
@@ -26,8 +28,8 @@ long long integer_flag(const std::string& flag, const std::string& text) {
 }  // namespace
 
 std::vector<std::string> client_value_flags() {
-  std::vector<std::string> flags{"--domain", "--interfaces", "--peers", "--max-sample-bytes",
-                                 "--security-plugin-dir"};
+  std::vector<std::string> flags{"--domain",           "--interfaces",          "--peers",
+                                 "--max-sample-bytes", "--security-plugin-dir", "--robot"};
   flags.insert(flags.end(), security_flags().begin(), security_flags().end());
   return flags;
 }
@@ -39,6 +41,7 @@ std::vector<std::string> client_bool_flags() {
 std::string client_flags_usage() {
   return "DDS options:\n"
          "  --domain N             DDS domain id (default: ROS_DOMAIN_ID, else 0)\n"
+         "  --robot NS             the robot's ROS 2 namespace (its bridge's `namespace`)\n"
          "  --interfaces LIST      network interfaces, comma-separated (default: lo)\n"
          "  --peers LIST           unicast discovery addresses, comma-separated\n"
          "  --multicast            allow multicast discovery (needed on networks without --peers)\n"
@@ -46,6 +49,15 @@ std::string client_flags_usage() {
          "DDS Security (all six, or none):\n"
          "  --identity-ca F --identity-certificate F --private-key F\n"
          "  --permissions-ca F --governance F --permissions F   [--security-plugin-dir D]";
+}
+
+std::string robot_namespace_from_flags(const std::map<std::string, std::string>& flags) {
+  const auto found = flags.find("--robot");
+  if (found == flags.end()) return "";
+  if (const std::string problem = namespace_problem(found->second); !problem.empty()) {
+    throw std::invalid_argument("--robot: " + problem);
+  }
+  return normalized_namespace(found->second);
 }
 
 NetworkOptions network_options_from_flags(const std::map<std::string, std::string>& flags) {

@@ -1,5 +1,9 @@
 #include "strata_dds/cyclone_config.hpp"
 
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -41,7 +45,34 @@ void require_readable(const std::filesystem::path& file, const std::string& what
   }
 }
 
+/// Strict dotted quad: four decimal parts 0..255, nothing else ("1.2.3" would otherwise be
+/// read as 1.2.0.3 by the classic parsers).
+bool is_dotted_quad(const std::string& text) {
+  in_addr address{};
+  return ::inet_pton(AF_INET, text.c_str(), &address) == 1;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text.empty() ? "none" : text;
+}
+
 }  // namespace
+
+std::vector<std::string> local_interface_names() {
+  std::vector<std::string> names;
+  ifaddrs* list = nullptr;
+  if (::getifaddrs(&list) != 0) return names;
+  for (const ifaddrs* entry = list; entry != nullptr; entry = entry->ifa_next) {
+    if (entry->ifa_name != nullptr &&
+        std::find(names.begin(), names.end(), entry->ifa_name) == names.end()) {
+      names.emplace_back(entry->ifa_name);
+    }
+  }
+  ::freeifaddrs(list);
+  return names;
+}
 
 int resolve_domain_id(const int configured) {
   if (configured >= 0) return configured;
@@ -74,9 +105,26 @@ std::filesystem::path default_security_plugin_dir() {
   return "/usr/lib/x86_64-linux-gnu/libddsc0debian";
 }
 
-void check_network_options(const NetworkOptions& options) {
+void check_network_options(const NetworkOptions& options,
+                           const std::vector<std::string>& existing_interfaces) {
   if (options.interfaces.empty()) {
     throw std::invalid_argument("dds: no network interface given (expected e.g. \"lo\")");
+  }
+  for (const std::string& name : options.interfaces) {
+    const bool exists = std::find(existing_interfaces.begin(), existing_interfaces.end(), name) !=
+                        existing_interfaces.end();
+    if (!exists && !is_dotted_quad(name) && name != "localhost") {
+      throw std::invalid_argument(
+          "dds: network interface '" + name +
+          "' does not exist on this host (it has: " + joined(existing_interfaces) + ")");
+    }
+  }
+  for (const std::string& peer : options.peers) {
+    if (!is_dotted_quad(peer)) {
+      throw std::invalid_argument("dds: peer '" + peer +
+                                  "' is not an IPv4 address (expected a dotted quad such as "
+                                  "10.0.0.2: four numbers 0..255)");
+    }
   }
   bool loopback_only = true;
   for (const std::string& name : options.interfaces) loopback_only &= is_loopback_name(name);

@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "strata_dds/messages.hpp"
 
@@ -12,12 +13,24 @@ namespace strata::dds {
 namespace {
 
 constexpr std::size_t kMaxIdBytes = 256;
+/// A bad id up to this long is answered under itself (the client waits for it); a longer one
+/// under a server id.
+constexpr std::size_t kMaxEchoedIdBytes = 4096;
 constexpr std::size_t kTakeBatch = 32;
 /// Samples the command readers hold before reliable flow control slows the writers down.
 constexpr int kReaderMaxSamples = 256;
 
 void warn(const std::string& message) {
   std::cerr << "[dds] " << message << "\n";
+}
+
+/// Reliable, transient-local, keep-last 1: a server that starts later still reads it.
+std::unique_ptr<Qos> server_announcement_qos() {
+  auto qos = std::make_unique<Qos>();
+  dds_qset_reliability(qos->get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(qos->get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos->get(), DDS_HISTORY_KEEP_LAST, 1);
+  return qos;
 }
 
 }  // namespace
@@ -29,150 +42,124 @@ DdsBridge::~DdsBridge() {
 }
 
 ParameterSchema DdsBridge::parameter_schema() {
-  const auto text = [](std::string name, std::string description, std::string value) {
-    ParameterSpec spec;
-    spec.name = std::move(name);
-    spec.type = ParameterType::kString;
-    spec.description = std::move(description);
-    spec.default_value = std::move(value);
-    return spec;
-  };
-  const auto integer = [](std::string name, std::string description, std::int64_t value,
-                          double minimum, double maximum) {
-    ParameterSpec spec;
-    spec.name = std::move(name);
-    spec.type = ParameterType::kInt;
-    spec.description = std::move(description);
-    spec.default_value = value;
-    spec.minimum = minimum;
-    spec.maximum = maximum;
-    return spec;
-  };
-  const auto flag = [](std::string name, std::string description, bool value) {
-    ParameterSpec spec;
-    spec.name = std::move(name);
-    spec.type = ParameterType::kBool;
-    spec.description = std::move(description);
-    spec.default_value = value;
-    return spec;
-  };
-  ParameterSpec pose_rate;
-  pose_rate.name = "pose_rate_hz";
-  pose_rate.type = ParameterType::kDouble;
-  pose_rate.description = "most pose samples published per second of wall time (0 = all)";
-  pose_rate.default_value = 30.0;
-  pose_rate.minimum = 0.0;
-  pose_rate.maximum = 10000.0;
-  return {
-      integer("domain_id", "DDS domain id; -1 = ROS_DOMAIN_ID, or 0 when unset", -1, -1, 232),
-      text("interfaces", "network interfaces, comma-separated (loopback only by default)", "lo"),
-      text("peers", "unicast discovery addresses, comma-separated", ""),
-      flag("allow_multicast", "use multicast discovery (off: loopback peers or `peers`)", false),
-      integer("queue_depth", "commands waiting for execution; more are rejected ('queue full')", 16,
-              1, 10000),
-      integer("max_command_bytes", "longest accepted command text; longer ones are rejected", 4096,
-              1, 1 << 20),
-      integer("max_sample_bytes", "Cyclone drops samples larger than this (both directions)",
-              2 * 1024 * 1024, 1024, 64 * 1024 * 1024),
-      integer("remembered_ids", "request ids whose answers are kept for resending clients", 4096,
-              16, 1 << 20),
-      pose_rate,
-      flag("publish_cmd_vel", "publish the commanded velocity as geometry_msgs/Twist on rt/cmd_vel",
-           false),
-      text("frame_id", "frame of the published poses", "map"),
-      flag("security", "DDS Security: authentication, access control and encryption", false),
-      text("identity_ca", "security: identity CA certificate (PEM)", ""),
-      text("identity_certificate", "security: this participant's certificate (PEM)", ""),
-      text("private_key", "security: this participant's private key (PEM)", ""),
-      text("permissions_ca", "security: permissions CA certificate (PEM)", ""),
-      text("governance", "security: signed governance document (S/MIME)", ""),
-      text("permissions", "security: signed permissions document (S/MIME)", ""),
-      text("security_plugin_dir", "folder of Cyclone's security plugins; empty = Debian's", ""),
-  };
+  return bridge_parameter_schema();
 }
 
 void DdsBridge::configure(const PluginContext& context, const ParameterValues& parameters) {
   cleanup();
-  const auto resolved = [&](const std::string& key) -> std::filesystem::path {
-    const std::filesystem::path file = parameters.get_string(key);
-    if (file.empty() || file.is_absolute()) return file;
-    return context.config_dir / file;
-  };
-  NetworkOptions network;
-  network.domain_id = static_cast<int>(parameters.get_int("domain_id"));
-  network.interfaces = split_list(parameters.get_string("interfaces"));
-  network.peers = split_list(parameters.get_string("peers"));
-  network.allow_multicast = parameters.get_bool("allow_multicast");
-  network.max_sample_bytes = parameters.get_int("max_sample_bytes");
-  if (parameters.get_bool("security")) {
-    SecurityFiles files;
-    files.identity_ca = resolved("identity_ca");
-    files.identity_certificate = resolved("identity_certificate");
-    files.private_key = resolved("private_key");
-    files.permissions_ca = resolved("permissions_ca");
-    files.governance = resolved("governance");
-    files.permissions = resolved("permissions");
-    files.plugin_dir = resolved("security_plugin_dir");
-    network.security = files;
-  }
-  max_command_bytes_ = static_cast<std::size_t>(parameters.get_int("max_command_bytes"));
-  remembered_ids_ = static_cast<std::size_t>(parameters.get_int("remembered_ids"));
-  const double pose_rate = parameters.get_double("pose_rate_hz");
-  pose_period_s_ = pose_rate > 0.0 ? 1.0 / pose_rate : 0.0;
-  frame_id_ = parameters.get_string("frame_id");
+  params_ = read_bridge_params(context, parameters);
+  names_ = topic_names(params_.robot_namespace);
+  pose_period_s_ = params_.pose_rate_hz > 0.0 ? 1.0 / params_.pose_rate_hz : 0.0;
   std::ostringstream prefix;
   prefix << "srv" << std::hex << ::getpid() << "-"
          << (std::chrono::steady_clock::now().time_since_epoch().count() & 0xffffff) << "-";
   id_prefix_ = prefix.str();
 
-  participant_ = std::make_unique<Participant>(network);
+  participant_ = std::make_unique<Participant>(params_.network);
+  refuse_if_already_served();
+  accepted_ = std::make_unique<AcceptedIds>(params_.accepted_ids_file, params_.remembered_ids);
   const dds_entity_t pp = participant_->handle();
   const auto commands_qos = reliable_keep_all_qos(kReaderMaxSamples);
   const auto results_qos = reliable_keep_all_qos(DDS_LENGTH_UNLIMITED);
   const auto pose_qos = sensor_data_qos();
   const auto default_qos = ros_default_qos();
-  command_reader_ = check_dds(
-      dds_create_reader(pp, participant_->topic(std_msgs_msg_dds__String__desc, kCommandTopic),
-                        commands_qos->get(), nullptr),
-      "creating the reader of " + std::string(kCommandTopic));
-  request_reader_ = check_dds(
-      dds_create_reader(
-          pp, participant_->topic(strata_msgs_msg_dds__CommandRequest__desc, kRequestTopic),
-          commands_qos->get(), nullptr),
-      "creating the reader of " + std::string(kRequestTopic));
-  result_writer_ =
-      check_dds(dds_create_writer(
-                    pp, participant_->topic(strata_msgs_msg_dds__CommandResult__desc, kResultTopic),
-                    results_qos->get(), nullptr),
-                "creating the writer of " + std::string(kResultTopic));
-  status_writer_ =
-      check_dds(dds_create_writer(
-                    pp, participant_->topic(strata_msgs_msg_dds__CommandStatus__desc, kStatusTopic),
-                    results_qos->get(), nullptr),
-                "creating the writer of " + std::string(kStatusTopic));
-  pose_writer_ =
-      check_dds(dds_create_writer(
-                    pp, participant_->topic(geometry_msgs_msg_dds__PoseStamped__desc, kPoseTopic),
-                    pose_qos->get(), nullptr),
-                "creating the writer of " + std::string(kPoseTopic));
-  if (parameters.get_bool("publish_cmd_vel")) {
-    cmd_vel_writer_ = check_dds(
-        dds_create_writer(pp, participant_->topic(geometry_msgs_msg_dds__Twist__desc, kCmdVelTopic),
-                          default_qos->get(), nullptr),
-        "creating the writer of " + std::string(kCmdVelTopic));
+  const auto reader = [&](const dds_topic_descriptor_t& type, const std::string& name,
+                          const Qos& qos) {
+    return check_dds(dds_create_reader(pp, participant_->topic(type, name), qos.get(), nullptr),
+                     "creating the reader of " + name);
+  };
+  const auto writer = [&](const dds_topic_descriptor_t& type, const std::string& name,
+                          const Qos& qos) {
+    return check_dds(dds_create_writer(pp, participant_->topic(type, name), qos.get(), nullptr),
+                     "creating the writer of " + name);
+  };
+  command_reader_ = reader(std_msgs_msg_dds__String__desc, names_.command, *commands_qos);
+  request_reader_ =
+      reader(strata_msgs_msg_dds__CommandRequest__desc, names_.request, *commands_qos);
+  result_writer_ = writer(strata_msgs_msg_dds__CommandResult__desc, names_.result, *results_qos);
+  status_writer_ = writer(strata_msgs_msg_dds__CommandStatus__desc, names_.status, *results_qos);
+  pose_writer_ = writer(geometry_msgs_msg_dds__PoseStamped__desc, names_.pose, *pose_qos);
+  if (params_.publish_cmd_vel) {
+    cmd_vel_writer_ = writer(geometry_msgs_msg_dds__Twist__desc, names_.cmd_vel, *default_qos);
   }
   waitset_ = check_dds(dds_create_waitset(pp), "creating a DDS waitset");
-  for (const dds_entity_t reader : {command_reader_, request_reader_}) {
-    const dds_entity_t condition =
-        check_dds(dds_create_readcondition(reader, DDS_ANY_STATE), "creating a DDS read condition");
-    check_dds(dds_waitset_attach(waitset_, condition, reader), "attaching to the DDS waitset");
+  for (const dds_entity_t command_reader : {command_reader_, request_reader_}) {
+    const dds_entity_t condition = check_dds(
+        dds_create_readcondition(command_reader, DDS_ANY_STATE), "creating a DDS read condition");
+    check_dds(dds_waitset_attach(waitset_, condition, command_reader),
+              "attaching to the DDS waitset");
   }
+  announce_server();
+}
+
+std::string DdsBridge::server_description() const {
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  return "strata serve (pid " + std::to_string(::getpid()) + " on " + host + ", namespace '" +
+         (params_.robot_namespace.empty() ? std::string("/") : "/" + params_.robot_namespace) +
+         "', DDS domain " + std::to_string(participant_->domain_id()) + ")";
+}
+
+void DdsBridge::refuse_if_already_served() {
+  if (params_.startup_check_s <= 0.0) return;
+  const auto qos = server_announcement_qos();
+  const dds_entity_t reader = check_dds(
+      dds_create_reader(participant_->handle(),
+                        participant_->topic(std_msgs_msg_dds__String__desc, names_.server),
+                        qos->get(), nullptr),
+      "creating the reader of " + names_.server);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(params_.startup_check_s));
+  std::string other;
+  while (other.empty() && std::chrono::steady_clock::now() < deadline) {
+    void* samples[1] = {};
+    dds_sample_info_t infos[1];
+    const dds_return_t count = dds_take(reader, samples, infos, 1, 1);
+    if (count > 0) {
+      const auto* sample = static_cast<const std_msgs_msg_dds__String_*>(samples[0]);
+      if (infos[0].valid_data && infos[0].instance_state == DDS_IST_ALIVE)
+        other = sample->data == nullptr ? "another strata serve" : sample->data;
+      dds_return_loan(reader, samples, count);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  // A server killed a moment ago still looks alive until its participant's lease (3 s) runs
+  // out: give it that long to go away before refusing.
+  const auto lease_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(4);
+  while (!other.empty() && std::chrono::steady_clock::now() < lease_deadline) {
+    dds_subscription_matched_status_t matched{};
+    dds_get_subscription_matched_status(reader, &matched);
+    if (matched.current_count == 0) other.clear();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  dds_delete(reader);
+  if (!other.empty()) {
+    throw DdsError("dds: " + other +
+                   " already serves this robot; a second server would run every "
+                   "command twice (stop that one, or give this one another `namespace` or domain)");
+  }
+}
+
+void DdsBridge::announce_server() {
+  const auto qos = server_announcement_qos();
+  server_writer_ = check_dds(
+      dds_create_writer(participant_->handle(),
+                        participant_->topic(std_msgs_msg_dds__String__desc, names_.server),
+                        qos->get(), nullptr),
+      "creating the writer of " + names_.server);
+  const std::string description = server_description();
+  std_msgs_msg_dds__String_ sample{};
+  sample.data = const_cast<char*>(description.c_str());
+  check_dds(dds_write(server_writer_, &sample), "announcing the server on " + names_.server);
 }
 
 void DdsBridge::cleanup() {
   participant_.reset();  // deletes every reader, writer, condition and waitset it owns
   command_reader_ = request_reader_ = result_writer_ = status_writer_ = 0;
-  pose_writer_ = cmd_vel_writer_ = waitset_ = 0;
+  pose_writer_ = cmd_vel_writer_ = waitset_ = server_writer_ = 0;
+  accepted_.reset();
   const std::lock_guard<std::mutex> lock(mutex_);
   answered_.clear();
   answer_order_.clear();
@@ -232,52 +219,93 @@ void DdsBridge::take_requests(std::vector<CommandRequest>* incoming) {
 }
 
 void DdsBridge::admit(CommandRequest request, std::vector<CommandRequest>* incoming) {
+  const std::uint64_t fingerprint = request_fingerprint(request);
   if (request.id.empty()) {
     request.id = generated_id();
+  } else if (repeat_answer(request, fingerprint)) {
+    return;
   } else if (const auto problem = command_text_problem(request.id, kMaxIdBytes)) {
-    const std::string bad_id = *problem;
-    request.id = generated_id();
-    reject(request, "bad request id: " + bad_id);
+    // Answer under the id the client sent (it matches on it), unless it is absurdly long.
+    if (request.id.size() > kMaxEchoedIdBytes) request.id = generated_id();
+    refuse(std::move(request), "bad request id: " + *problem, incoming);
+    return;
+  } else if (const auto earlier = accepted_->find(request.id)) {
+    // Not in memory but in the durable record: an earlier run of this server accepted it.
+    refuse(std::move(request),
+           std::string("request id was already accepted by an earlier run of this server "
+                       "(before a restart)") +
+               (*earlier == fingerprint ? "" : " for a different command") +
+               "; it is not run again (at most once): send it with a new id to run it",
+           incoming);
     return;
   }
-  if (repeat_answer(request.id)) return;
-  if (const auto problem = command_text_problem(request.text, max_command_bytes_)) {
+  if (const auto problem = command_text_problem(request.text, params_.max_command_bytes)) {
     // Never echo a huge or broken text back: keep a short, valid prefix for the client's logs.
     request.text = request.text.size() > 64 || command_text_problem(request.text, 1 << 20)
                        ? std::string("<malformed command>")
                        : request.text;
-    reject(request, *problem);
+    refuse(std::move(request), *problem, incoming);
     return;
+  }
+  accepted_->add(request.id, fingerprint);
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    remember(request.id).fingerprint = fingerprint;
   }
   publish_status(request.id, CommandStatus::kReceived, request.client);
   incoming->push_back(std::move(request));
 }
 
-void DdsBridge::reject(const CommandRequest& request, const std::string& message) {
-  warn("rejected " + request.id + " from " + request.client + ": " + message);
-  publish_status(request.id, CommandStatus::kRejected, message);
-  CommandResult result;
-  result.id = request.id;
-  result.text = request.text;
-  result.status = CommandStatus::kRejected;
-  result.message = message;
-  publish_result(result);
+void DdsBridge::refuse(CommandRequest request, const std::string& message,
+                       std::vector<CommandRequest>* incoming) {
+  {
+    // Resends of the same refused request are answered from memory, not refused again.
+    const std::lock_guard<std::mutex> lock(mutex_);
+    Answered& answer = remember(request.id);
+    answer.fingerprint = request_fingerprint(request);
+    answer.status = CommandStatus::kRejected;
+    answer.status_message = message;
+  }
+  request.refusal = message;
+  incoming->push_back(std::move(request));
 }
 
-bool DdsBridge::repeat_answer(const std::string& id) {
+void DdsBridge::refuse_reused_id(const CommandRequest& request, const std::string& message) {
+  warn("refused " + request.id + " from " + request.client + ": " + message);
+  write_status(request.id, CommandStatus::kRejected, message);
+  CommandResult result;
+  result.id = request.id;
+  result.text = request.text.size() > 64 ? request.text.substr(0, 64) + "..." : request.text;
+  result.status = CommandStatus::kRejected;
+  result.message = message;
+  write_result(result);
+}
+
+bool DdsBridge::repeat_answer(const CommandRequest& request, const std::uint64_t fingerprint) {
   CommandStatus status = CommandStatus::kReceived;
   std::string message;
   std::unique_ptr<CommandResult> result;
+  std::string used_for;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    const auto known = answered_.find(id);
+    const auto known = answered_.find(request.id);
     if (known == answered_.end()) return false;
-    status = known->second.status;
-    message = known->second.status_message;
-    if (known->second.result) result = std::make_unique<CommandResult>(*known->second.result);
+    if (known->second.fingerprint && *known->second.fingerprint != fingerprint) {
+      used_for = known->second.result ? known->second.result->text : std::string("another command");
+    } else {
+      status = known->second.status;
+      message = known->second.status_message;
+      if (known->second.result) result = std::make_unique<CommandResult>(*known->second.result);
+    }
   }
-  // A resend (the client heard nothing yet): say again what was last said.
-  write_status(id, status, message);
+  if (!used_for.empty()) {
+    refuse_reused_id(request, "request id '" + request.id + "' was already used for '" + used_for +
+                                  "'; a request id names one command (send this one with a new "
+                                  "id; the same id and text again repeats the first answer)");
+    return true;
+  }
+  // A resend (the client heard nothing yet, or asks again): say again what was last said.
+  write_status(request.id, status, message);
   if (result) write_result(*result);
   return true;
 }
@@ -286,7 +314,7 @@ DdsBridge::Answered& DdsBridge::remember(const std::string& id) {
   auto [entry, inserted] = answered_.try_emplace(id);
   if (inserted) {
     answer_order_.push_back(id);
-    while (answer_order_.size() > remembered_ids_) {
+    while (answer_order_.size() > params_.remembered_ids) {
       answered_.erase(answer_order_.front());
       answer_order_.pop_front();
     }
@@ -350,7 +378,8 @@ void DdsBridge::publish_pose(const BodySample& sample) {
     }
     last_pose_time_ = now;
   }
-  const geometry_msgs_msg_dds__PoseStamped_ pose = pose_sample(sample.pose, frame_id_.c_str());
+  const geometry_msgs_msg_dds__PoseStamped_ pose =
+      pose_sample(sample.pose, params_.frame_id.c_str());
   const dds_return_t written = dds_write(pose_writer_, &pose);
   if (written < 0) warn(std::string("publishing the pose failed: ") + dds_strretcode(written));
   if (cmd_vel_writer_ != 0) {

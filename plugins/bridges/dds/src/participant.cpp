@@ -61,6 +61,55 @@ std::mutex& domains_mutex() {
 
 }  // namespace
 
+std::string normalized_namespace(const std::string& robot_namespace) {
+  const std::size_t begin = robot_namespace.find_first_not_of('/');
+  if (begin == std::string::npos) return "";
+  const std::size_t end = robot_namespace.find_last_not_of('/');
+  return robot_namespace.substr(begin, end - begin + 1);
+}
+
+std::string namespace_problem(const std::string& robot_namespace) {
+  const std::string name = normalized_namespace(robot_namespace);
+  bool part_start = true;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    const bool digit = c >= '0' && c <= '9';
+    if (c == '/') {
+      if (part_start) return "namespace '" + robot_namespace + "' has an empty part ('//')";
+      part_start = true;
+      continue;
+    }
+    if (!letter && !digit) {
+      return "namespace '" + robot_namespace + "' has '" + std::string(1, c) + "' at byte " +
+             std::to_string(i) + " (ROS 2 namespaces use letters, digits, '_' and '/')";
+    }
+    if (part_start && digit) {
+      return "namespace '" + robot_namespace + "' has a part starting with a digit at byte " +
+             std::to_string(i) + " (ROS 2 names may not)";
+    }
+    part_start = false;
+  }
+  return "";
+}
+
+TopicNames topic_names(const std::string& robot_namespace) {
+  if (const std::string problem = namespace_problem(robot_namespace); !problem.empty()) {
+    throw std::invalid_argument("dds: " + problem);
+  }
+  const std::string name = normalized_namespace(robot_namespace);
+  const std::string prefix = name.empty() ? "rt/" : "rt/" + name + "/";
+  TopicNames names;
+  names.command = prefix + "strata/command";
+  names.request = prefix + "strata/request";
+  names.result = prefix + "strata/result";
+  names.status = prefix + "strata/status";
+  names.pose = prefix + "strata/pose";
+  names.cmd_vel = prefix + "cmd_vel";
+  names.server = prefix + "strata/server";
+  return names;
+}
+
 Participant::Participant(const NetworkOptions& options) {
   check_network_options(options);
   domain_id_ = resolve_domain_id(options.domain_id);

@@ -38,3 +38,11 @@ set(STRATA_DDS_IBM2_MODEL "${PROJECT_BINARY_DIR}/dds_models/ibm2.model")
 configure_file(worlds/bridge_ibm2.yaml.in "${PROJECT_BINARY_DIR}/dds_worlds/bridge_ibm2.yaml" @ONLY)
 strata_add_test(dds_language_test SOURCES language_test.cpp LINK strata_dds_client strata_dds_test_support
   PLUGINS dds grid amdp brtdp ibm2 strata_cli TIMEOUT 300 LABELS dds)
+
+# The fault and load suite (kill -9, killed clients, 10 x 1000 commands, a client that never
+# reads). Under the sanitizers the load test sends a tenth of the commands.
+strata_add_test(dds_fault_test SOURCES fault_test.cpp LINK strata_dds_client strata_dds_test_support
+  PLUGINS dds grid amdp brtdp strata_cli TIMEOUT 600 LABELS "dds;faults")
+if(STRATA_SANITIZE OR CMAKE_CXX_FLAGS MATCHES "sanitize")
+  target_compile_definitions(dds_fault_test PRIVATE STRATA_FAULTS_SANITIZED=1)
+endif()

@@ -134,9 +134,12 @@ TEST_F(BridgeProcessTest, MalformedAndOversizedPayloadsAreRejectedAndTheServerCa
     }
   }
   EXPECT_TRUE(rejected_plain);
-  // A bad request id is refused too (and answered under a server id).
+  // A bad request id is refused too, and answered under that id (the client matches on it).
   CommandRequest bad_id{std::string(300, 'x'), kReachGoal, true, ""};
-  bridge->send(bad_id);
+  const CallOutcome refused_id = bridge->call(bad_id, false, 5s);
+  ASSERT_TRUE(refused_id.answered);
+  EXPECT_EQ(refused_id.result.status, CommandStatus::kRejected);
+  EXPECT_NE(refused_id.result.message.find("bad request id"), std::string::npos);
   // Larger than the server's max_sample_bytes: Cyclone drops it before Strata sees it.
   CommandRequest huge{bridge->next_id(), std::string(3 << 20, 'b'), false, ""};
   bridge->send(huge);
@@ -250,6 +253,105 @@ TEST_F(BridgeProcessTest, ResentRequestIsAnsweredAgainNotRunTwice) {
   ASSERT_TRUE(fresh.answered);
   EXPECT_EQ(fresh.result.status, CommandStatus::kSucceeded);
   EXPECT_EQ(fresh.result.steps, 0);
+}
+
+// Issue 11 item 3: a reused id with other content used to get the first command's answer.
+TEST_F(BridgeProcessTest, Item3AReusedIdIsRefusedUnlessItIsTheSameRequest) {
+  serve("bridge_goals.yaml", 150);
+  ChildProcess first(
+      {strata_cli(), "send", kReachGoal, "--goal", "--id", "same1", "--wait", "--domain", "150"});
+  ASSERT_EQ(first.wait_for_exit(60s).value_or(-1), 0) << first.stdout_text() << first.stderr_text();
+  ChildProcess other(
+      {strata_cli(), "send", kTrivialGoal, "--goal", "--id", "same1", "--wait", "--domain", "150"});
+  EXPECT_EQ(other.wait_for_exit(60s).value_or(-1), 1) << other.stdout_text() << other.stderr_text();
+  EXPECT_NE(other.stdout_text().find("rejected"), std::string::npos) << other.stdout_text();
+  EXPECT_NE(other.stdout_text().find("already used for"), std::string::npos) << other.stdout_text();
+  EXPECT_EQ(other.stdout_text().find("succeeded"), std::string::npos) << other.stdout_text();
+  // The same id and the same command: the first answer again (idempotent), nothing re-run.
+  ChildProcess same(
+      {strata_cli(), "send", kReachGoal, "--goal", "--id", "same1", "--wait", "--domain", "150"});
+  EXPECT_EQ(same.wait_for_exit(60s).value_or(-1), 0) << same.stdout_text() << same.stderr_text();
+  EXPECT_NE(same.stdout_text().find("succeeded"), std::string::npos) << same.stdout_text();
+  ASSERT_EQ(server_->terminate(20s).value_or(-1), 0) << server_->stderr_text();
+  // Only the first command was run to its end.
+  EXPECT_NE(server_->stderr_text().find("1 succeeded"), std::string::npos)
+      << server_->stderr_text();
+}
+
+// Issue 11 item 12: a refused request's reason never reached the client (it was answered under
+// a server id), the client resent it for 10 s, and serve's summary did not count it.
+TEST_F(BridgeProcessTest, Item12ARefusedRequestIsAnsweredUnderItsIdOnceAndCounted) {
+  serve("bridge_goals.yaml", 151);
+  auto bridge = client(151);
+  const std::string bad_id = "id-\xff\xfe";
+  bridge->send(CommandRequest{bad_id, kReachGoal, true, "", ""});
+  std::optional<CommandResult> answer;
+  const auto start = std::chrono::steady_clock::now();
+  while (!answer && std::chrono::steady_clock::now() - start < 5s) {
+    for (const ClientEvent& event : bridge->receive(100ms)) {
+      if (event.kind == ClientEvent::Kind::kResult && event.id == bad_id) answer = event.result;
+    }
+  }
+  ASSERT_TRUE(answer.has_value()) << "no answer under the client's id";
+  EXPECT_EQ(answer->status, CommandStatus::kRejected);
+  EXPECT_NE(answer->message.find("bad request id: command is not valid UTF-8"), std::string::npos)
+      << answer->message;
+  // A resend is answered from memory: logged once.
+  bridge->send(CommandRequest{bad_id, kReachGoal, true, "", ""});
+  std::this_thread::sleep_for(500ms);
+  // The client library refuses such an id before sending.
+  EXPECT_THROW(bridge->call(CommandRequest{bad_id, kReachGoal, true, "", ""}, false, 1s),
+               std::invalid_argument);
+  ASSERT_EQ(server_->terminate(20s).value_or(-1), 0) << server_->stderr_text();
+  const std::string log = server_->stderr_text();
+  std::size_t logged = 0;
+  for (std::size_t at = log.find("rejected: bad request id"); at != std::string::npos;
+       at = log.find("rejected: bad request id", at + 1)) {
+    ++logged;
+  }
+  EXPECT_EQ(logged, 1u) << log;
+  EXPECT_NE(log.find("1 received, 0 grounded, 1 rejected"), std::string::npos) << log;
+  // `strata send --ros` with text no server accepts says why at once (exit 2).
+  ChildProcess ros({strata_cli(), "send", "go \xff north", "--ros", "--domain", "151"});
+  EXPECT_EQ(ros.wait_for_exit(10s).value_or(-1), 2) << ros.stderr_text();
+  EXPECT_NE(ros.stderr_text().find("not valid UTF-8"), std::string::npos) << ros.stderr_text();
+}
+
+// Issue 11 item 13: a grounder that cannot be made printed "ready", then rejected everything.
+TEST_F(BridgeProcessTest, Item13ABadGrounderFailsAtStart) {
+  ChildProcess bad({strata_cli(), "serve", test_world("bridge_goals.yaml"), "--grounder", "nosuch",
+                    "--domain", "152"});
+  const std::optional<int> status = bad.wait_for_exit(60s);
+  ASSERT_TRUE(status.has_value()) << "serve kept running with a grounder that does not exist";
+  EXPECT_NE(*status, 0);
+  EXPECT_EQ(bad.stdout_text().find("ready"), std::string::npos) << bad.stdout_text();
+  EXPECT_NE(bad.stderr_text().find("nosuch"), std::string::npos) << bad.stderr_text();
+}
+
+// Issue 11 item 4 and robot namespaces: a second server for the same robot refuses to start,
+// naming the first; one in another namespace shares the domain.
+TEST_F(BridgeProcessTest, Item4ASecondServerForTheSameNamespaceRefusesToStart) {
+  serve("bridge_goals.yaml", 153);
+  ChildProcess twin({strata_cli(), "serve", test_world("bridge_goals.yaml"), "--domain", "153"});
+  const std::optional<int> status = twin.wait_for_exit(60s);
+  ASSERT_TRUE(status.has_value()) << "a second server started on the same namespace";
+  EXPECT_NE(*status, 0);
+  EXPECT_EQ(twin.stdout_text().find("ready"), std::string::npos);
+  EXPECT_NE(twin.stderr_text().find("pid " + std::to_string(server_->pid())), std::string::npos)
+      << twin.stderr_text();
+  EXPECT_NE(twin.stderr_text().find("already serves"), std::string::npos) << twin.stderr_text();
+
+  ChildProcess robot2({strata_cli(), "serve", test_world("bridge_goals.yaml"), "--domain", "153",
+                       "--set", "namespace=robot2"});
+  ASSERT_TRUE(robot2.wait_for_stdout("ready", 60s)) << robot2.stderr_text();
+  ChildProcess to_robot2({strata_cli(), "send", kReachGoal, "--goal", "--wait", "--robot", "robot2",
+                          "--domain", "153"});
+  EXPECT_EQ(to_robot2.wait_for_exit(60s).value_or(-1), 0)
+      << to_robot2.stdout_text() << to_robot2.stderr_text();
+  EXPECT_EQ(robot2.terminate(20s).value_or(-1), 0);
+  EXPECT_NE(robot2.stderr_text().find("1 succeeded"), std::string::npos) << robot2.stderr_text();
+  ASSERT_EQ(server_->terminate(20s).value_or(-1), 0);
+  EXPECT_NE(server_->stderr_text().find("0 received"), std::string::npos) << server_->stderr_text();
 }
 
 struct SeenEndpoint {

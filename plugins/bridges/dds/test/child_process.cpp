@@ -44,6 +44,15 @@ ChildProcess::ChildProcess(std::vector<std::string> argv,
     if (extra_env.count(key) == 0) environment.push_back(text);
   }
   for (const auto& [key, value] : extra_env) environment.push_back(key + "=" + value);
+  // Servers keep their accepted request ids under XDG_STATE_HOME: one folder per test
+  // process, so a rerun never meets the ids of an earlier one (and a restart in the same
+  // test does, as it should).
+  if (extra_env.count("XDG_STATE_HOME") == 0) {
+    std::erase_if(environment,
+                  [](const std::string& entry) { return entry.rfind("XDG_STATE_HOME=", 0) == 0; });
+    environment.push_back("XDG_STATE_HOME=" + binary_dir() + "/dds_test_state/" +
+                          std::to_string(::getpid()));
+  }
   std::vector<char*> arg_pointers;
   for (std::string& arg : argv) arg_pointers.push_back(arg.data());
   arg_pointers.push_back(nullptr);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <utility>
 
 #include "child_process.hpp"
 
@@ -16,6 +18,20 @@ int run(const std::string& command) {
   return std::system((command + " >/dev/null 2>&1").c_str());
 }
 
+/// Runs `command`; its exit status and its first line of output (for a skip's reason).
+std::pair<int, std::string> run_capturing(const std::string& command) {
+  std::string output;
+  FILE* const pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {-1, "cannot start a shell"};
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) {
+    if (output.empty()) output = buffer;
+  }
+  const int status = ::pclose(pipe);
+  while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
+  return {status, output};
+}
+
 class TwoHostsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -25,9 +41,13 @@ class TwoHostsTest : public ::testing::Test {
     link_a_ = "sdsa" + tag;
     link_b_ = "sdsb" + tag;
     subnet_ = "10.200." + std::to_string(::getpid() % 250) + ".";
-    if (run("ip netns add " + host_a_) != 0) {
-      GTEST_SKIP() << "`ip netns add` is not permitted here (needs CAP_SYS_ADMIN); skipping the "
-                      "two-host test";
+    // Issue 11 item 18: where namespaces cannot be configured (no CAP_SYS_ADMIN, a chroot
+    // without /run/netns or sysfs, no veth support) the environment is the problem, not the
+    // bridge: skip naming the step and what `ip` said, instead of failing.
+    if (const auto [status, said] = run_capturing("ip netns add " + host_a_); status != 0) {
+      GTEST_SKIP() << "network namespaces cannot be made here (`ip netns add` said: " << said
+                   << "; needs CAP_SYS_ADMIN and a writable /run/netns); skipping the two-host "
+                      "test";
     }
     made_ = true;
     const std::vector<std::string> steps{
@@ -42,7 +62,17 @@ class TwoHostsTest : public ::testing::Test {
         "ip -n " + host_a_ + " link set lo up",
         "ip -n " + host_b_ + " link set lo up",
     };
-    for (const std::string& step : steps) ASSERT_EQ(run(step), 0) << "failed: " << step;
+    for (const std::string& step : steps) {
+      if (const auto [status, said] = run_capturing(step); status != 0) {
+        GTEST_SKIP() << "network namespaces cannot be configured here (`" << step
+                     << "` said: " << said << "); skipping the two-host test";
+      }
+    }
+    if (const auto [status, said] = run_capturing("ip netns exec " + host_a_ + " true");
+        status != 0) {
+      GTEST_SKIP() << "`ip netns exec` does not work here (" << said
+                   << "; it needs to mount sysfs); skipping the two-host test";
+    }
   }
 
   void TearDown() override {

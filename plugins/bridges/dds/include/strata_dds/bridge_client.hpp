@@ -31,6 +31,8 @@ struct ClientEvent {
 struct ClientOptions {
   NetworkOptions network;
   std::string name = "strata-client";  ///< sent with each request, for the server's logs
+  /// The robot's ROS 2 namespace (the server's `namespace` parameter); "" = the root one.
+  std::string robot_namespace;
   bool listen_to_poses = false;
   /// Resend a request when nothing about it was heard for this long (the server answers a
   /// resend with what it last said, so resending is harmless).
@@ -42,6 +44,10 @@ struct CallOutcome {
   bool answered = false;  ///< a (final, if asked) result arrived before the timeout
   CommandResult result;
   int resends = 0;
+  /// Not answered because the server went away (its DDS participant's liveliness lease, a
+  /// few seconds, ran out); `problem` says so.
+  bool server_lost = false;
+  std::string problem;  ///< why there is no answer ("" when answered)
 };
 
 class BridgeClient {
@@ -58,19 +64,25 @@ class BridgeClient {
   bool server_matched() const;
   /// A fresh id: "<name>-<pid>-<random>-<n>".
   std::string next_id();
-  /// Publishes on rt/strata/request.
+  /// Publishes on rt/strata/request (as it is: the server checks it).
   void send(const CommandRequest& request);
-  /// Publishes plain text on rt/strata/command, as `ros2 topic pub` would.
+  /// Publishes plain text on rt/strata/command, as `ros2 topic pub` would. Throws
+  /// std::invalid_argument for a text no server accepts (empty, not UTF-8, control
+  /// characters): with no id to match on, the client could never see the server's rejection.
   void send_text(const std::string& text);
   /// Waits up to `timeout` for events and returns those that arrived (maybe none).
   std::vector<ClientEvent> receive(std::chrono::milliseconds timeout);
   /// Sends `request` (it needs an id) and waits for its result: the first one, or with
   /// `until_final` the one with a final status. Every event about it goes to `on_event`.
+  /// Gives up early when the server it was talking to goes away (CallOutcome::server_lost).
+  /// Throws std::invalid_argument for an id no server accepts (empty is fine: the server
+  /// picks one, but then the answer cannot be matched).
   CallOutcome call(const CommandRequest& request, bool until_final,
                    std::chrono::milliseconds timeout,
                    const std::function<void(const ClientEvent&)>& on_event = {});
 
   int domain_id() const { return participant_->domain_id(); }
+  const TopicNames& topics() const { return names_; }
 
  private:
   void take_results(std::vector<ClientEvent>* events);
@@ -78,6 +90,7 @@ class BridgeClient {
   void take_poses(std::vector<ClientEvent>* events);
 
   ClientOptions options_;
+  TopicNames names_;
   std::unique_ptr<Participant> participant_;
   dds_entity_t request_writer_ = 0;
   dds_entity_t command_writer_ = 0;

@@ -46,9 +46,15 @@ std::vector<std::string> split_list(const std::string& text);
 /// Debian's folder of Cyclone's security plugins (libddsc0debian).
 std::filesystem::path default_security_plugin_dir();
 
-/// Checks the options (interfaces given; every security file readable; discovery possible)
-/// and throws std::invalid_argument saying what is wrong.
-void check_network_options(const NetworkOptions& options);
+/// The names of this host's network interfaces ("lo", "eth0", ...).
+std::vector<std::string> local_interface_names();
+
+/// Checks the options (interfaces given and among `existing_interfaces` or an IPv4 address;
+/// peers strict dotted quads; every security file readable; discovery possible) and throws
+/// std::invalid_argument saying what is wrong.
+void check_network_options(
+    const NetworkOptions& options,
+    const std::vector<std::string>& existing_interfaces = local_interface_names());
 
 /// The Cyclone XML configuration for `options` (for dds_create_domain).
 std::string cyclone_config_xml(const NetworkOptions& options);

@@ -8,11 +8,14 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "strata/bridge.hpp"
+#include "strata_dds/accepted_ids.hpp"
+#include "strata_dds/bridge_params.hpp"
 #include "strata_dds/participant.hpp"
 
 namespace strata::dds {
@@ -39,15 +42,27 @@ class DdsBridge final : public Bridge {
     CommandStatus status = CommandStatus::kReceived;
     std::string status_message;
     std::unique_ptr<CommandResult> result;
+    std::optional<std::uint64_t> fingerprint;  ///< of the request, once admitted
   };
 
   void take_commands(std::vector<CommandRequest>* incoming);
   void take_requests(std::vector<CommandRequest>* incoming);
   /// Checks, dedupes and acknowledges one request; appends it when it is new and well formed.
   void admit(CommandRequest request, std::vector<CommandRequest>* incoming);
-  /// For a request id already answered: publishes the last status and result again.
-  bool repeat_answer(const std::string& id);
-  void reject(const CommandRequest& request, const std::string& message);
+  /// For a request id already answered: publishes the last status and result again (same
+  /// content), or refuses the request (the id was used for something else). True if handled.
+  bool repeat_answer(const CommandRequest& request, std::uint64_t fingerprint);
+  /// Passes `request` on marked as refused, so the server answers and counts it.
+  void refuse(CommandRequest request, const std::string& message,
+              std::vector<CommandRequest>* incoming);
+  /// Answers a request whose id already belongs to another command, without touching what
+  /// is remembered for that command.
+  void refuse_reused_id(const CommandRequest& request, const std::string& message);
+  /// Throws DdsError naming the other server when one already serves this namespace.
+  void refuse_if_already_served();
+  void announce_server();
+  /// "strata serve (pid 123 on host, namespace '/robot1', DDS domain 0)".
+  std::string server_description() const;
   void write_status(const std::string& id, CommandStatus status, const std::string& message);
   void write_result(const CommandResult& result);
   Answered& remember(const std::string& id);
@@ -62,10 +77,12 @@ class DdsBridge final : public Bridge {
   dds_entity_t cmd_vel_writer_ = 0;  ///< 0 unless publish_cmd_vel
   dds_entity_t waitset_ = 0;
 
-  std::size_t max_command_bytes_ = 4096;
-  std::size_t remembered_ids_ = 4096;
+  dds_entity_t server_writer_ = 0;  ///< announces this server on names_.server
+
+  BridgeParams params_;
+  TopicNames names_;
   double pose_period_s_ = 0.0;
-  std::string frame_id_ = "map";
+  std::unique_ptr<AcceptedIds> accepted_;  ///< ids ever admitted (durable: at-most-once)
   std::string id_prefix_;
   std::uint64_t next_id_ = 1;
 

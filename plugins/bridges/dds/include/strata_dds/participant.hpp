@@ -22,6 +22,24 @@ inline constexpr const char* kStatusTopic = "rt/strata/status";    ///< strata_m
 inline constexpr const char* kPoseTopic = "rt/strata/pose";        ///< geometry_msgs/PoseStamped
 inline constexpr const char* kCmdVelTopic = "rt/cmd_vel";          ///< geometry_msgs/Twist
 
+/// The DDS topic names of one robot's bridge. A robot namespace "robot1" puts them under
+/// "rt/robot1/..." as ROS 2 does for a node in namespace /robot1, so several robots share a
+/// domain; the empty namespace gives the names above.
+struct TopicNames {
+  std::string command, request, result, status, pose, cmd_vel;
+  /// Where a server announces itself (std_msgs/String, transient-local): a second server for
+  /// the same namespace sees the first and refuses to start.
+  std::string server;
+};
+
+/// Why `robot_namespace` is not a ROS 2 namespace (letters, digits, '_' and '/'-separated
+/// parts, each not starting with a digit), or "" when it is. Leading/trailing '/' are allowed.
+std::string namespace_problem(const std::string& robot_namespace);
+/// The namespace without leading or trailing '/' ("/robot1/" -> "robot1").
+std::string normalized_namespace(const std::string& robot_namespace);
+/// Throws std::invalid_argument (saying what is wrong) for a bad namespace.
+TopicNames topic_names(const std::string& robot_namespace);
+
 /// A DDS call failed; the message names the call and Cyclone's return code.
 class DdsError : public std::runtime_error {
  public:
