@@ -139,7 +139,7 @@ int run_bench_bridge(const std::vector<std::string>& args) {
     if (!client.wait_for_server(std::chrono::seconds(10)))
       throw std::runtime_error("bench bridge: no server found");
     for (long long i = 0; i < latency_count + 50; ++i) {
-      CommandRequest request{client.next_id(), text, is_goal, ""};
+      CommandRequest request{client.next_id(), text, is_goal, "", ""};
       const auto start = std::chrono::steady_clock::now();
       const dds::CallOutcome outcome = client.call(request, false, timeout);
       const double ms =
@@ -178,7 +178,7 @@ int run_bench_bridge(const std::vector<std::string>& args) {
         }
         std::vector<double> mine;
         for (long long i = 0; i < commands; ++i) {
-          CommandRequest request{client.next_id(), text, is_goal, ""};
+          CommandRequest request{client.next_id(), text, is_goal, "", ""};
           const auto start = std::chrono::steady_clock::now();
           const dds::CallOutcome outcome = client.call(request, false, timeout);
           mine.push_back(

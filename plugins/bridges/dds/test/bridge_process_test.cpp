@@ -46,7 +46,7 @@ class BridgeProcessTest : public ::testing::Test {
 
   CallOutcome call(BridgeClient& bridge, const std::string& text, const bool is_goal,
                    const bool until_final, const std::chrono::milliseconds timeout = 20s) {
-    CommandRequest request{bridge.next_id(), text, is_goal, ""};
+    CommandRequest request{bridge.next_id(), text, is_goal, "", ""};
     return bridge.call(request, until_final, timeout);
   }
 
@@ -135,13 +135,13 @@ TEST_F(BridgeProcessTest, MalformedAndOversizedPayloadsAreRejectedAndTheServerCa
   }
   EXPECT_TRUE(rejected_plain);
   // A bad request id is refused too, and answered under that id (the client matches on it).
-  CommandRequest bad_id{std::string(300, 'x'), kReachGoal, true, ""};
+  CommandRequest bad_id{std::string(300, 'x'), kReachGoal, true, "", ""};
   const CallOutcome refused_id = bridge->call(bad_id, false, 5s);
   ASSERT_TRUE(refused_id.answered);
   EXPECT_EQ(refused_id.result.status, CommandStatus::kRejected);
   EXPECT_NE(refused_id.result.message.find("bad request id"), std::string::npos);
   // Larger than the server's max_sample_bytes: Cyclone drops it before Strata sees it.
-  CommandRequest huge{bridge->next_id(), std::string(3 << 20, 'b'), false, ""};
+  CommandRequest huge{bridge->next_id(), std::string(3 << 20, 'b'), false, "", ""};
   bridge->send(huge);
   std::this_thread::sleep_for(300ms);
   ASSERT_TRUE(server_->running()) << server_->stderr_text();
@@ -155,7 +155,7 @@ TEST_F(BridgeProcessTest, FullQueueRejectsWithAStatusAndEveryCommandIsAnswered) 
   auto bridge = client(146);
   std::vector<std::string> ids;
   for (int i = 0; i < 6; ++i) {
-    CommandRequest request{bridge->next_id(), kReachGoal, true, ""};
+    CommandRequest request{bridge->next_id(), kReachGoal, true, "", ""};
     ids.push_back(request.id);
     bridge->send(request);
   }
@@ -186,8 +186,8 @@ TEST_F(BridgeProcessTest, FullQueueRejectsWithAStatusAndEveryCommandIsAnswered) 
 TEST_F(BridgeProcessTest, StopPreemptsTheRunningCommandOnly) {
   serve("bridge_slow.yaml", 147);
   auto bridge = client(147);
-  CommandRequest slow{bridge->next_id(), kReachGoal, true, ""};
-  CommandRequest queued{bridge->next_id(), kTrivialGoal, true, ""};
+  CommandRequest slow{bridge->next_id(), kReachGoal, true, "", ""};
+  CommandRequest queued{bridge->next_id(), kTrivialGoal, true, "", ""};
   bridge->send(slow);
   bool planning = false;
   const auto deadline = std::chrono::steady_clock::now() + 20s;
@@ -239,7 +239,7 @@ TEST_F(BridgeProcessTest, AClientKilledMidCommandDoesNotDisturbOthers) {
 TEST_F(BridgeProcessTest, ResentRequestIsAnsweredAgainNotRunTwice) {
   serve("bridge_goals.yaml", 149);
   auto bridge = client(149);
-  const CommandRequest request{bridge->next_id(), kReachGoal, true, ""};
+  const CommandRequest request{bridge->next_id(), kReachGoal, true, "", ""};
   const CallOutcome first = bridge->call(request, true, 30s);
   ASSERT_TRUE(first.answered);
   ASSERT_EQ(first.result.status, CommandStatus::kSucceeded);
@@ -447,7 +447,7 @@ TEST_F(BridgeProcessTest, TenConcurrentClientsLoseNothing) {
       BridgeClient bridge(options);
       if (!bridge.wait_for_server(20s)) return;
       for (int i = 0; i < 100; ++i) {
-        const CommandRequest request{bridge.next_id(), kReachGoal, true, ""};
+        const CommandRequest request{bridge.next_id(), kReachGoal, true, "", ""};
         const CallOutcome outcome = bridge.call(request, false, 20s);
         if (!outcome.answered) continue;
         (outcome.result.id == request.id && outcome.result.status == CommandStatus::kGrounded

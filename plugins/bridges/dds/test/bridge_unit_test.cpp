@@ -168,8 +168,8 @@ TEST(AcceptedIds, SurviveAReopenAndStayBounded) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() /
                                      ("strata-accepted-ids-" + std::to_string(::getpid()) + "/ids");
   std::filesystem::remove_all(file.parent_path());
-  const CommandRequest north{"a", "go north", false, ""};
-  const CommandRequest goal{"b", "go north", true, ""};
+  const CommandRequest north{"a", "go north", false, "", ""};
+  const CommandRequest goal{"b", "go north", true, "", ""};
   EXPECT_NE(request_fingerprint(north), request_fingerprint(goal));
   {
     AcceptedIds ids(file, 4);

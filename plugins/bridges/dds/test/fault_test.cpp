@@ -2,9 +2,11 @@
 // clients killed, ten clients at once, a client that never reads. Each checks that nothing is
 // lost or run twice and that every client gets an answer or a clear error within a bound.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -124,19 +126,26 @@ TEST_F(FaultTest, AKilledClientLosesNothingForTheOthers) {
 // server must not stall for everybody else.
 TEST_F(FaultTest, AClientThatNeverReadsDoesNotStallTheOthers) {
   auto server = serve("bridge_goals.yaml", 163);
-  NetworkOptions network;
-  network.domain_id = 163;
-  Participant deaf(network);
-  const TopicNames names = topic_names("");
-  const auto bounded = reliable_keep_all_qos(4);
-  const dds_entity_t deaf_results = dds_create_reader(
-      deaf.handle(), deaf.topic(strata_msgs_msg_dds__CommandResult__desc, names.result),
-      bounded->get(), nullptr);
-  const dds_entity_t deaf_statuses = dds_create_reader(
-      deaf.handle(), deaf.topic(strata_msgs_msg_dds__CommandStatus__desc, names.status),
-      bounded->get(), nullptr);
-  ASSERT_GT(deaf_results, 0);
-  ASSERT_GT(deaf_statuses, 0);
+  // Its own process, as a real client would be: a reader with a full keep-all history stalls
+  // the receive thread of the process it lives in.
+  const pid_t deaf = ::fork();
+  ASSERT_GE(deaf, 0);
+  if (deaf == 0) {
+    ::alarm(300);  // never outlive the test
+    NetworkOptions network;
+    network.domain_id = 163;
+    Participant participant(network);
+    const TopicNames names = topic_names("");
+    const auto bounded = reliable_keep_all_qos(4);
+    dds_create_reader(participant.handle(),
+                      participant.topic(strata_msgs_msg_dds__CommandResult__desc, names.result),
+                      bounded->get(), nullptr);
+    dds_create_reader(participant.handle(),
+                      participant.topic(strata_msgs_msg_dds__CommandStatus__desc, names.status),
+                      bounded->get(), nullptr);
+    for (;;) ::pause();
+  }
+  std::this_thread::sleep_for(2s);  // discovered by the server
   auto bridge = client(163);
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 100; ++i) {
@@ -146,6 +155,8 @@ TEST_F(FaultTest, AClientThatNeverReadsDoesNotStallTheOthers) {
     EXPECT_EQ(outcome.result.status, CommandStatus::kSucceeded) << outcome.result.message;
   }
   EXPECT_LT(std::chrono::steady_clock::now() - start, 60s);
+  ::kill(deaf, SIGKILL);
+  ::waitpid(deaf, nullptr, 0);
   EXPECT_EQ(server->terminate(20s).value_or(-1), 0);
   EXPECT_NE(server->stderr_text().find("100 received, 100 grounded"), std::string::npos)
       << server->stderr_text();

@@ -36,7 +36,7 @@ TEST_F(LanguageTest, CommandIsGroundedBoundAndExecutedWhileWatchSeesIt) {
   ASSERT_TRUE(watch.wait_for_stderr("found a Strata server", 30s)) << watch.stderr_text();
   std::this_thread::sleep_for(300ms);  // the server's side of the match may lag a little
 
-  CommandRequest request{client.next_id(), "go to the green room", false, ""};
+  CommandRequest request{client.next_id(), "go to the green room", false, "", ""};
   CommandResult grounded;
   const CallOutcome outcome = client.call(request, true, 60s, [&](const ClientEvent& event) {
     if (event.kind == ClientEvent::Kind::kResult &&
