@@ -166,7 +166,10 @@ TEST_F(FaultTest, AClientThatNeverReadsDoesNotStallTheOthers) {
 // status) exactly once by one execution, and the server's memory flat (<= 10 % growth after
 // the first tenth).
 TEST_F(FaultTest, TenClientsTimesAThousandCommandsAreEachAnsweredOnce) {
-  auto server = serve("bridge_goals.yaml", 164, {"--queue-depth", "16"});
+  // Few remembered ids, so the server's bounded answer caches are full before the first
+  // measurement: what grows after that would be a leak.
+  auto server =
+      serve("bridge_goals.yaml", 164, {"--queue-depth", "16", "--set", "remembered_ids=64"});
   std::vector<std::unique_ptr<BridgeClient>> clients;
   for (int c = 0; c < kLoadClients; ++c) clients.push_back(client(164, "load" + std::to_string(c)));
   std::atomic<int> done{0};
