@@ -56,7 +56,18 @@ void DdsBridge::configure(const PluginContext& context, const ParameterValues& p
   id_prefix_ = prefix.str();
 
   participant_ = std::make_unique<Participant>(params_.network);
-  refuse_if_already_served();
+  // Permissions documents written before the announcement topic existed may not allow it:
+  // then run without the one-server check rather than refuse to start.
+  bool announce = true;
+  try {
+    participant_->topic(std_msgs_msg_dds__String__desc, names_.server);
+  } catch (const DdsError& error) {
+    if (!params_.network.security) throw;
+    announce = false;
+    warn(std::string(error.what()) + ": the permissions do not allow " + names_.server +
+         ", so this server cannot check for another one serving the same robot");
+  }
+  if (announce) refuse_if_already_served();
   accepted_ = std::make_unique<AcceptedIds>(params_.accepted_ids_file, params_.remembered_ids);
   const dds_entity_t pp = participant_->handle();
   const auto commands_qos = reliable_keep_all_qos(kReaderMaxSamples);
@@ -89,7 +100,7 @@ void DdsBridge::configure(const PluginContext& context, const ParameterValues& p
     check_dds(dds_waitset_attach(waitset_, condition, command_reader),
               "attaching to the DDS waitset");
   }
-  announce_server();
+  if (announce) announce_server();
 }
 
 std::string DdsBridge::server_description() const {

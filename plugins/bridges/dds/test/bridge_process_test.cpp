@@ -134,12 +134,21 @@ TEST_F(BridgeProcessTest, MalformedAndOversizedPayloadsAreRejectedAndTheServerCa
     }
   }
   EXPECT_TRUE(rejected_plain);
-  // A bad request id is refused too, and answered under that id (the client matches on it).
-  CommandRequest bad_id{std::string(300, 'x'), kReachGoal, true, "", ""};
-  const CallOutcome refused_id = bridge->call(bad_id, false, 5s);
-  ASSERT_TRUE(refused_id.answered);
-  EXPECT_EQ(refused_id.result.status, CommandStatus::kRejected);
-  EXPECT_NE(refused_id.result.message.find("bad request id"), std::string::npos);
+  // A bad request id is refused too, and answered under that id (the client matches on it;
+  // the client library itself would not send it, so publish it raw).
+  const CommandRequest bad_id{std::string(300, 'x'), kReachGoal, true, "", ""};
+  bridge->send(bad_id);
+  std::optional<CommandResult> refused_id;
+  const auto id_deadline = std::chrono::steady_clock::now() + 10s;
+  while (!refused_id && std::chrono::steady_clock::now() < id_deadline) {
+    for (const ClientEvent& event : bridge->receive(100ms)) {
+      if (event.kind == ClientEvent::Kind::kResult && event.id == bad_id.id)
+        refused_id = event.result;
+    }
+  }
+  ASSERT_TRUE(refused_id.has_value()) << "no answer under the bad id";
+  EXPECT_EQ(refused_id->status, CommandStatus::kRejected);
+  EXPECT_NE(refused_id->message.find("bad request id"), std::string::npos) << refused_id->message;
   // Larger than the server's max_sample_bytes: Cyclone drops it before Strata sees it.
   CommandRequest huge{bridge->next_id(), std::string(3 << 20, 'b'), false, "", ""};
   bridge->send(huge);
