@@ -157,7 +157,7 @@ LatencyRun measure_latency(const BridgeBenchOptions& options) {
   if (!client.wait_for_server(std::chrono::seconds(10)))
     throw std::runtime_error("bench bridge: no server found");
   for (long long i = 0; i < options.latency_count + 50; ++i) {
-    CommandRequest request{client.next_id(), options.text, options.is_goal, ""};
+    CommandRequest request{client.next_id(), options.text, options.is_goal, "", ""};
     const auto start = std::chrono::steady_clock::now();
     const dds::CallOutcome outcome = client.call(request, false, kCallTimeout);
     const double ms =
@@ -204,7 +204,7 @@ LoadRun measure_load(const BridgeBenchOptions& options) {
         }
         std::vector<double> mine;
         for (long long i = 0; i < options.commands; ++i) {
-          CommandRequest request{client.next_id(), options.text, options.is_goal, ""};
+          CommandRequest request{client.next_id(), options.text, options.is_goal, "", ""};
           const auto start = std::chrono::steady_clock::now();
           const dds::CallOutcome outcome = client.call(request, false, kCallTimeout);
           mine.push_back(
