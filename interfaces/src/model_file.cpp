@@ -128,6 +128,10 @@ void write_model_file(const std::filesystem::path& file, const std::string& plug
 
   const std::filesystem::path directory = file.has_parent_path() ? file.parent_path() : ".";
   std::error_code ignored;
+  if (std::filesystem::is_directory(file, ignored)) {
+    throw ModelFileError("cannot write model file " + file.string() +
+                         ": it is a directory (give a file path)");
+  }
   std::filesystem::create_directories(directory, ignored);
   std::random_device entropy;
   const std::filesystem::path temporary =
@@ -152,7 +156,12 @@ void write_model_file(const std::filesystem::path& file, const std::string& plug
     std::filesystem::remove(temporary, ignored);
     throw ModelFileError("cannot flush model file " + file.string());
   }
-  std::filesystem::rename(temporary, file);
+  std::error_code renamed;
+  std::filesystem::rename(temporary, file, renamed);
+  if (renamed) {
+    std::filesystem::remove(temporary, ignored);
+    throw ModelFileError("cannot write model file " + file.string() + ": " + renamed.message());
+  }
 }
 
 std::string read_model_file(const std::filesystem::path& file, const std::string& expected_plugin,
@@ -187,8 +196,9 @@ std::string read_model_file(const std::filesystem::path& file, const std::string
   }
   const std::size_t header_size = 4 + 8 + plugin.size() + 4 + 8;
   if (header_size + payload_size != body.size()) {
-    throw ModelFileError(where + "truncated or padded: payload says " + std::to_string(payload_size) +
-                         " bytes, file holds " + std::to_string(body.size() - std::min(body.size(), header_size)));
+    throw ModelFileError(where + "truncated or padded: payload says " +
+                         std::to_string(payload_size) + " bytes, file holds " +
+                         std::to_string(body.size() - std::min(body.size(), header_size)));
   }
   BinaryReader tail_reader(tail);
   const std::uint64_t stored = tail_reader.u64();

@@ -111,10 +111,10 @@ int run_bench_sim(const std::vector<std::string>& args) {
       TaskResult result;
       result.goal = goal;
       result.trial = static_cast<int>(trial);
-      result.reached = report.reached;
-      result.failure = report.failure;
-      result.steps = report.steps;
-      result.replans = report.replans;
+      result.reached = report.reached();
+      result.failure = report.failure();
+      result.steps = report.steps();
+      result.replans = report.replans();
       result.wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       result.telemetry = report.telemetry;

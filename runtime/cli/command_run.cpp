@@ -21,7 +21,9 @@ constexpr const char* kUsage =
     "  Interprets a goal or a command in the world and executes it on the world's body.\n"
     "  With neither --goal nor --command, reads commands from standard input, one per line.\n"
     "\n"
-    "  --goal GOAL          a formal goal, level first: \"L2 blockInRegion block0 roomIsBlue\"\n"
+    "  --goal GOAL          a formal goal, level first: \"L2 blockInRegion block0 roomIsBlue\",\n"
+    "                       or goals run in order: \"L2 agentInRegion agent0 roomIsRed ; L0 "
+    "goNorth\"\n"
     "  --command TEXT       natural language: \"take the chair to the blue room\"\n"
     "  --planner ID         a planner ID of the world (default: the world's default, e.g. amdp)\n"
     "  --body ID            a body ID of the world\n"
@@ -32,107 +34,144 @@ constexpr const char* kUsage =
     "  --png FILE           draw the map and the trajectory\n"
     "  --video FILE         record a top-down video (bodies that can: turtlebot)\n"
     "  --realtime           pace a simulated body to real time\n"
-    "  exit status: 0 when every goal was reached, 1 when one was not, 2 on bad usage";
+    "  exit status: 0 when every goal was reached, 1 when one was not, 2 on bad usage,\n"
+    "  3 when a command or goal was refused (not executed: e.g. it names something the world "
+    "lacks)";
 
 nlohmann::json goal_json(const Goal& lifted, const Goal& grounded) {
-  return {{"level", to_string(lifted.level)}, {"lifted", label_of(lifted)}, {"grounded", label_of(grounded)}};
+  return {{"level", to_string(lifted.level)},
+          {"lifted", label_of(lifted)},
+          {"grounded", label_of(grounded)}};
 }
 
-nlohmann::json report_json(const RunReport& report, const std::string& text, double wall_s) {
-  nlohmann::json json;
-  json["input"] = text;
-  json["goal"] = report.grounded.atoms.empty() ? nlohmann::json() : goal_json(report.lifted, report.grounded);
-  json["planner"] = report.planner_id;
-  json["body"] = report.body_id;
-  json["plan_ms"] = report.plan_ms;
-  json["execute_ms"] = report.execute_ms;
-  json["steps"] = report.steps;
-  json["replans"] = report.replans;
-  json["reached"] = report.reached;
-  json["preempted"] = report.preempted;
-  json["wall_s"] = wall_s;
-  if (!report.failure.empty()) json["failure"] = report.failure;
-  nlohmann::json actions = nlohmann::json::array();
-  for (const PlanStep& step : report.executed) actions.push_back(to_string(step.action));
-  json["actions"] = actions;
-  json["plan_trace"] = report.plan_trace;
-  for (const auto& [key, value] : report.telemetry) {
-    if (!json.contains(key)) json[key] = value;  // the run's own figures win over the body's
+nlohmann::json goal_run_json(const GoalRun& goal) {
+  nlohmann::json json = goal_json(goal.lifted, goal.grounded);
+  const Failure failure = failure_of(goal);
+  json["reached"] = goal.execution.reached;
+  json["failure"] =
+      failure ? nlohmann::json{{"kind", to_string(failure.kind)}, {"detail", failure.detail}}
+              : nlohmann::json();
+  json["steps"] = goal.execution.steps;
+  json["replans"] = goal.execution.replans;
+  json["plan_ms"] = goal.execution.plan_ms;
+  json["execute_ms"] = goal.execution.execute_ms;
+  return json;
+}
+
+nlohmann::json grounding_json(const GroundingReport& grounding) {
+  nlohmann::json alternatives = nlohmann::json::array();
+  for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
+    alternatives.push_back({{"level", to_string(hypothesis.level)},
+                            {"lifted", hypothesis.label},
+                            {"probability", hypothesis.probability}});
   }
-  json["final_pose"] = {{"x_m", report.final_pose.x_m}, {"y_m", report.final_pose.y_m},
-                        {"yaw_rad", report.final_pose.yaw_rad}};
-  if (!report.states.empty()) {
-    const WorldState& last = report.states.back();
-    json["final_state"] = to_string(last);
-  }
-  if (report.grounding) {
-    const GroundingReport& grounding = *report.grounding;
-    nlohmann::json alternatives = nlohmann::json::array();
-    for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
-      alternatives.push_back(
-          {{"level", to_string(hypothesis.level)}, {"lifted", hypothesis.label}, {"probability", hypothesis.probability}});
-    }
-    json["grounding"] = {{"level", to_string(grounding.lifted.level)},
+  nlohmann::json json = {{"level", to_string(grounding.lifted.level)},
                          {"lifted", label_of(grounding.lifted)},
                          {"grounded", label_of(grounding.grounded)},
                          {"probability", grounding.probability},
                          {"accepted", grounding.accepted},
                          {"alternatives", alternatives}};
-    if (!grounding.message.empty()) json["grounding"]["message"] = grounding.message;
-    json["ground_ms"] = grounding.ground_ms;
+  if (!grounding.message.empty()) json["message"] = grounding.message;
+  return json;
+}
+
+nlohmann::json report_json(const RunReport& report, const std::string& text, double wall_s) {
+  nlohmann::json json;
+  json["input"] = text;
+  json["goal"] = report.goals.empty()
+                     ? nlohmann::json()
+                     : goal_json(report.goals.front().lifted, report.goals.front().grounded);
+  nlohmann::json goals = nlohmann::json::array();
+  for (const GoalRun& goal : report.goals) goals.push_back(goal_run_json(goal));
+  json["goals"] = goals;
+  json["rejected"] = report.rejected;
+  if (report.rejected) json["reason"] = report.reason;
+  json["planner"] = report.planner_id;
+  json["body"] = report.body_id;
+  json["plan_ms"] = report.plan_ms();
+  json["execute_ms"] = report.execute_ms();
+  json["steps"] = report.steps();
+  json["replans"] = report.replans();
+  json["reached"] = report.reached();
+  json["preempted"] = report.preempted();
+  json["wall_s"] = wall_s;
+  if (const std::string failure = report.failure(); !failure.empty()) json["failure"] = failure;
+  nlohmann::json actions = nlohmann::json::array();
+  for (const PlanStep& step : report.executed()) actions.push_back(to_string(step.action));
+  json["actions"] = actions;
+  nlohmann::json trace = nlohmann::json::array();
+  for (const GoalRun& goal : report.goals) {
+    for (const std::string& line : goal.execution.trace) trace.push_back(line);
+  }
+  json["plan_trace"] = trace;
+  for (const auto& [key, value] : report.telemetry) {
+    if (!json.contains(key)) json[key] = value;  // the run's own figures win over the body's
+  }
+  json["final_pose"] = {{"x_m", report.final_pose.x_m},
+                        {"y_m", report.final_pose.y_m},
+                        {"yaw_rad", report.final_pose.yaw_rad}};
+  json["final_state"] = to_string(report.states().back());
+  if (report.grounding) {
+    json["grounding"] = grounding_json(*report.grounding);
+    json["ground_ms"] = report.grounding->ground_ms;
   }
   return json;
 }
 
-void print_human(const RunReport& report, const std::string& text, double wall_s) {
-  std::cout << "input     " << text << "\n";
-  if (report.grounding) {
-    const GroundingReport& grounding = *report.grounding;
-    if (grounding.hypotheses.empty()) {
-      std::cout << "grounding none (" << grounding.message << ")\n";
-    } else {
-      std::cout << "grounding " << to_string(grounding.hypotheses.front().level) << " "
-                << grounding.hypotheses.front().label << "  p=" << grounding.probability << "  ("
-                << grounding.ground_ms << " ms)\n";
-      for (std::size_t i = 1; i < grounding.hypotheses.size() && i < 3; ++i) {
-        std::cout << "          or " << to_string(grounding.hypotheses[i].level) << " " << grounding.hypotheses[i].label
-                  << "  p=" << grounding.hypotheses[i].probability << "\n";
-      }
-    }
-    if (!grounding.accepted) {
-      std::cout << "rejected  " << grounding.message << "\n";
-      return;
-    }
-  }
-  if (report.grounded.atoms.empty()) {
-    std::cout << "error     " << report.failure << "\n";
+void print_grounding(const GroundingReport& grounding) {
+  if (grounding.hypotheses.empty()) {
+    std::cout << "grounding none (" << grounding.message << ")\n";
     return;
   }
-  std::cout << "goal      " << to_string(report.lifted) << "  ->  " << to_string(report.grounded) << "\n";
-  std::cout << "planner   " << report.planner_id << ": " << report.plan_ms << " ms"
-            << (report.replans > 0 ? " (" + std::to_string(report.replans) + " replans)" : "") << "\n";
-  std::cout << "body      " << report.body_id << ": " << report.steps << " steps";
+  std::cout << "grounding " << to_string(grounding.hypotheses.front().level) << " "
+            << grounding.hypotheses.front().label << "  p=" << grounding.probability << "  ("
+            << grounding.ground_ms << " ms)\n";
+  for (std::size_t i = 1; i < grounding.hypotheses.size() && i < 3; ++i) {
+    std::cout << "          or " << to_string(grounding.hypotheses[i].level) << " "
+              << grounding.hypotheses[i].label << "  p=" << grounding.hypotheses[i].probability
+              << "\n";
+  }
+}
+
+void print_human(const RunReport& report, const std::string& text, double wall_s) {
+  std::cout << "input     " << text << "\n";
+  if (report.grounding) print_grounding(*report.grounding);
+  if (report.rejected) {
+    std::cout << (report.grounding ? "rejected  " : "error     ") << report.reason << "\n";
+    return;
+  }
+  for (const GoalRun& goal : report.goals) {
+    std::cout << "goal      " << to_string(goal.lifted) << "  ->  " << to_string(goal.grounded)
+              << "  (" << (goal.execution.reached ? "reached" : "not reached") << ", "
+              << goal.execution.steps << " steps)\n";
+  }
+  std::cout << "planner   " << report.planner_id << ": " << report.plan_ms() << " ms"
+            << (report.replans() > 0 ? " (" + std::to_string(report.replans()) + " replans)" : "")
+            << "\n";
+  std::cout << "body      " << report.body_id << ": " << report.steps() << " steps";
   if (const auto it = report.telemetry.find("sim_s"); it != report.telemetry.end()) {
     std::cout << ", " << it->second << " s simulated";
   }
   std::cout << ", " << wall_s << " s wall\n";
-  if (!report.executed.empty()) {
+  const std::vector<PlanStep> executed = report.executed();
+  if (!executed.empty()) {
     std::cout << "actions  ";
-    for (const PlanStep& step : report.executed) std::cout << " " << to_string(step.action);
+    for (const PlanStep& step : executed) std::cout << " " << to_string(step.action);
     std::cout << "\n";
   }
-  if (!report.states.empty()) std::cout << "final     " << to_string(report.states.back()) << "\n";
-  std::cout << "reached   " << (report.reached ? "yes" : "no") << "\n";
-  if (!report.reached) std::cout << "failure   " << report.failure << "\n";
+  std::cout << "final     " << to_string(report.states().back()) << "\n";
+  std::cout << "reached   " << (report.reached() ? "yes" : "no") << "\n";
+  if (!report.reached()) std::cout << "failure   " << report.failure() << "\n";
 }
 
 int run_world(const std::vector<std::string>& args) {
   const Arguments arguments(args,
-                            {"--goal", "--command", "--planner", "--body", "--grounder", "--min-confidence", "--corpus",
-                             "--png", "--video"},
+                            {"--goal", "--command", "--planner", "--body", "--grounder",
+                             "--min-confidence", "--corpus", "--png", "--video"},
                             {"--json", "--realtime"});
   if (arguments.positionals().size() != 1) throw UsageError{"give exactly one world file"};
-  if (arguments.has("--goal") && arguments.has("--command")) throw UsageError{"give --goal or --command, not both"};
+  if (arguments.has("--goal") && arguments.has("--command"))
+    throw UsageError{"give --goal or --command, not both"};
   SessionOptions options;
   options.body_id = arguments.value("--body");
   options.grounder_id = arguments.value("--grounder");
@@ -154,6 +193,7 @@ int run_world(const std::vector<std::string>& args) {
   if (arguments.has("--min-confidence")) min_confidence = arguments.number("--min-confidence", 0.0);
   const bool json = arguments.has("--json");
   bool all_reached = true;
+  bool any_rejected = false;
   std::vector<WorldState> all_states;
   std::string last_input;
   const auto run_one = [&](RunRequest request, const std::string& text) {
@@ -161,16 +201,21 @@ int run_world(const std::vector<std::string>& args) {
     request.min_confidence = min_confidence;
     const auto start = std::chrono::steady_clock::now();
     const RunReport report = session->run(request);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (json) {
       std::cout << report_json(report, text, wall_s).dump() << std::endl;
     } else {
       print_human(report, text, wall_s);
     }
-    all_reached = all_reached && report.reached;
+    all_reached = all_reached && report.reached();
+    any_rejected = any_rejected || report.rejected;
     last_input = text;
-    if (all_states.empty()) all_states = report.states;
-    else if (report.states.size() > 1) all_states.insert(all_states.end(), report.states.begin() + 1, report.states.end());
+    const std::vector<WorldState> states = report.states();
+    if (all_states.empty())
+      all_states = states;
+    else if (states.size() > 1)
+      all_states.insert(all_states.end(), states.begin() + 1, states.end());
   };
   if (arguments.has("--goal")) {
     RunRequest request;
@@ -182,7 +227,8 @@ int run_world(const std::vector<std::string>& args) {
     run_one(request, request.command);
   } else {
     const bool interactive = ::isatty(STDIN_FILENO) != 0;
-    if (interactive) std::cerr << "strata: type commands, one per line (Ctrl-D to end)\n> " << std::flush;
+    if (interactive)
+      std::cerr << "strata: type commands, one per line (Ctrl-D to end)\n> " << std::flush;
     std::string line;
     while (std::getline(std::cin, line)) {
       if (line.find_first_not_of(" \t\r") != std::string::npos) {
@@ -199,13 +245,18 @@ int run_world(const std::vector<std::string>& args) {
     RenderOptions render;
     render.title = fs::path(arguments.positionals()[0]).filename().string() + ": " + last_input;
     const std::vector<BodyPose> trajectory = session->body().trajectory();
-    render_run_png(arguments.value("--png"), session->hierarchy(), all_states,
-                   session->body().action_set() == ActionSet::kCardinal ? std::vector<BodyPose>{} : trajectory, render);
+    render_run_png(
+        arguments.value("--png"), session->hierarchy(), all_states,
+        session->body().action_set() == ActionSet::kCardinal ? std::vector<BodyPose>{} : trajectory,
+        render);
   }
+  if (any_rejected) return 3;
   return all_reached ? 0 : 1;
 }
 
-const Registration registration("run", Command{"interpret and execute a goal or commands in a world", kUsage, run_world});
+const Registration registration("run",
+                                Command{"interpret and execute a goal or commands in a world",
+                                        kUsage, run_world});
 
 }  // namespace
 }  // namespace strata::cli

@@ -1,5 +1,6 @@
 // `strata train`: trains a grounder on a corpus and writes its model file.
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 
 #include "cli_command.hpp"
@@ -29,6 +30,10 @@ int run_train(const std::vector<std::string>& args) {
   if (name.empty()) throw UsageError{"--grounder is required"};
   if (name == "all") throw UsageError{"--grounder all: train one grounder at a time"};
   if (out.empty()) throw UsageError{"--out FILE is required"};
+  if (std::filesystem::is_directory(out)) {
+    throw UsageError{"--out " + out + " is a directory; give the model file's path, e.g. " +
+                     (std::filesystem::path(out) / (name + ".model")).string()};
+  }
   const long long seed = arguments.integer("--seed", 0);
   if (seed < 0) throw UsageError{"--seed must be >= 0"};
   const std::filesystem::path corpus_dir = resolve_corpus_dir(arguments.value("--corpus"));

@@ -96,8 +96,8 @@ int run_planning_time_study(const Corpus& corpus, const CvOrder& order, std::siz
         request.goal = chosen[index];
         request.planner_id = kPlanners[planner];
         const RunReport report = session->run(request);
-        all_reached = all_reached && report.reached;
-        times[planner] = ground_ms + report.plan_ms;
+        all_reached = all_reached && report.reached();
+        times[planner] = ground_ms + report.plan_ms();
       }
       if (all_reached) {
         for (int planner = 0; planner < 3; ++planner)

@@ -18,8 +18,8 @@ namespace strata {
 /// A grounded command waiting for the worker.
 struct QueuedCommand {
   CommandRequest request;
-  std::string goal_text;  ///< what Session::run binds at execution time
-  CommandResult answer;   ///< the grounding answer, completed with the run's figures
+  std::vector<Goal> goals;  ///< the reading (lifted, in order); bound when it runs
+  CommandResult answer;     ///< the grounding answer, completed with the run's figures
 };
 
 struct CommandServer::Impl {
@@ -29,7 +29,7 @@ struct CommandServer::Impl {
   void handle(CommandRequest request);
   void stop_running(const CommandRequest& request);
   /// Fills `answer` from grounding or binding; false (with answer.message) when rejected.
-  bool ground(const CommandRequest& request, CommandResult* answer, std::string* goal_text);
+  bool ground(const CommandRequest& request, CommandResult* answer, std::vector<Goal>* goals);
   void reject(CommandResult answer, const std::string& message);
   void work();
   void execute(QueuedCommand command);
@@ -113,8 +113,8 @@ void CommandServer::Impl::handle(CommandRequest request) {
     return;
   }
   CommandResult answer;
-  std::string goal_text;
-  const bool understood = ground(request, &answer, &goal_text);
+  std::vector<Goal> goals;
+  const bool understood = ground(request, &answer, &goals);
   answer.status = CommandStatus::kGrounded;
   if (!understood) {
     const std::string message = answer.message;
@@ -151,7 +151,7 @@ void CommandServer::Impl::handle(CommandRequest request) {
   {
     const std::lock_guard<std::mutex> lock(mutex);
     ++counters.grounded;
-    queue.push_back(QueuedCommand{std::move(request), std::move(goal_text), std::move(answer)});
+    queue.push_back(QueuedCommand{std::move(request), std::move(goals), std::move(answer)});
   }
   wake.notify_one();
 }
@@ -178,20 +178,20 @@ void CommandServer::Impl::stop_running(const CommandRequest& request) {
 }
 
 bool CommandServer::Impl::ground(const CommandRequest& request, CommandResult* answer,
-                                 std::string* goal_text) {
+                                 std::vector<Goal>* goals) {
   answer->id = request.id;
   answer->text = request.text;
   const auto start = std::chrono::steady_clock::now();
   try {
     if (request.is_goal) {
       const Goal lifted = parse_goal(request.text);
-      const Goal grounded = session.bind(request.text);
+      const Goal grounded = session.bind(lifted);  // fails here if the world lacks a referent
       answer->ground_ms = milliseconds_since(start);
       answer->level = to_string(lifted.level);
       answer->lifted = label_of(lifted);
       answer->grounded = to_string(grounded);
       answer->probability = 1.0;
-      *goal_text = request.text;
+      *goals = {lifted};
       return true;
     }
     const GroundingReport report = session.ground(request.text, 5);
@@ -211,7 +211,7 @@ bool CommandServer::Impl::ground(const CommandRequest& request, CommandResult* a
       answer->message = report.message.empty() ? "not understood" : report.message;
       return false;
     }
-    *goal_text = to_string(report.lifted);
+    *goals = report.goals;
     return true;
   } catch (const std::exception& error) {
     answer->ground_ms = milliseconds_since(start);
@@ -253,14 +253,13 @@ void CommandServer::Impl::work() {
 void CommandServer::Impl::execute(QueuedCommand command) {
   const std::string id = command.request.id;
   CommandStatus last_status = CommandStatus::kPlanning;
-  bridge.publish_status(id, CommandStatus::kPlanning, command.goal_text);
+  bridge.publish_status(id, CommandStatus::kPlanning, command.answer.grounded);
   RunRequest run;
-  run.goal = command.goal_text;
+  run.goals = std::move(command.goals);
   run.cancelled = [this] { return preempt_running.load(); };
-  // The session may report its own phases; pass planning/executing on, once per change.
-  run.on_status = [&](const CommandStatus status, const std::string& message) {
-    if ((status == CommandStatus::kPlanning || status == CommandStatus::kExecuting) &&
-        status != last_status) {
+  // The executor's phases: passed on once per change; this server is their only publisher.
+  run.on_progress = [&](const CommandStatus status, const std::string& message) {
+    if (status != last_status) {
       last_status = status;
       bridge.publish_status(id, status, message);
     }
@@ -269,19 +268,7 @@ void CommandServer::Impl::execute(QueuedCommand command) {
   CommandResult result = std::move(command.answer);
   try {
     const RunReport report = session.run(run);
-    result.plan_ms = report.plan_ms;
-    result.execute_ms = report.execute_ms;
-    result.steps = report.steps;
-    if (report.reached) {
-      result.status = CommandStatus::kSucceeded;
-      result.message = "reached " + to_string(report.grounded);
-    } else if (report.preempted) {
-      result.status = CommandStatus::kPreempted;
-      result.message = "preempted";
-    } else {
-      result.status = CommandStatus::kFailed;
-      result.message = report.failure.empty() ? "goal not reached" : report.failure;
-    }
+    fill_command_result(report, &result);
     BodySample final_sample;
     final_sample.pose = report.final_pose;
     bridge.publish_pose(final_sample);
@@ -294,6 +281,7 @@ void CommandServer::Impl::execute(QueuedCommand command) {
     if (result.status == CommandStatus::kSucceeded) ++counters.succeeded;
     if (result.status == CommandStatus::kFailed) ++counters.failed;
     if (result.status == CommandStatus::kPreempted) ++counters.preempted;
+    if (result.status == CommandStatus::kRejected) ++counters.rejected;
   }
   log(id + ": " + to_string(result.status) + ": " + result.message);
   bridge.publish_status(id, result.status, result.message);

@@ -1,14 +1,15 @@
 // A world session: config + plugins + domain, and the ground -> bind -> plan -> execute pipeline.
 #include "strata/runtime/session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <mutex>
 
 #include "strata/runtime/binder.hpp"
 #include "strata/runtime/cleanup_domain.hpp"
-#include "strata/runtime/corpus.hpp"
 #include "strata/runtime/executor.hpp"
+#include "strata/runtime/grounder_models.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/stopwatch.hpp"
 
@@ -17,22 +18,6 @@ namespace strata {
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path executable_dir() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? fs::path() : exe.parent_path();
-}
-
-// The project's own corpus: in the source tree, or installed beside the program.
-fs::path project_corpus_dir() {
-  const fs::path candidates[] = {fs::path(STRATA_SOURCE_DIR_DEFINE) / "corpus",
-                                 executable_dir() / ".." / "share" / "strata" / "corpus"};
-  for (const fs::path& candidate : candidates) {
-    if (fs::exists(candidate / "L0.en")) return candidate.lexically_normal();
-  }
-  return {};
-}
 
 std::vector<fs::path> search_path_with(const fs::path& extra) {
   std::vector<fs::path> path = PluginLoader::default_search_path();
@@ -75,11 +60,6 @@ struct Session::Impl {
     return context;
   }
 
-  fs::path resolve(const fs::path& path) const {
-    if (path.empty() || path.is_absolute()) return path;
-    return (config.file.parent_path() / path).lexically_normal();
-  }
-
   void load_grounder() {
     if (grounder_loaded) return;
     grounder_loaded = true;
@@ -95,37 +75,16 @@ struct Session::Impl {
         require_validated(config, instance, loader);
     PluginPtr<Grounder> made = loader.instantiate_as<Grounder>(
         PluginKind::kGrounder, instance.plugin, parameters, context_for(id));
-    const fs::path model = resolve(instance.model_file);
-    if (!model.empty() && fs::exists(model)) {
-      made->load(model);
-    } else {
-      if (!options.train_missing_model) {
-        throw std::runtime_error("grounder '" + id + "': model file " + model.string() +
-                                 " does not exist (train one with `strata train`)");
-      }
-      fs::path corpus_dir =
-          !options.corpus_dir.empty() ? options.corpus_dir : resolve(instance.train_corpus);
-      if (corpus_dir.empty()) corpus_dir = locate_paper_corpus();
-      if (corpus_dir.empty()) corpus_dir = project_corpus_dir();
-      if (corpus_dir.empty()) {
-        throw std::runtime_error("grounder '" + id +
-                                 "' has no model file and no corpus to train one from "
-                                 "(set STRATA_CORPUS or pass --corpus)");
-      }
-      const Corpus corpus = read_corpus(corpus_dir);
-      std::cerr << "strata: no model file for grounder '" << id << "'; training " << instance.plugin
-                << " on " << corpus.size() << " commands from " << corpus_dir.string() << "\n";
-      TrainingData data;
-      data.examples = corpus.all_examples();
-      data.inventory = corpus.inventory();
-      TrainOptions train_options;
-      train_options.progress = options.training_progress;
-      made->train(data, train_options);
-      if (!model.empty()) {
-        made->save(model);
-        std::cerr << "strata: cached the model in " << model.string() << "\n";
-      }
-    }
+    GrounderModelRequest model;
+    model.instance_id = id;
+    model.plugin = instance.plugin;
+    // Already resolved against the world file's folder by load_world_config.
+    model.model_file = instance.model_file;
+    model.train_corpus = instance.train_corpus;
+    model.corpus_override = options.corpus_dir;
+    model.train_missing_model = options.train_missing_model;
+    model.training_progress = options.training_progress;
+    load_or_train_grounder_model(*made, model, std::cerr);
     grounder = std::move(made);
   }
 
@@ -220,7 +179,11 @@ void Session::reset() {
 }
 
 Goal Session::bind(const std::string& goal_text) const {
-  return bind_goal(parse_goal(goal_text), impl_->config.map, impl_->snapshot());
+  return bind(parse_goal(goal_text));
+}
+
+Goal Session::bind(const Goal& lifted) const {
+  return bind_goal(lifted, impl_->config.map, impl_->snapshot());
 }
 
 GroundingReport Session::ground(const std::string& text, int k,
@@ -244,7 +207,8 @@ GroundingReport Session::ground(const std::string& text, int k,
   const double floor = min_confidence.value_or(impl_->config.min_confidence);
   try {
     report.lifted = parse_goal_label(best.level, best.label);
-    report.grounded = bind_goal(report.lifted, impl_->config.map, impl_->snapshot());
+    report.goals = {report.lifted};
+    report.grounded = bind(report.lifted);
   } catch (const std::exception& error) {
     report.message = std::string("cannot bind '") + to_string(best.level) + " " + best.label +
                      "': " + error.what();
@@ -260,79 +224,151 @@ GroundingReport Session::ground(const std::string& text, int k,
   return report;
 }
 
+// The lifted goals a request asks for, or why there are none (report.rejected).
+std::vector<Goal> Session::read_goals(const RunRequest& request, RunReport* report) {
+  const int given =
+      int(!request.goal.empty()) + int(!request.command.empty()) + int(!request.goals.empty());
+  if (given != 1) {
+    report->rejected = true;
+    report->reason = "give exactly one of a goal, a command or a list of goals";
+    return {};
+  }
+  if (!request.goals.empty()) return request.goals;
+  if (!request.command.empty()) {
+    report->grounding = ground(request.command, 5, request.min_confidence);
+    if (!report->grounding->accepted) {
+      report->rejected = true;
+      report->reason = report->grounding->message;
+      return {};
+    }
+    return report->grounding->goals;
+  }
+  try {
+    // A formal sequence is written "L2 agentInRegion agent0 roomIsRed ; L0 goNorth".
+    std::vector<Goal> goals;
+    std::size_t begin = 0;
+    while (begin <= request.goal.size()) {
+      const std::size_t end = std::min(request.goal.find(';', begin), request.goal.size());
+      goals.push_back(parse_goal(request.goal.substr(begin, end - begin)));
+      begin = end + 1;
+    }
+    return goals;
+  } catch (const std::exception& error) {
+    report->rejected = true;
+    report->reason = error.what();
+    return {};
+  }
+}
+
 RunReport Session::run(const RunRequest& request) {
   RunReport report;
   report.body_id = impl_->body_id;
   report.final_pose = impl_->body->pose();
-  report.states.push_back(impl_->body->observe());
+  report.start = impl_->body->observe();
   report.planner_id =
       request.planner_id.empty() ? impl_->config.default_planner : request.planner_id;
-  const auto status = [&](CommandStatus value, const std::string& message) {
-    if (request.on_status) request.on_status(value, message);
-  };
-  if (request.goal.empty() == request.command.empty()) {
-    report.failure = "give exactly one of a goal or a command";
-    return report;
-  }
-  if (!request.command.empty()) {
-    GroundingReport grounding = ground(request.command, 5, request.min_confidence);
-    report.grounding = grounding;
-    if (!grounding.accepted) {
-      report.failure = grounding.message;
-      status(CommandStatus::kRejected, grounding.message);
-      return report;
-    }
-    report.lifted = grounding.lifted;
-    report.grounded = grounding.grounded;
-    status(CommandStatus::kGrounded, to_string(grounding.grounded));
-  } else {
+  const std::vector<Goal> lifted_goals = read_goals(request, &report);
+  if (report.rejected) return report;
+  // Bind every goal before moving, so a reading naming something the world lacks runs nothing.
+  std::vector<Goal> grounded_goals;
+  for (const Goal& lifted : lifted_goals) {
     try {
-      report.lifted = parse_goal(request.goal);
-      report.grounded = bind_goal(report.lifted, impl_->config.map, impl_->body->observe());
+      grounded_goals.push_back(bind(lifted));
     } catch (const std::exception& error) {
-      report.failure = error.what();
-      status(CommandStatus::kRejected, report.failure);
+      report.rejected = true;
+      report.reason = "cannot bind '" + to_string(lifted) + "': " + error.what();
       return report;
     }
   }
   Planner& chosen = planner(report.planner_id);
-  impl_->body->set_observer(request.on_sample);
   ExecutionOptions options;
   options.max_steps = impl_->config.max_steps;
   options.max_replans = impl_->config.max_replans;
   options.cancelled = request.cancelled;
-  options.on_status = request.on_status;
+  options.on_status = request.on_progress;
   options.on_step = [this](const WorldState& state) { impl_->set_snapshot(state); };
-  ExecutionReport execution;
+  impl_->body->set_observer(request.on_sample);
   try {
-    execution = execute_goal(*impl_->hierarchy, chosen, *impl_->body, report.grounded, options);
+    for (std::size_t i = 0; i < lifted_goals.size(); ++i) {
+      // A later goal is bound again from the state the earlier ones left.
+      const Goal grounded = i == 0 ? grounded_goals[0] : bind(lifted_goals[i]);
+      GoalRun goal_run{lifted_goals[i], grounded, {}};
+      goal_run.execution = execute_goal(*impl_->hierarchy, chosen, *impl_->body, grounded, options);
+      const bool reached = goal_run.execution.reached;
+      report.goals.push_back(std::move(goal_run));
+      if (!reached) break;
+    }
   } catch (...) {
     impl_->body->set_observer({});
     throw;
   }
   impl_->body->set_observer({});
   impl_->set_snapshot(impl_->body->observe());
-  report.reached = execution.reached;
-  report.preempted = execution.preempted;
-  report.failure = execution.failure;
-  report.plan_ms = execution.plan_ms;
-  report.execute_ms = execution.execute_ms;
-  report.steps = execution.steps;
-  report.replans = execution.replans;
-  report.executed = std::move(execution.executed);
-  report.states = std::move(execution.states);
-  report.plan_trace = std::move(execution.trace);
   report.telemetry = impl_->body->telemetry();
   report.final_pose = impl_->body->pose();
-  if (report.reached) {
-    status(CommandStatus::kSucceeded, "reached " + to_string(report.grounded) + " in " +
-                                          std::to_string(report.steps) + " steps");
-  } else if (report.preempted) {
-    status(CommandStatus::kPreempted, "preempted after " + std::to_string(report.steps) + " steps");
-  } else {
-    status(CommandStatus::kFailed, report.failure);
-  }
   return report;
+}
+
+bool RunReport::reached() const {
+  if (rejected || goals.empty()) return false;
+  for (const GoalRun& goal : goals) {
+    if (!goal.execution.reached) return false;
+  }
+  return true;
+}
+
+bool RunReport::preempted() const {
+  return !goals.empty() && goals.back().execution.preempted;
+}
+
+std::string RunReport::failure() const {
+  if (rejected) return reason;
+  for (const GoalRun& goal : goals) {
+    if (!goal.execution.reached) return goal.execution.failure;
+  }
+  return "";
+}
+
+int RunReport::steps() const {
+  int total = 0;
+  for (const GoalRun& goal : goals) total += goal.execution.steps;
+  return total;
+}
+
+int RunReport::replans() const {
+  int total = 0;
+  for (const GoalRun& goal : goals) total += goal.execution.replans;
+  return total;
+}
+
+double RunReport::plan_ms() const {
+  double total = 0.0;
+  for (const GoalRun& goal : goals) total += goal.execution.plan_ms;
+  return total;
+}
+
+double RunReport::execute_ms() const {
+  double total = 0.0;
+  for (const GoalRun& goal : goals) total += goal.execution.execute_ms;
+  return total;
+}
+
+std::vector<PlanStep> RunReport::executed() const {
+  std::vector<PlanStep> steps;
+  for (const GoalRun& goal : goals) {
+    steps.insert(steps.end(), goal.execution.executed.begin(), goal.execution.executed.end());
+  }
+  return steps;
+}
+
+std::vector<WorldState> RunReport::states() const {
+  std::vector<WorldState> states{start};
+  for (const GoalRun& goal : goals) {
+    if (goal.execution.states.size() > 1) {
+      states.insert(states.end(), goal.execution.states.begin() + 1, goal.execution.states.end());
+    }
+  }
+  return states;
 }
 
 }  // namespace strata

@@ -20,10 +20,10 @@ TEST(SlipReplanningTest, ExactBodyRunsWithoutReplanning) {
   RunRequest request;
   request.goal = "L2 blockInRegion block0 roomIsBlue";
   const RunReport report = session->run(request);
-  ASSERT_TRUE(report.reached) << report.failure;
-  EXPECT_EQ(report.replans, 0);
+  ASSERT_TRUE(report.reached()) << report.failure();
+  EXPECT_EQ(report.replans(), 0);
   EXPECT_EQ(report.telemetry.at("slips"), 0.0);
-  EXPECT_TRUE(session->hierarchy().holds(report.grounded, report.states.back()));
+  EXPECT_TRUE(session->hierarchy().holds(report.goals.front().grounded, report.states().back()));
 }
 
 TEST(SlipReplanningTest, SlipperyBodyForcesReplansAndStillReachesTheGoal) {
@@ -34,11 +34,12 @@ TEST(SlipReplanningTest, SlipperyBodyForcesReplansAndStillReachesTheGoal) {
     RunRequest request;
     request.goal = goal;
     const RunReport report = session->run(request);
-    ASSERT_TRUE(report.reached) << goal << ": " << report.failure;
-    EXPECT_TRUE(session->hierarchy().holds(report.grounded, report.states.back())) << goal;
+    ASSERT_TRUE(report.reached()) << goal << ": " << report.failure();
+    EXPECT_TRUE(session->hierarchy().holds(report.goals.front().grounded, report.states().back()))
+        << goal;
     // Slips are seeded (seed 3 in cleanup.yaml), so this is the same every run.
     EXPECT_GT(report.telemetry.at("slips"), 0.0) << goal;
-    EXPECT_GT(report.replans, 0) << goal;
+    EXPECT_GT(report.replans(), 0) << goal;
   }
 }
 

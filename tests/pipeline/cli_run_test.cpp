@@ -49,6 +49,34 @@ TEST(CliRun, GoalRunPrintsJsonWithTheContractKeys) {
   EXPECT_GE(json["plan_ms"].get<double>(), 0.0);
 }
 
+TEST(CliRun, JsonListsEveryGoalWithItsOwnResult) {
+  const Result result =
+      run("run " + world("cleanup.yaml") + " --goal 'L1 agentInRegion agent0 door0' --json");
+  ASSERT_EQ(result.status, 0) << result.out;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_FALSE(json["rejected"].get<bool>());
+  ASSERT_EQ(json["goals"].size(), 1u) << result.out;  // a single goal is a list of one
+  const nlohmann::json& goal = json["goals"][0];
+  EXPECT_EQ(goal["level"], "L1");
+  EXPECT_EQ(goal["lifted"], "agentInRegion agent0 door0");
+  EXPECT_TRUE(goal["reached"].get<bool>());
+  EXPECT_TRUE(goal["failure"].is_null());
+  EXPECT_EQ(goal["steps"], json["steps"]);
+  EXPECT_GE(goal["plan_ms"].get<double>(), 0.0);
+}
+
+TEST(CliRun, RefusedGoalSaysWhyInJson) {
+  const Result result =
+      run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple' --json");
+  EXPECT_EQ(result.status, 3) << result.out;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  EXPECT_TRUE(json["rejected"].get<bool>());
+  EXPECT_NE(json["reason"].get<std::string>().find("roomIsPurple"), std::string::npos)
+      << result.out;
+  EXPECT_TRUE(json["goals"].empty());
+  EXPECT_EQ(json["steps"], 0);
+}
+
 TEST(CliRun, HumanOutputSaysWhatHappened) {
   const Result result = run("run " + world("cleanup.yaml") +
                             " --goal 'L1 blockInRegion block0 room1' --planner base");
@@ -70,9 +98,10 @@ TEST(CliRun, RecolouredWorldBindsToTheOtherRoom) {
 }
 
 TEST(CliRun, BadInputExitsNonZeroWithAMessage) {
+  // A goal naming a room the world lacks is refused (exit 3), not attempted.
   EXPECT_EQ(
       run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple'").status,
-      1);
+      3);
   EXPECT_EQ(run("run /nonexistent/world.yaml --goal 'L0 goNorth'").status, 1);
   EXPECT_EQ(run("run " + world("cleanup.yaml") + " --goal 'L0 goNorth' --planner nosuch").status,
             1);

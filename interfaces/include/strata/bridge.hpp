@@ -7,36 +7,36 @@
 #include <vector>
 
 #include "strata/body.hpp"
+#include "strata/command_status.hpp"
 #include "strata/export.hpp"
 #include "strata/plugin.hpp"
 
 namespace strata {
 
-enum class CommandStatus : int {
-  kReceived = 0,
-  kGrounded = 1,
-  kRejected = 2,
-  kPlanning = 3,
-  kExecuting = 4,
-  kSucceeded = 5,
-  kFailed = 6,
-  kPreempted = 7,
-};
-
-STRATA_EXPORT std::string to_string(CommandStatus status);
-
 /// A command from a client. `text` is natural language, or a formal goal when `is_goal`.
 struct CommandRequest {
-  std::string id;      ///< client-chosen; generated when the client gave none
+  std::string id;  ///< client-chosen; generated when the client gave none
   std::string text;
   bool is_goal = false;  ///< text is "L2 blockInRegion block0 roomIsBlue"
-  std::string client;  ///< who sent it, for logs
+  std::string client;    ///< who sent it, for logs
 };
 
 struct CommandAlternative {
   std::string level;
   std::string lifted;
   double probability = 0.0;
+};
+
+/// The outcome of one goal of a command; a command is an ordered list of goals (often one).
+struct CommandGoalResult {
+  std::string level;     ///< "L0", "L1", "L2"
+  std::string lifted;    ///< label, e.g. "agentInRegion agent0 roomIsRed"
+  std::string grounded;  ///< label bound to the world, e.g. "agentInRegion agent0 room0"
+  bool reached = false;
+  std::string failure_kind;  ///< a FailureKind name (strata/failure.hpp); "none" when reached
+  std::string failure_detail;
+  int steps = 0;
+  double plan_ms = 0.0;
 };
 
 struct CommandResult {
@@ -53,6 +53,7 @@ struct CommandResult {
   double plan_ms = 0.0;
   double execute_ms = 0.0;
   int steps = 0;
+  std::vector<CommandGoalResult> goals;  ///< per goal, in order, once executed
 };
 
 class STRATA_EXPORT Bridge : public Plugin {

@@ -32,8 +32,12 @@ planners:
   amdp: {plugin: amdp, heuristic: manhattan}
   nh:   {plugin: amdp, heuristic: none}
   base: {plugin: brtdp}
-grounders:
+grounders:          # one model per plugin, shared with the shipped worlds (trained on first use)
+  lifted:     {plugin: lifted,     model: ../../../models/cleanup_lifted.model}
   single_rnn: {plugin: single_rnn, model: ../../../models/cleanup_single_rnn.model}
+  multi_rnn:  {plugin: multi_rnn,  model: ../../../models/cleanup_multi_rnn.model}
+  multi_nn:   {plugin: multi_nn,   model: ../../../models/cleanup_multi_nn.model}
+  ibm2:       {plugin: ibm2,       model: ../../../models/cleanup_ibm2.model}
 bodies:
   grid: {plugin: grid}
 defaults: {planner: amdp, grounder: single_rnn, body: grid}

@@ -66,7 +66,7 @@ TEST_F(TurtlebotSession, WorldUsesTheTurtlebotWithFootCells) {
 TEST_F(TurtlebotSession, EveryAttestedNavigationGoalIsReached) {
   for (const std::string& goal : kNavigationGoals) {
     const RunReport report = run_goal(goal);
-    EXPECT_TRUE(report.reached) << goal << ": " << report.failure;
+    EXPECT_TRUE(report.reached()) << goal << ": " << report.failure();
     EXPECT_GT(report.telemetry.at("sim_s"), 0.0) << goal;
     EXPECT_EQ(report.telemetry.at("primitive_failures"), 0.0) << goal;
   }
@@ -75,14 +75,14 @@ TEST_F(TurtlebotSession, EveryAttestedNavigationGoalIsReached) {
 TEST_F(TurtlebotSession, EveryAttestedBlockGoalIsReached) {
   for (const std::string& goal : kBlockGoals) {
     const RunReport report = run_goal(goal);
-    EXPECT_TRUE(report.reached) << goal << ": " << report.failure;
+    EXPECT_TRUE(report.reached()) << goal << ": " << report.failure();
     EXPECT_EQ(report.telemetry.at("primitive_failures"), 0.0) << goal;
   }
 }
 
 TEST_F(TurtlebotSession, ChairToTheBlueRoomEndsWithTheBlockThere) {
   const RunReport report = run_goal("L2 blockInRegion block0 roomIsBlue");
-  ASSERT_TRUE(report.reached) << report.failure;
+  ASSERT_TRUE(report.reached()) << report.failure();
   const WorldState end = session_->body().observe();
   ASSERT_EQ(end.blocks.size(), 1u);
   // room2 (blue) interior: x 5..7, y 5..7.

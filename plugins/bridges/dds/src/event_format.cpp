@@ -90,6 +90,19 @@ std::string event_json(const ClientEvent& event) {
       json["plan_ms"] = result.plan_ms;
       json["execute_ms"] = result.execute_ms;
       json["steps"] = result.steps;
+      json["rejected"] = result.status == CommandStatus::kRejected;
+      nlohmann::json goals = nlohmann::json::array();
+      for (const CommandGoalResult& goal : result.goals) {
+        nlohmann::json entry = {{"level", goal.level},       {"lifted", goal.lifted},
+                                {"grounded", goal.grounded}, {"reached", goal.reached},
+                                {"steps", goal.steps},       {"plan_ms", goal.plan_ms}};
+        entry["failure"] =
+            goal.failure_kind.empty() || goal.failure_kind == "none"
+                ? nlohmann::json()
+                : nlohmann::json{{"kind", goal.failure_kind}, {"detail", goal.failure_detail}};
+        goals.push_back(entry);
+      }
+      json["goals"] = goals;
       break;
     }
   }

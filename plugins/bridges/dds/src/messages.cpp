@@ -125,6 +125,12 @@ CommandResult result_from_sample(const strata_msgs_msg_dds__CommandResult_& samp
   result.plan_ms = sample.plan_ms;
   result.execute_ms = sample.execute_ms;
   result.steps = sample.steps;
+  for (std::uint32_t i = 0; i < sample.goals._length; ++i) {
+    const strata_msgs_msg_dds__CommandGoalResult_& goal = sample.goals._buffer[i];
+    result.goals.push_back({text_of(goal.level), text_of(goal.lifted), text_of(goal.grounded),
+                            goal.reached, text_of(goal.failure_kind), text_of(goal.failure_detail),
+                            goal.steps, goal.plan_ms});
+  }
   return result;
 }
 
@@ -135,6 +141,18 @@ ResultSample::ResultSample(const CommandResult& result) : status_name_(status_na
     entry.lifted = mutable_text(alternative.lifted);
     entry.probability = alternative.probability;
     alternatives_.push_back(entry);
+  }
+  for (const CommandGoalResult& goal : result.goals) {
+    strata_msgs_msg_dds__CommandGoalResult_ entry{};
+    entry.level = mutable_text(goal.level);
+    entry.lifted = mutable_text(goal.lifted);
+    entry.grounded = mutable_text(goal.grounded);
+    entry.reached = goal.reached;
+    entry.failure_kind = mutable_text(goal.failure_kind);
+    entry.failure_detail = mutable_text(goal.failure_detail);
+    entry.steps = goal.steps;
+    entry.plan_ms = goal.plan_ms;
+    goals_.push_back(entry);
   }
   sample_.stamp = now_stamp();
   sample_.id = mutable_text(result.id);
@@ -154,6 +172,10 @@ ResultSample::ResultSample(const CommandResult& result) : status_name_(status_na
   sample_.plan_ms = result.plan_ms;
   sample_.execute_ms = result.execute_ms;
   sample_.steps = result.steps;
+  sample_.goals._buffer = goals_.empty() ? nullptr : goals_.data();
+  sample_.goals._length = static_cast<std::uint32_t>(goals_.size());
+  sample_.goals._maximum = static_cast<std::uint32_t>(goals_.size());
+  sample_.goals._release = false;
 }
 
 geometry_msgs_msg_dds__PoseStamped_ pose_sample(const BodyPose& pose, const char* frame_id) {

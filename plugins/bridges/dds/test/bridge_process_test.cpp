@@ -67,6 +67,9 @@ TEST_F(BridgeProcessTest, StrataSendRunsAGoalToSuccessAndReportsEveryStatus) {
   EXPECT_LT(out.find("\"received\""), out.find("\"grounded\""));
   EXPECT_LT(out.find("\"grounded\""), out.find("\"succeeded\""));
   EXPECT_NE(out.find("\"grounded\":\"L2 blockInRegion block0 room1\""), std::string::npos) << out;
+  // The result carries the command's goals, each with its own outcome (here a list of one).
+  EXPECT_NE(out.find("\"goals\":[{"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"reached\":true"), std::string::npos) << out;
   EXPECT_TRUE(server_->running());
 }
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "strata/body.hpp"
-#include "strata/bridge.hpp"
+#include "strata/command_status.hpp"
 #include "strata/export.hpp"
 #include "strata/goal.hpp"
 #include "strata/hierarchy.hpp"

@@ -13,10 +13,13 @@
 
 #include "strata/body.hpp"
 #include "strata/bridge.hpp"
+#include "strata/command_status.hpp"
 #include "strata/export.hpp"
+#include "strata/failure.hpp"
 #include "strata/goal.hpp"
 #include "strata/grounder.hpp"
 #include "strata/planner.hpp"
+#include "strata/runtime/executor.hpp"
 #include "strata/runtime/world_config.hpp"
 
 namespace strata {
@@ -41,43 +44,72 @@ struct SessionOptions {
 struct GroundingReport {
   std::string text;
   std::vector<GroundingHypothesis> hypotheses;  ///< top k, best first
-  Goal lifted;                                  ///< of the best hypothesis
-  Goal grounded;                                ///< bound to this world
+  /// The chosen reading: its goals in execution order (lifted), a single goal = a list of one.
+  std::vector<Goal> goals;
+  Goal lifted;    ///< the chosen reading's first goal
+  Goal grounded;  ///< that goal bound to this world
   double probability = 0.0;
   double ground_ms = 0.0;
   bool accepted = false;  ///< probability >= the confidence floor and binding succeeded
   std::string message;    ///< why not accepted
 };
 
+/// What to run: exactly one of a formal goal, a command (grounded first), or goals already read
+/// (lifted, in order; e.g. a reading the command server queued). Goals are bound to the world
+/// when their turn comes.
 struct RunRequest {
-  std::string goal;     ///< a formal goal "L2 blockInRegion block0 roomIsBlue", or
-  std::string command;  ///< natural-language text (grounded first)
-  std::string planner_id;  ///< empty = the config's default
+  /// A formal goal "L2 blockInRegion block0 roomIsBlue", or a sequence of them separated by
+  /// ';' ("L2 agentInRegion agent0 roomIsRed ; L0 goNorth"), or
+  std::string goal;
+  std::string command;                   ///< natural-language text (grounded first), or
+  std::vector<Goal> goals;               ///< lifted goals, executed in order
+  std::string planner_id;                ///< empty = the config's default
   std::optional<double> min_confidence;  ///< overrides the config's floor
-  std::function<bool()> cancelled;        ///< polled between steps; true = preempt
-  std::function<void(CommandStatus, const std::string&)> on_status;
+  std::function<bool()> cancelled;       ///< polled between steps; true = preempt
+  /// The executor's progress (kPlanning, kExecuting) while a goal runs; the final outcome is
+  /// the report, so a caller that publishes statuses owns them all.
+  std::function<void(CommandStatus, const std::string&)> on_progress;
   std::function<void(const BodySample&)> on_sample;
 };
 
-struct RunReport {
-  bool reached = false;
-  bool preempted = false;
-  std::string failure;  ///< why not reached
-  std::optional<GroundingReport> grounding;  ///< when a command was given
+/// One goal of a run: as read, as bound, and how its execution went.
+struct GoalRun {
   Goal lifted;
   Goal grounded;
+  ExecutionReport execution;
+};
+
+/// The outcome of a run: the reading (when a command was given), or why nothing was executed,
+/// then every goal executed in order (a run stops at the first goal not reached).
+struct RunReport {
+  std::optional<GroundingReport> grounding;  ///< when a command was given
+  bool rejected = false;  ///< nothing was executed: the reading was refused or could not be bound
+  std::string reason;     ///< why rejected
+  std::vector<GoalRun> goals;
   std::string planner_id;
   std::string body_id;
-  double plan_ms = 0.0;      ///< total, including replans
-  double execute_ms = 0.0;
-  int steps = 0;
-  int replans = 0;
-  std::vector<PlanStep> executed;  ///< action and observed state of every executed step
-  std::vector<WorldState> states;  ///< start state then one per step
-  std::vector<std::string> plan_trace;
+  WorldState start;                         ///< the body's state before the run
   std::map<std::string, double> telemetry;  ///< the body's figures (sim_s, ...)
   BodyPose final_pose;
+
+  /// Every goal of the reading was executed and reached.
+  bool reached() const;
+  bool preempted() const;
+  /// Why not reached: the rejection, or the first goal's failure ("" when reached).
+  std::string failure() const;
+  int steps() const;
+  int replans() const;
+  double plan_ms() const;
+  double execute_ms() const;
+  std::vector<PlanStep> executed() const;  ///< every goal's steps, in order
+  std::vector<WorldState> states() const;  ///< start state then one per step
 };
+
+/// The typed failure of one goal's execution (kind kNone when it was reached).
+STRATA_EXPORT Failure failure_of(const GoalRun& goal);
+/// Completes a bridge result from a run's report: status, message, figures and every goal's
+/// outcome. The one place a report becomes a CommandResult.
+STRATA_EXPORT void fill_command_result(const RunReport& report, CommandResult* result);
 
 class STRATA_EXPORT Session {
  public:
@@ -102,6 +134,8 @@ class STRATA_EXPORT Session {
                          std::optional<double> min_confidence = std::nullopt);
   /// Parses and binds a formal goal against the current state. Throws GoalSyntaxError/BindError.
   Goal bind(const std::string& goal_text) const;
+  /// Binds a lifted goal against the current state. Throws BindError.
+  Goal bind(const Goal& lifted) const;
   /// Ground/bind, plan, execute from the body's current state; replans on drift.
   RunReport run(const RunRequest& request);
   /// Puts the body back at the world's start state.
@@ -109,6 +143,7 @@ class STRATA_EXPORT Session {
 
  private:
   Session();
+  std::vector<Goal> read_goals(const RunRequest& request, RunReport* report);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

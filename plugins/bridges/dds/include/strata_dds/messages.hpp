@@ -44,6 +44,7 @@ class ResultSample {
 
  private:
   std::vector<strata_msgs_msg_dds__CommandAlternative_> alternatives_;
+  std::vector<strata_msgs_msg_dds__CommandGoalResult_> goals_;
   std::string status_name_;
   strata_msgs_msg_dds__CommandResult_ sample_{};
 };

@@ -1,0 +1,85 @@
+// The held-out grounding set: its file is well formed, every gold goal binds in its world, and
+// the in-order check accepts exactly the runs that pass through the gold goals.
+#include "strata/runtime/heldout.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "strata/runtime/binder.hpp"
+#include "strata/runtime/cleanup_domain.hpp"
+#include "strata/runtime/session.hpp"
+
+namespace strata {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(HeldoutSet, HasTheCoverageTheIssueAsksFor) {
+  const std::vector<HeldoutCommand> commands = read_heldout_set(default_heldout_dir());
+  std::set<std::string> worlds;
+  int refuse = 0;
+  int sequences = 0;
+  for (const HeldoutCommand& command : commands) {
+    worlds.insert(command.world);
+    refuse += command.refuse ? 1 : 0;
+    sequences += command.gold.size() > 1 ? 1 : 0;
+  }
+  EXPECT_GE(commands.size(), 150u);
+  EXPECT_GE(refuse, 30);
+  EXPECT_GE(sequences, 20);
+  EXPECT_GE(worlds.size(), 4u);
+}
+
+TEST(HeldoutSet, EveryWorldHasFourRoomsTwoBlocksAndEveryGoldGoalBinds) {
+  const std::vector<HeldoutCommand> commands = read_heldout_set(default_heldout_dir());
+  std::map<std::string, WorldConfig> configs;
+  for (const HeldoutCommand& command : commands) {
+    if (!configs.count(command.world)) {
+      configs[command.world] = load_world_config(default_heldout_dir() / (command.world + ".yaml"));
+      EXPECT_GE(configs[command.world].map.rooms.size(), 4u) << command.world;
+      EXPECT_GE(configs[command.world].map.blocks.size(), 2u) << command.world;
+    }
+    const WorldMap& map = configs[command.world].map;
+    for (const Goal& goal : command.gold) {
+      EXPECT_NO_THROW(bind_goal(goal, map, initial_state(map)))
+          << "commands.tsv:" << command.line << ": " << to_string(goal);
+    }
+  }
+}
+
+TEST(HeldoutSet, InOrderCheckFollowsTheRun) {
+  const auto session =
+      Session::open(fs::path(std::getenv("STRATA_SOURCE_DIR")) / "worlds" / "four_rooms.yaml");
+  RunRequest request;
+  request.goal = "L2 agentInRegion agent0 roomIsRed ; L0 goNorth ; L0 goNorth";
+  const RunReport report = session->run(request);
+  ASSERT_TRUE(report.reached()) << report.failure();
+  const auto gold = [](std::string text) {
+    std::vector<Goal> goals;
+    for (std::size_t at = text.find(" ; "); at != std::string::npos; at = text.find(" ; ")) {
+      goals.push_back(parse_goal(text.substr(0, at)));
+      text = text.substr(at + 3);
+    }
+    goals.push_back(parse_goal(text));
+    return goals;
+  };
+  const WorldMap& map = session->config().map;
+  const std::vector<WorldState> states = report.states();
+  const CleanupHierarchy& hierarchy = session->hierarchy();
+  EXPECT_TRUE(satisfies_in_order(hierarchy, map, states,
+                                 gold("L2 agentInRegion agent0 roomIsRed ; L0 goNorth")));
+  // North from where it entered the red room, not south.
+  EXPECT_FALSE(satisfies_in_order(
+      hierarchy, map, states, gold("L2 agentInRegion agent0 roomIsRed ; L0 goSouth ; L0 goNorth")));
+  // Passed through the yellow room at the start but did not end there.
+  EXPECT_FALSE(satisfies_in_order(hierarchy, map, states,
+                                  {parse_goal("L2 agentInRegion agent0 roomIsYellow")}));
+  EXPECT_FALSE(satisfies_in_order(hierarchy, map, {states.front()},
+                                  {parse_goal("L2 agentInRegion agent0 roomIsRed")}));
+}
+
+}  // namespace
+}  // namespace strata
