@@ -2,6 +2,8 @@
 add_library(strata_sdk SHARED
   src/failure.cpp
   src/goal.cpp
+  src/goal_grammar.cpp
+  src/grounding_world.cpp
   src/interfaces.cpp
   src/model_file.cpp
   src/parameters.cpp

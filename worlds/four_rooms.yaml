@@ -35,6 +35,7 @@ planners:
   base: {plugin: brtdp}
 grounders:
   single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
+  lifted: {plugin: lifted, model: ../models/cleanup_lifted.model}
 bodies:
   grid: {plugin: grid}
 bridges:

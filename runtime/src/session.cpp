@@ -196,8 +196,15 @@ GroundingReport Session::ground(const std::string& text, int k,
     return report;
   }
   const auto start = std::chrono::steady_clock::now();
-  report.hypotheses = model->ground(text, std::max(1, k));
+  const GroundingWorld world{impl_->config.map, impl_->snapshot()};
+  GroundingResult result = model->ground(text, world, std::max(1, k));
   report.ground_ms = milliseconds_since(start);
+  report.hypotheses = std::move(result.hypotheses);
+  if (result.refused()) {
+    report.refused = true;
+    report.message = "refused: " + result.refusal;
+    return report;
+  }
   if (report.hypotheses.empty()) {
     report.message = "not understood: the grounder has no reading of this text";
     return report;
@@ -205,15 +212,19 @@ GroundingReport Session::ground(const std::string& text, int k,
   const GroundingHypothesis& best = report.hypotheses.front();
   report.probability = best.probability;
   const double floor = min_confidence.value_or(impl_->config.min_confidence);
-  try {
-    report.lifted = parse_goal_label(best.level, best.label);
-    report.goals = {report.lifted};
-    report.grounded = bind(report.lifted);
-  } catch (const std::exception& error) {
-    report.message = std::string("cannot bind '") + to_string(best.level) + " " + best.label +
-                     "': " + error.what();
-    return report;
+  // Every goal of the reading must bind here, so one naming something absent refuses it all.
+  for (const GroundedGoal& goal : goals_of(best)) {
+    try {
+      report.goals.push_back(parse_goal_label(goal.level, goal.label));
+      const Goal grounded = bind(report.goals.back());
+      if (report.goals.size() == 1) report.grounded = grounded;
+    } catch (const std::exception& error) {
+      report.message = std::string("cannot bind '") + to_string(goal.level) + " " + goal.label +
+                       "': " + error.what();
+      return report;
+    }
   }
+  report.lifted = report.goals.front();
   if (best.probability < floor) {
     report.message = "not understood: best reading '" + to_string(report.lifted) +
                      "' has probability " + std::to_string(best.probability) +

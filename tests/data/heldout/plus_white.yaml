@@ -40,5 +40,5 @@ grounders:          # one model per plugin, shared with the shipped worlds (trai
   ibm2:       {plugin: ibm2,       model: ../../../models/cleanup_ibm2.model}
 bodies:
   grid: {plugin: grid}
-defaults: {planner: amdp, grounder: single_rnn, body: grid}
+defaults: {planner: amdp, grounder: lifted, body: grid}
 run: {max_steps: 255, max_replans: 20, min_confidence: 0.0}

@@ -51,7 +51,9 @@ struct GroundingReport {
   double probability = 0.0;
   double ground_ms = 0.0;
   bool accepted = false;  ///< probability >= the confidence floor and binding succeeded
-  std::string message;    ///< why not accepted
+  /// The grounder refused: the command names something this world lacks (message says what).
+  bool refused = false;
+  std::string message;  ///< why not accepted
 };
 
 /// What to run: exactly one of a formal goal, a command (grounded first), or goals already read
