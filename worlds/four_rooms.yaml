@@ -38,6 +38,10 @@ grounders:
   lifted: {plugin: lifted, model: ../models/cleanup_lifted.model}
 bodies:
   grid: {plugin: grid}
+  turtlebot:
+    plugin: turtlebot
+    urdf: ../robots/turtlebot/turtlebot3_burger.urdf
+    controller: ../robots/turtlebot/turtlebot3_burger_controller.yaml
 bridges:
   dds: {plugin: dds}
 defaults: {planner: amdp, grounder: single_rnn, body: grid, bridge: dds}

@@ -117,6 +117,7 @@ HeldoutScore run_heldout_set(const std::vector<HeldoutCommand>& commands,
       for (const GoalRun& goal : report.goals) {
         outcome.detail += (outcome.detail.empty() ? "" : " ; ") + to_string(goal.lifted);
       }
+      if (!report.reached()) outcome.detail += "  (not reached: " + report.failure() + ")";
     }
     if (command.refuse) {
       ++score.absent;

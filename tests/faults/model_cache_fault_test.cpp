@@ -43,6 +43,11 @@ std::string quoted(const fs::path& path) {
   return "'" + path.string() + "'";
 }
 
+// For `sh -c "..."` around a command that itself single-quotes its paths.
+std::string double_quoted(const std::string& command) {
+  return "\"" + command + "\"";
+}
+
 // A fresh scratch folder per test.
 class ModelCache : public ::testing::Test {
  protected:
@@ -131,10 +136,10 @@ TEST_F(ModelCache, ReadOnlyModelFolderWarnsAndRunsWithTheTrainedModel) {
   const fs::path world = write_world("w/w.yaml", "../models/x.model");
   const fs::path models = root_ / "models";
   fs::create_directories(models);
-  const Result result =
-      shell("unshare -rm sh -c " + quoted("mount --bind " + models.string() + " " +
-                                          models.string() + " && mount -o remount,bind,ro " +
-                                          models.string() + " && " + run_command(root_, world)));
+  const Result result = shell("unshare -rm sh -c " +
+                              double_quoted("mount --bind " + models.string() + " " +
+                                            models.string() + " && mount -o remount,bind,ro " +
+                                            models.string() + " && " + run_command(root_, world)));
   expect_warned_and_ran(result, models);
 }
 
@@ -147,8 +152,8 @@ TEST_F(ModelCache, FullModelFolderWarnsAndRunsWithTheTrainedModel) {
   // A 4 KiB tmpfs: far smaller than an IBM2 model, so the write fails with ENOSPC.
   const Result result =
       shell("unshare -rm sh -c " +
-            quoted("mount -t tmpfs -o size=4k tmpfs " + models.string() + " && " +
-                   run_command(root_, world) + " && ls -A " + models.string() + " | wc -l"));
+            double_quoted("mount -t tmpfs -o size=4k tmpfs " + models.string() + " && " +
+                          run_command(root_, world) + " && ls -A " + models.string() + " | wc -l"));
   EXPECT_EQ(result.status, 0) << result.out;
   EXPECT_NE(result.out.find("warning: could not cache the model"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("reached   yes"), std::string::npos) << result.out;

@@ -27,6 +27,6 @@ target_compile_definitions(turtlebot_navigation_test PRIVATE
 
 # End to end through Session with the AMDP/BRTDP planner plugins (built first as dependencies).
 strata_add_test(turtlebot_session_test
-  SOURCES test_session.cpp
-  PLUGINS turtlebot amdp brtdp
+  SOURCES test_session.cpp test_four_rooms.cpp
+  PLUGINS turtlebot amdp brtdp lifted
   LABELS turtlebot)

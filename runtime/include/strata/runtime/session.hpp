@@ -83,7 +83,7 @@ struct GoalRun {
 
 /// The outcome of a run: the reading (when a command was given), or why nothing was executed,
 /// then every goal executed in order (a run stops at the first goal not reached).
-struct RunReport {
+struct STRATA_EXPORT RunReport {
   std::optional<GroundingReport> grounding;  ///< when a command was given
   bool rejected = false;  ///< nothing was executed: the reading was refused or could not be bound
   std::string reason;     ///< why rejected
