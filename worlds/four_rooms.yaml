@@ -36,7 +36,6 @@ planners:
 grounders:
   lifted: {plugin: lifted, model: ../models/lifted.model}
   single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
-  lifted: {plugin: lifted, model: ../models/cleanup_lifted.model}
 bodies:
   grid: {plugin: grid}
   turtlebot:

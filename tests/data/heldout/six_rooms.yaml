@@ -38,7 +38,7 @@ planners:
   nh:   {plugin: amdp, heuristic: none}
   base: {plugin: brtdp}
 grounders:          # one model per plugin, shared with the shipped worlds (trained on first use)
-  lifted:     {plugin: lifted,     model: ../../../models/cleanup_lifted.model}
+  lifted:     {plugin: lifted,     model: ../../../models/lifted.model}
   single_rnn: {plugin: single_rnn, model: ../../../models/cleanup_single_rnn.model}
   multi_rnn:  {plugin: multi_rnn,  model: ../../../models/cleanup_multi_rnn.model}
   multi_nn:   {plugin: multi_nn,   model: ../../../models/cleanup_multi_nn.model}
@@ -46,4 +46,5 @@ grounders:          # one model per plugin, shared with the shipped worlds (trai
 bodies:
   grid: {plugin: grid}
 defaults: {planner: amdp, grounder: lifted, body: grid}
-run: {max_steps: 255, max_replans: 20, min_confidence: 0.0}
+# min_confidence 0.2: the shipped worlds' calibrated default for the lifted grounder.
+run: {max_steps: 255, max_replans: 20, min_confidence: 0.2}
