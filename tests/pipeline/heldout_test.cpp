@@ -112,7 +112,7 @@ TEST(HeldoutSet, LiftedRefusesAbsentReferentsAndNothingElse) {
 }
 
 // Issue 10's floor for execution: >= 85 % of the executable commands end satisfying their gold
-// goals. Disabled: the lifted grounder's first version scores 73.8 % (93/126; no sequences yet,
+// goals. Disabled: the lifted grounder scores 73.0 % (92/126 at grounding 3088369; few sequences,
 // doors and typos missed). Enable by dropping DISABLED_ once it passes.
 TEST(HeldoutSet, DISABLED_LiftedMeetsTheExecutionFloor) {
   if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
