@@ -65,10 +65,11 @@ class ModelCache : public ::testing::Test {
     std::ifstream in(source_dir() / "worlds" / "cleanup.yaml");
     std::stringstream text;
     text << in.rdbuf();
-    std::string yaml = std::regex_replace(
-        text.str(), std::regex("single_rnn: \\{plugin: single_rnn, model: [^}]*\\}"),
-        "ibm2: {plugin: ibm2, model: " + model + "}");
-    yaml = std::regex_replace(yaml, std::regex("grounder: single_rnn"), "grounder: ibm2");
+    // Every grounder instance replaced by one IBM2 instance, the default.
+    std::string yaml =
+        std::regex_replace(text.str(), std::regex("grounders:[^\\n]*\\n(  [^\\n]*\\n)*"),
+                           "grounders:\n  ibm2: {plugin: ibm2, model: " + model + "}\n");
+    yaml = std::regex_replace(yaml, std::regex("grounder: [a-z_0-9]+"), "grounder: ibm2");
     const fs::path file = root_ / relative_file;
     fs::create_directories(file.parent_path());
     std::ofstream(file) << yaml;
