@@ -22,7 +22,9 @@ constexpr const char* kUsage =
     "  Interprets a goal or a command in the world and executes it on the world's body.\n"
     "  With neither --goal nor --command, reads commands from standard input, one per line.\n"
     "\n"
-    "  --goal GOAL          a formal goal, level first: \"L2 blockInRegion block0 roomIsBlue\"\n"
+    "  --goal GOAL          a formal goal, level first: \"L2 blockInRegion block0 roomIsBlue\",\n"
+    "                       or goals run in order: \"L2 agentInRegion agent0 roomIsRed ; L0 "
+    "goNorth\"\n"
     "  --command TEXT       natural language: \"take the chair to the blue room\"\n"
     "  --planner ID         a planner ID of the world (default: the world's default, e.g. amdp)\n"
     "  --body ID            a body ID of the world\n"
@@ -33,7 +35,9 @@ constexpr const char* kUsage =
     "  --png FILE           draw the map and the trajectory\n"
     "  --video FILE         record a top-down video (bodies that can: turtlebot)\n"
     "  --realtime           pace a simulated body to real time\n"
-    "  exit status: 0 when every goal was reached, 1 when one was not, 2 on bad usage";
+    "  exit status: 0 when every goal was reached, 1 when one was not, 2 on bad usage,\n"
+    "  3 when a command or goal was refused (not executed: e.g. it names something the world "
+    "lacks)";
 
 /// One JSON line; bytes that are not UTF-8 (a command is user text) become U+FFFD instead of
 /// aborting the run.
@@ -57,98 +61,126 @@ nlohmann::json goal_json(const Goal& lifted, const Goal& grounded) {
           {"grounded", label_of(grounded)}};
 }
 
+nlohmann::json goal_run_json(const GoalRun& goal) {
+  nlohmann::json json = goal_json(goal.lifted, goal.grounded);
+  const Failure failure = failure_of(goal);
+  json["reached"] = goal.execution.reached;
+  json["failure"] =
+      failure ? nlohmann::json{{"kind", to_string(failure.kind)}, {"detail", failure.detail}}
+              : nlohmann::json();
+  json["steps"] = goal.execution.steps;
+  json["replans"] = goal.execution.replans;
+  json["plan_ms"] = goal.execution.plan_ms;
+  json["execute_ms"] = goal.execution.execute_ms;
+  return json;
+}
+
+nlohmann::json grounding_json(const GroundingReport& grounding) {
+  nlohmann::json alternatives = nlohmann::json::array();
+  for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
+    alternatives.push_back({{"level", to_string(hypothesis.level)},
+                            {"lifted", hypothesis.label},
+                            {"probability", hypothesis.probability}});
+  }
+  nlohmann::json json = {{"level", to_string(grounding.lifted.level)},
+                         {"lifted", label_of(grounding.lifted)},
+                         {"grounded", label_of(grounding.grounded)},
+                         {"probability", grounding.probability},
+                         {"accepted", grounding.accepted},
+                         {"alternatives", alternatives}};
+  if (!grounding.message.empty()) json["message"] = grounding.message;
+  return json;
+}
+
 nlohmann::json report_json(const RunReport& report, const std::string& text, double wall_s) {
   nlohmann::json json;
   json["input"] = text;
-  json["goal"] =
-      report.grounded.atoms.empty() ? nlohmann::json() : goal_json(report.lifted, report.grounded);
+  json["goal"] = report.goals.empty()
+                     ? nlohmann::json()
+                     : goal_json(report.goals.front().lifted, report.goals.front().grounded);
+  nlohmann::json goals = nlohmann::json::array();
+  for (const GoalRun& goal : report.goals) goals.push_back(goal_run_json(goal));
+  json["goals"] = goals;
+  json["rejected"] = report.rejected;
+  if (report.rejected) json["reason"] = report.reason;
   json["planner"] = report.planner_id;
   json["body"] = report.body_id;
-  json["plan_ms"] = report.plan_ms;
-  json["execute_ms"] = report.execute_ms;
-  json["steps"] = report.steps;
-  json["replans"] = report.replans;
-  json["reached"] = report.reached;
-  json["preempted"] = report.preempted;
+  json["plan_ms"] = report.plan_ms();
+  json["execute_ms"] = report.execute_ms();
+  json["steps"] = report.steps();
+  json["replans"] = report.replans();
+  json["reached"] = report.reached();
+  json["preempted"] = report.preempted();
   json["wall_s"] = wall_s;
-  if (!report.failure.empty()) json["failure"] = report.failure;
+  if (const Failure failure = failure_of(report)) {
+    json["failure"] = {{"kind", to_string(failure.kind)}, {"detail", failure.detail}};
+  }
   nlohmann::json actions = nlohmann::json::array();
-  for (const PlanStep& step : report.executed) actions.push_back(to_string(step.action));
+  for (const PlanStep& step : report.executed()) actions.push_back(to_string(step.action));
   json["actions"] = actions;
-  json["plan_trace"] = report.plan_trace;
+  nlohmann::json trace = nlohmann::json::array();
+  for (const GoalRun& goal : report.goals) {
+    for (const std::string& line : goal.execution.trace) trace.push_back(line);
+  }
+  json["plan_trace"] = trace;
   for (const auto& [key, value] : report.telemetry) {
     if (!json.contains(key)) json[key] = value;  // the run's own figures win over the body's
   }
   json["final_pose"] = {{"x_m", report.final_pose.x_m},
                         {"y_m", report.final_pose.y_m},
                         {"yaw_rad", report.final_pose.yaw_rad}};
-  if (!report.states.empty()) {
-    const WorldState& last = report.states.back();
-    json["final_state"] = to_string(last);
-  }
+  json["final_state"] = to_string(report.states().back());
   if (report.grounding) {
-    const GroundingReport& grounding = *report.grounding;
-    nlohmann::json alternatives = nlohmann::json::array();
-    for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
-      alternatives.push_back({{"level", to_string(hypothesis.level)},
-                              {"lifted", hypothesis.label},
-                              {"probability", hypothesis.probability}});
-    }
-    json["grounding"] = {{"level", to_string(grounding.lifted.level)},
-                         {"lifted", label_of(grounding.lifted)},
-                         {"grounded", label_of(grounding.grounded)},
-                         {"probability", grounding.probability},
-                         {"accepted", grounding.accepted},
-                         {"alternatives", alternatives}};
-    if (!grounding.message.empty()) json["grounding"]["message"] = grounding.message;
-    json["ground_ms"] = grounding.ground_ms;
+    json["grounding"] = grounding_json(*report.grounding);
+    json["ground_ms"] = report.grounding->ground_ms;
   }
   return json;
 }
 
-void print_human(const RunReport& report, const std::string& text, double wall_s) {
-  std::cout << "input     " << text << "\n";
-  if (report.grounding) {
-    const GroundingReport& grounding = *report.grounding;
-    if (grounding.hypotheses.empty()) {
-      std::cout << "grounding none (" << grounding.message << ")\n";
-    } else {
-      std::cout << "grounding " << to_string(grounding.hypotheses.front().level) << " "
-                << grounding.hypotheses.front().label << "  p=" << grounding.probability << "  ("
-                << grounding.ground_ms << " ms)\n";
-      for (std::size_t i = 1; i < grounding.hypotheses.size() && i < 3; ++i) {
-        std::cout << "          or " << to_string(grounding.hypotheses[i].level) << " "
-                  << grounding.hypotheses[i].label << "  p=" << grounding.hypotheses[i].probability
-                  << "\n";
-      }
-    }
-    if (!grounding.accepted) {
-      std::cout << "rejected  " << grounding.message << "\n";
-      return;
-    }
-  }
-  if (report.grounded.atoms.empty()) {
-    std::cout << "error     " << report.failure << "\n";
+void print_grounding(const GroundingReport& grounding) {
+  if (grounding.hypotheses.empty()) {
+    std::cout << "grounding none (" << grounding.message << ")\n";
     return;
   }
-  std::cout << "goal      " << to_string(report.lifted) << "  ->  " << to_string(report.grounded)
+  std::cout << "grounding " << to_string(grounding.hypotheses.front().level) << " "
+            << grounding.hypotheses.front().label << "  p=" << grounding.probability << "  ("
+            << grounding.ground_ms << " ms)\n";
+  for (std::size_t i = 1; i < grounding.hypotheses.size() && i < 3; ++i) {
+    std::cout << "          or " << to_string(grounding.hypotheses[i].level) << " "
+              << grounding.hypotheses[i].label << "  p=" << grounding.hypotheses[i].probability
+              << "\n";
+  }
+}
+
+void print_human(const RunReport& report, const std::string& text, double wall_s) {
+  std::cout << "input     " << text << "\n";
+  if (report.grounding) print_grounding(*report.grounding);
+  if (report.rejected) {
+    std::cout << (report.grounding ? "rejected  " : "error     ") << report.reason << "\n";
+    return;
+  }
+  for (const GoalRun& goal : report.goals) {
+    std::cout << "goal      " << to_string(goal.lifted) << "  ->  " << to_string(goal.grounded)
+              << "  (" << (goal.execution.reached ? "reached" : "not reached") << ", "
+              << goal.execution.steps << " steps)\n";
+  }
+  std::cout << "planner   " << report.planner_id << ": " << report.plan_ms() << " ms"
+            << (report.replans() > 0 ? " (" + std::to_string(report.replans()) + " replans)" : "")
             << "\n";
-  std::cout << "planner   " << report.planner_id << ": " << report.plan_ms << " ms"
-            << (report.replans > 0 ? " (" + std::to_string(report.replans) + " replans)" : "")
-            << "\n";
-  std::cout << "body      " << report.body_id << ": " << report.steps << " steps";
+  std::cout << "body      " << report.body_id << ": " << report.steps() << " steps";
   if (const auto it = report.telemetry.find("sim_s"); it != report.telemetry.end()) {
     std::cout << ", " << it->second << " s simulated";
   }
   std::cout << ", " << wall_s << " s wall\n";
-  if (!report.executed.empty()) {
+  const std::vector<PlanStep> executed = report.executed();
+  if (!executed.empty()) {
     std::cout << "actions  ";
-    for (const PlanStep& step : report.executed) std::cout << " " << to_string(step.action);
+    for (const PlanStep& step : executed) std::cout << " " << to_string(step.action);
     std::cout << "\n";
   }
-  if (!report.states.empty()) std::cout << "final     " << to_string(report.states.back()) << "\n";
-  std::cout << "reached   " << (report.reached ? "yes" : "no") << "\n";
-  if (!report.reached) std::cout << "failure   " << report.failure << "\n";
+  std::cout << "final     " << to_string(report.states().back()) << "\n";
+  std::cout << "reached   " << (report.reached() ? "yes" : "no") << "\n";
+  if (!report.reached()) std::cout << "failure   " << report.failure() << "\n";
 }
 
 int run_world(const std::vector<std::string>& args) {
@@ -188,6 +220,7 @@ int run_world(const std::vector<std::string>& args) {
   if (!arguments.has("--goal")) session->grounder();
   const bool json = arguments.has("--json");
   bool all_reached = true;
+  bool any_rejected = false;
   std::vector<WorldState> all_states;
   std::string last_input;
   const auto run_one = [&](RunRequest request, const std::string& text) {
@@ -202,13 +235,15 @@ int run_world(const std::vector<std::string>& args) {
     } else {
       print_human(report, text, wall_s);
     }
-    all_reached = all_reached && report.reached;
+    all_reached = all_reached && report.reached();
+    any_rejected = any_rejected || report.rejected;
     last_input = text;
     if (!arguments.has("--png")) return;  // the states are kept only to draw them
+    const std::vector<WorldState> states = report.states();
     if (all_states.empty())
-      all_states = report.states;
-    else if (report.states.size() > 1)
-      all_states.insert(all_states.end(), report.states.begin() + 1, report.states.end());
+      all_states = states;
+    else if (states.size() > 1)
+      all_states.insert(all_states.end(), states.begin() + 1, states.end());
   };
   if (arguments.has("--goal")) {
     RunRequest request;
@@ -254,6 +289,7 @@ int run_world(const std::vector<std::string>& args) {
         session->body().action_set() == ActionSet::kCardinal ? std::vector<BodyPose>{} : trajectory,
         render);
   }
+  if (any_rejected) return 3;
   return all_reached ? 0 : 1;
 }
 

@@ -38,6 +38,10 @@ grounders:
   single_rnn: {plugin: single_rnn, model: ../models/cleanup_single_rnn.model}
 bodies:
   grid: {plugin: grid}
+  turtlebot:
+    plugin: turtlebot
+    urdf: ../robots/turtlebot/turtlebot3_burger.urdf
+    controller: ../robots/turtlebot/turtlebot3_burger_controller.yaml
 bridges:
   dds: {plugin: dds}
 defaults: {planner: amdp, grounder: lifted, body: grid, bridge: dds}

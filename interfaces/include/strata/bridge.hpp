@@ -7,23 +7,11 @@
 #include <vector>
 
 #include "strata/body.hpp"
+#include "strata/command_status.hpp"
 #include "strata/export.hpp"
 #include "strata/plugin.hpp"
 
 namespace strata {
-
-enum class CommandStatus : int {
-  kReceived = 0,
-  kGrounded = 1,
-  kRejected = 2,
-  kPlanning = 3,
-  kExecuting = 4,
-  kSucceeded = 5,
-  kFailed = 6,
-  kPreempted = 7,
-};
-
-STRATA_EXPORT std::string to_string(CommandStatus status);
 
 /// A command from a client. `text` is natural language, or a formal goal when `is_goal`.
 struct CommandRequest {
@@ -42,6 +30,18 @@ struct CommandAlternative {
   double probability = 0.0;
 };
 
+/// The outcome of one goal of a command; a command is an ordered list of goals (often one).
+struct CommandGoalResult {
+  std::string level;     ///< "L0", "L1", "L2"
+  std::string lifted;    ///< label, e.g. "agentInRegion agent0 roomIsRed"
+  std::string grounded;  ///< label bound to the world, e.g. "agentInRegion agent0 room0"
+  bool reached = false;
+  std::string failure_kind;  ///< a FailureKind name (strata/failure.hpp); "none" when reached
+  std::string failure_detail;
+  int steps = 0;
+  double plan_ms = 0.0;
+};
+
 struct CommandResult {
   std::string id;
   std::string text;
@@ -56,6 +56,7 @@ struct CommandResult {
   double plan_ms = 0.0;
   double execute_ms = 0.0;
   int steps = 0;
+  std::vector<CommandGoalResult> goals;  ///< per goal, in order, once executed
 };
 
 class STRATA_EXPORT Bridge : public Plugin {
