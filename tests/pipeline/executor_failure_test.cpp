@@ -37,8 +37,8 @@ TEST(ExecutorFailure, AReachedGoalHasNoFailure) {
   const RunReport report =
       run_goal(fs::path(std::getenv("STRATA_SOURCE_DIR")) / "worlds" / "cleanup.yaml",
                "L2 agentInRegion agent0 roomIsGreen", "amdp");
-  EXPECT_TRUE(report.reached) << report.failure;
-  EXPECT_EQ(report.failure_kind, FailureKind::kNone);
+  EXPECT_TRUE(report.reached()) << report.failure();
+  EXPECT_EQ(failure_of(report).kind, FailureKind::kNone);
 }
 
 TEST(ExecutorFailure, AStarvedPlannerIsNoPlanInBudget) {
@@ -47,18 +47,18 @@ TEST(ExecutorFailure, AStarvedPlannerIsNoPlanInBudget) {
       "planners:\n  starved: {plugin: brtdp, max_bellman_updates: 1, max_rollouts: 1}\n");
   const RunReport report = run_goal(world, "L2 blockInRegion block0 roomIsBlue", "starved");
   fs::remove(world);
-  EXPECT_FALSE(report.reached);
-  EXPECT_EQ(report.failure_kind, FailureKind::kNoPlanInBudget) << report.failure;
-  EXPECT_EQ(report.steps, 0);
+  EXPECT_FALSE(report.reached());
+  EXPECT_EQ(failure_of(report).kind, FailureKind::kNoPlanInBudget) << report.failure();
+  EXPECT_EQ(report.steps(), 0);
 }
 
 TEST(ExecutorFailure, TheStepLimitIsStepLimit) {
   const fs::path world = edited_world("steps", "run: {max_steps: 255", "run: {max_steps: 3");
   const RunReport report = run_goal(world, "L2 blockInRegion block0 roomIsBlue", "amdp");
   fs::remove(world);
-  EXPECT_FALSE(report.reached);
-  EXPECT_EQ(report.failure_kind, FailureKind::kStepLimit) << report.failure;
-  EXPECT_EQ(report.steps, 3);
+  EXPECT_FALSE(report.reached());
+  EXPECT_EQ(failure_of(report).kind, FailureKind::kStepLimit) << report.failure();
+  EXPECT_EQ(report.steps(), 3);
 }
 
 TEST(ExecutorFailure, CancellingIsPreempted) {
@@ -69,8 +69,8 @@ TEST(ExecutorFailure, CancellingIsPreempted) {
   int polls = 0;
   request.cancelled = [&] { return ++polls > 4; };
   const RunReport report = session->run(request);
-  EXPECT_TRUE(report.preempted);
-  EXPECT_EQ(report.failure_kind, FailureKind::kPreempted) << report.failure;
+  EXPECT_TRUE(report.preempted());
+  EXPECT_EQ(failure_of(report).kind, FailureKind::kPreempted) << report.failure();
 }
 
 }  // namespace

@@ -61,6 +61,7 @@ XML
 topics() { for t in "$@"; do printf '<topic>%s</topic>' "$t"; done; }
 answers="$(topics rt/strata/result rt/strata/status rt/strata/pose rt/cmd_vel)"
 commands="$(topics rt/strata/command rt/strata/request)"
+server_topic="$(topics rt/strata/server)"  # each server announces itself there; clients watch it
 grant() {  # name publish-topics subscribe-topics
   cat <<XML
     <grant name="$1">
@@ -79,10 +80,10 @@ XML
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
   echo '  <permissions>'
-  grant server "$answers" "$commands"
-  grant client "$commands" "$answers"
-  grant reader "" "$answers"
-  grant rogue "$commands" "$answers"
+  grant server "$answers$server_topic" "$commands$server_topic"
+  grant client "$commands" "$answers$server_topic"
+  grant reader "" "$answers$server_topic"
+  grant rogue "$commands" "$answers$server_topic"
   echo '  </permissions>'
   echo '</dds>'
 } > permissions.xml
