@@ -2,6 +2,7 @@
 #include "strata/domain/cleanup_map_check.hpp"
 
 #include <cmath>
+#include <functional>
 #include <set>
 #include <string>
 #include <utility>
@@ -145,6 +146,51 @@ void check_rooms_are_joined(const WorldMap& map, std::vector<MapProblem>* proble
           "no door joins this room to another (with more than one room, every room needs a "
           "door)");
     }
+  }
+}
+
+// Adds a problem: (section, index or -1, message).
+using ProblemSink = std::function<void(const std::string&, int, const std::string&)>;
+
+// The blocks: count, names, colours, shapes, cells, and whether their state fits a key.
+void check_blocks(const WorldMap& map, const ProblemSink& add, const ProblemSink& check_name) {
+  if (static_cast<int>(map.blocks.size()) > kMaxBlocks) {
+    add("blocks", -1,
+        std::to_string(map.blocks.size()) + " blocks (at most " + std::to_string(kMaxBlocks) + ")");
+  }
+  for (std::size_t i = 0; i < map.blocks.size(); ++i) {
+    const BlockSpec& block = map.blocks[i];
+    const int index = static_cast<int>(i);
+    check_name("blocks", index, block.name);
+    if (!is_colour_word(block.colour)) {
+      add("blocks", index,
+          "colour '" + block.colour.substr(0, 64) + "' is not a colour word (e.g. red)");
+    }
+    if (!is_identifier(block.shape)) {
+      add("blocks", index, "shape '" + block.shape.substr(0, 64) + "' is not a word (e.g. chair)");
+    }
+    if (!walkable(map, block.x, block.y)) {
+      add("blocks", index,
+          "cell " + cell_text(block.x, block.y) +
+              " is a wall or outside the grid (expected a cell inside a room or a door)");
+    } else if (block.x == map.agent.x && block.y == map.agent.y) {
+      add("blocks", index, "cell " + cell_text(block.x, block.y) + " is the agent's cell");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (map.blocks[j].x == block.x && map.blocks[j].y == block.y) {
+        add("blocks", index,
+            "cell " + cell_text(block.x, block.y) + " already holds block '" + map.blocks[j].name +
+                "' (blocks may not overlap)");
+      }
+    }
+  }
+  const long long cells = static_cast<long long>(map.width) * map.height;
+  const int state_bits = bits_for(cells) * (1 + static_cast<int>(map.blocks.size())) + 2;
+  if (state_bits > 64) {
+    add("blocks", -1,
+        "the state of a " + std::to_string(map.width) + "x" + std::to_string(map.height) +
+            " grid with " + std::to_string(map.blocks.size()) + " blocks needs " +
+            std::to_string(state_bits) + " bits (a state key has 64)");
   }
 }
 
@@ -292,44 +338,7 @@ std::vector<MapProblem> check_world_map(const WorldMap& map) {
         "cell " + cell_text(map.agent.x, map.agent.y) +
             " is a wall or outside the grid (expected a cell inside a room or a door)");
   }
-  if (static_cast<int>(map.blocks.size()) > kMaxBlocks) {
-    add("blocks", -1,
-        std::to_string(map.blocks.size()) + " blocks (at most " + std::to_string(kMaxBlocks) + ")");
-  }
-  for (std::size_t i = 0; i < map.blocks.size(); ++i) {
-    const BlockSpec& block = map.blocks[i];
-    const int index = static_cast<int>(i);
-    check_name("blocks", index, block.name);
-    if (!is_colour_word(block.colour)) {
-      add("blocks", index,
-          "colour '" + block.colour.substr(0, 64) + "' is not a colour word (e.g. red)");
-    }
-    if (!is_identifier(block.shape)) {
-      add("blocks", index, "shape '" + block.shape.substr(0, 64) + "' is not a word (e.g. chair)");
-    }
-    if (!walkable(map, block.x, block.y)) {
-      add("blocks", index,
-          "cell " + cell_text(block.x, block.y) +
-              " is a wall or outside the grid (expected a cell inside a room or a door)");
-    } else if (block.x == map.agent.x && block.y == map.agent.y) {
-      add("blocks", index, "cell " + cell_text(block.x, block.y) + " is the agent's cell");
-    }
-    for (std::size_t j = 0; j < i; ++j) {
-      if (map.blocks[j].x == block.x && map.blocks[j].y == block.y) {
-        add("blocks", index,
-            "cell " + cell_text(block.x, block.y) + " already holds block '" + map.blocks[j].name +
-                "' (blocks may not overlap)");
-      }
-    }
-  }
-  const long long cells = static_cast<long long>(map.width) * map.height;
-  const int state_bits = bits_for(cells) * (1 + static_cast<int>(map.blocks.size())) + 2;
-  if (state_bits > 64) {
-    add("blocks", -1,
-        "the state of a " + std::to_string(map.width) + "x" + std::to_string(map.height) +
-            " grid with " + std::to_string(map.blocks.size()) + " blocks needs " +
-            std::to_string(state_bits) + " bits (a state key has 64)");
-  }
+  check_blocks(map, add, check_name);
   return problems;
 }
 

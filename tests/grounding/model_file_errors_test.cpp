@@ -154,7 +154,9 @@ TEST(ModelFileErrors, Issue11Item8HugeLayerSizeWithAValidChecksumIsRefusedBefore
     if (name == "ibm2" || name == "keyword") continue;  // no layer sizes in their payloads
     SCOPED_TRACE("grounder " + name);
     const fs::path bad = write_huge_layer_model(&loader, name, dir.path());
-    const std::string field = name == "multi_nn" ? "hidden1" : "gru";
+    // The third size of the payload: Multi-NN's hidden1, lifted's hidden (after max_length,
+    // vocabulary, embedding, gru), the RNNs' gru.
+    const std::string field = name == "multi_nn" ? "hidden1" : name == "lifted" ? "hidden" : "gru";
     // In a child with a bounded address space, so a regression fails with bad_alloc instead of
     // taking the machine's memory.
     EXPECT_EXIT(

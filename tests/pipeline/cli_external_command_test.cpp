@@ -71,7 +71,7 @@ TEST_F(ExternalCommand, HelpListsExternalCommandsAndBenchListsExternalBenchmarks
   EXPECT_NE(help.out.find("external commands"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find((folder_ / "strata-hello").string()), std::string::npos) << help.out;
   const CliResult bench = run("bench");
-  EXPECT_EQ(bench.status, 2) << "no benchmark named is bad usage";
+  EXPECT_EQ(bench.status, 0) << "`strata bench` alone lists the benchmarks";
   EXPECT_NE(bench.out.find((folder_ / "strata-bench-echo").string()), std::string::npos)
       << bench.out;
 }

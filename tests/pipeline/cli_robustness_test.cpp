@@ -62,6 +62,11 @@ fs::path ibm2_world(const std::string& name, int iterations) {
                "single_rnn: {plugin: ibm2, model: " + (folder / "ibm2.model").string() +
                    ", ibm1_iterations: " + std::to_string(iterations) +
                    ", ibm2_iterations: " + std::to_string(iterations) + "}");
+  const std::string defaults = "grounder: lifted";
+  const std::size_t default_at = yaml.find(defaults);
+  EXPECT_NE(default_at, std::string::npos) << "worlds/cleanup.yaml's default grounder moved";
+  if (default_at != std::string::npos)
+    yaml.replace(default_at, defaults.size(), "grounder: single_rnn");
   std::ofstream(folder / "world.yaml") << yaml;
   return folder / "world.yaml";
 }
@@ -90,7 +95,7 @@ TEST(CliRobustness, Item5InvalidUtf8InAGoalGivesAJsonAnswerNotAnAbort) {
   const Result result =
       run("run " + cleanup_world() + " --json --goal \"$(cat " + goal.string() + ")\"");
   fs::remove(goal);
-  EXPECT_EQ(result.status, 1) << result.out;
+  EXPECT_EQ(result.status, 3) << result.out;  // refused: nothing executed
   const std::vector<nlohmann::json> lines = json_lines(result.out);
   ASSERT_EQ(lines.size(), 1u) << result.out;
   EXPECT_FALSE(lines[0]["reached"].get<bool>());

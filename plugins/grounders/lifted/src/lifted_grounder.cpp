@@ -250,6 +250,15 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
         sizes.classes[2] != regions.size() || sizes.classes[3] != regions.size()) {
       fail("head sizes disagree with the levels, templates or regions");
     }
+    // The file must hold at least these weights before anything that size is allocated.
+    const auto u = [](int size) { return static_cast<std::uint64_t>(size); };
+    nn::check_layer_sizes_fit(
+        reader, 1,
+        {{"vocabulary", u(sizes.vocabulary), "embedding", u(sizes.embedding)},
+         {"embedding", u(sizes.embedding), "gru", u(sizes.gru)},
+         {"gru", u(sizes.gru), "gru", u(sizes.gru)},
+         {"gru", u(sizes.gru), "hidden", u(sizes.hidden)},
+         {"hidden", u(sizes.hidden), "classes", u(sizes.classes[1] + sizes.classes[2])}});
     auto network = std::make_unique<LiftedNetwork<float>>(sizes);
     nn::read_parameters(&reader, network->parameters());
     if (!reader.at_end()) fail("unexpected bytes after the parameters");
