@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang clang-format libclang-rt-14-dev
   libeigen3-dev libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev
   libopencv-dev cyclonedds-dev cyclonedds-tools libyaml-cpp-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev openssl iproute2
+  libgtest-dev libgmock-dev libbenchmark-dev openssl iproute2 python3 util-linux
 )
 missing=()
 for package in "${packages[@]}"; do
