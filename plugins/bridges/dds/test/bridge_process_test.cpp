@@ -212,19 +212,26 @@ TEST_F(BridgeProcessTest, StopPreemptsTheRunningCommandOnly) {
   ASSERT_TRUE(planning);
   bridge->send(queued);
   std::this_thread::sleep_for(200ms);
-  const CallOutcome stop = call(*bridge, "Stop!", false, true);
-  ASSERT_TRUE(stop.answered);
-  EXPECT_EQ(stop.result.message, "preempting " + slow.id);
+  // Sent, not called: a call only keeps its own id's events, and the slow command's preempted
+  // result may arrive before the stop's answer.
+  const CommandRequest stop{bridge->next_id(), "Stop!", false, "", ""};
+  bridge->send(stop);
   // The slow command ends preempted; the queued one is not cleared and then runs.
   std::map<std::string, CommandStatus> finals;
+  std::string stop_message;
   const auto end = std::chrono::steady_clock::now() + 30s;
-  while (finals.size() < 2 && std::chrono::steady_clock::now() < end) {
+  while ((finals.count(slow.id) + finals.count(queued.id) < 2 || stop_message.empty()) &&
+         std::chrono::steady_clock::now() < end) {
     for (const ClientEvent& event : bridge->receive(200ms)) {
-      if (event.kind == ClientEvent::Kind::kResult && is_terminal(event.result.status)) {
+      if (event.kind != ClientEvent::Kind::kResult || !is_terminal(event.result.status)) continue;
+      if (event.id == stop.id) {
+        stop_message = event.result.message;
+      } else {
         finals[event.id] = event.result.status;
       }
     }
   }
+  EXPECT_EQ(stop_message, "preempting " + slow.id);
   ASSERT_EQ(finals.count(slow.id), 1u);
   EXPECT_EQ(finals.at(slow.id), CommandStatus::kPreempted);
   ASSERT_EQ(finals.count(queued.id), 1u);
