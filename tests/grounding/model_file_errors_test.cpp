@@ -118,6 +118,16 @@ TEST(ModelFileErrors, EveryGrounderRefusesBadFiles) {
   }
 }
 
+// Caps the process's address space at 3 GiB, so a regression fails with bad_alloc instead of
+// taking the machine's memory. Not under ASan: its shadow memory alone is larger.
+void bound_address_space() {
+#if !defined(__SANITIZE_ADDRESS__)
+  struct rlimit limit {};
+  limit.rlim_cur = limit.rlim_max = rlim_t{3} << 30;
+  setrlimit(RLIMIT_AS, &limit);
+#endif
+}
+
 // The container's plugin name and format version, to rewrite a payload with a valid checksum.
 std::pair<std::string, std::uint32_t> container_of(const std::string& bytes) {
   const std::string header = bytes.substr(8);  // BinaryReader keeps a reference
@@ -161,9 +171,7 @@ TEST(ModelFileErrors, Issue11Item8HugeLayerSizeWithAValidChecksumIsRefusedBefore
     // taking the machine's memory.
     EXPECT_EXIT(
         {
-          struct rlimit limit {};
-          limit.rlim_cur = limit.rlim_max = rlim_t{3} << 30;
-          setrlimit(RLIMIT_AS, &limit);
+          bound_address_space();
           PluginPtr<Grounder> reader = make_grounder(&loader, name);
           const std::string message = load_error(reader.get(), bad);
           std::fprintf(stderr, "%s\n", message.c_str());

@@ -21,6 +21,10 @@ GrounderFactory factory(PluginLoader* loader, const std::string& name) {
 }
 
 TEST(WorldAwareProtocols, LiftedNamesGoalsItNeverSawAndClosedSetGroundersCannot) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "sanitizer build: many lifted trainings take too long here; the normal build "
+                  "runs this floor";
+#endif
   const auto corpus = paper_corpus();
   if (!corpus) GTEST_SKIP() << "STRATA_CORPUS is unset: the paper's corpus is needed";
   PluginLoader loader;
@@ -32,7 +36,8 @@ TEST(WorldAwareProtocols, LiftedNamesGoalsItNeverSawAndClosedSetGroundersCannot)
   EXPECT_EQ(lifted.protocol, "unseen-goal");
   ASSERT_EQ(lifted.unseen_goal_accuracy.size(), 3u);
   EXPECT_GE(lifted.unseen_goal_accuracy[2], 0.60);  // the floor over L2 goals
-  EXPECT_GE(lifted.unseen_goal_accuracy[1], 0.30);  // regression floor: 36 % measured (L1 has door goals)
+  EXPECT_GE(lifted.unseen_goal_accuracy[1],
+            0.30);  // regression floor: 36 % measured (L1 has door goals)
   int l2_goals = 0;
   for (const FoldResult& fold : lifted.trials[0].folds) {
     if (fold.eval_level == 2) ++l2_goals;
@@ -47,6 +52,10 @@ TEST(WorldAwareProtocols, LiftedNamesGoalsItNeverSawAndClosedSetGroundersCannot)
 }
 
 TEST(WorldAwareProtocols, RecolouredFoldsKeepNinetyPercentOfThePaperReward) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "sanitizer build: many lifted trainings take too long here; the normal build "
+                  "runs this floor";
+#endif
   const auto corpus = paper_corpus();
   if (!corpus) GTEST_SKIP() << "STRATA_CORPUS is unset: the paper's corpus is needed";
   const CvOrder order = *read_cv_order(testing::paper_corpus_dir());

@@ -115,7 +115,12 @@ TEST(ReachableGoals, AmdpReachesEveryReachableGoalFrom200SeededStatesOfTheDouble
   std::uniform_int_distribution<std::size_t> pick_cell(0, cells.size() - 1);
   std::uniform_int_distribution<int> pick_facing(0, 3);
   FloorCounts counts;
-  for (int sample = 0; sample < 200; ++sample) {
+#if defined(__SANITIZE_ADDRESS__)
+  const int samples = 20;  // sanitizer build: ~10x slower; the release build runs all 200
+#else
+  const int samples = 200;
+#endif
+  for (int sample = 0; sample < samples; ++sample) {
     WorldState start = world.start();
     const auto agent = cells[pick_cell(random)];
     std::pair<int, int> block = cells[pick_cell(random)];
