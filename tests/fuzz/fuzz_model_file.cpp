@@ -131,8 +131,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   // A model that loaded must ground without failing.
+  static const strata::GroundingWorld world = strata::paper_grounding_world();
   for (const char* text : {"go to the red room", "", "north north north x y z", "the"}) {
-    for (const strata::GroundingHypothesis& hypothesis : grounder->ground(text, 5)) {
+    for (const strata::GroundingHypothesis& hypothesis : grounder->ground(text, world, 5).hypotheses) {
       if (!(hypothesis.probability >= 0.0 && hypothesis.probability <= 1.0 + 1e-6)) std::abort();
     }
   }

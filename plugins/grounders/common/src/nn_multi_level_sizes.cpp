@@ -75,6 +75,10 @@ void MultiLevelSizes::read_with_encoder_sizes(BinaryReader* reader,
   // A level may have no classes (no head), so class counts may be zero.
   if (any_zero_layer) throw ModelFileError("model has a zero layer size");
   keep_probability = reader->f64();
+  if (!(keep_probability > 0.0 && keep_probability <= 1.0)) {
+    throw ModelFileError("dropout keep probability " + std::to_string(keep_probability) +
+                         " is not in (0, 1]");
+  }
 }
 
 }  // namespace strata::nn

@@ -154,6 +154,10 @@ void SingleRnnGrounder::load(const std::filesystem::path& file) {
       *size = static_cast<int>(value);
     }
     sizes.keep_probability = reader.f64();
+    if (!(sizes.keep_probability > 0.0 && sizes.keep_probability <= 1.0)) {
+      throw ModelFileError("dropout keep probability " + std::to_string(sizes.keep_probability) +
+                           " is not in (0, 1]");
+    }
     nn::Vocabulary vocabulary = nn::Vocabulary::read(&reader);
     nn::LabelSpace labels = nn::LabelSpace::read(&reader);
     if (vocabulary.size() != sizes.vocabulary) fail("vocabulary size disagrees with the network");
