@@ -103,8 +103,9 @@ void score_items(const Grounder& grounder, const GroundingWorld& world,
 // One run of a protocol: a fresh grounder trained on `data` (seeded by the trial, one thread:
 // the runs are the parallel unit), then scored on `items`.
 void train_and_score(const GrounderFactory& make_grounder, const TrainingData& data,
-                     const GroundingWorld& world, const std::vector<ValidationItem>& items, const EvaluationOptions& options,
-                     const int trial, const bool compare_level, FoldResult* fold) {
+                     const GroundingWorld& world, const std::vector<ValidationItem>& items,
+                     const EvaluationOptions& options, const int trial, const bool compare_level,
+                     FoldResult* fold) {
   PluginPtr<Grounder> grounder = make_grounder();
   if (!grounder) throw std::runtime_error("evaluation: the grounder factory returned nothing");
   TrainOptions train_options;
@@ -437,7 +438,8 @@ EvaluationResult evaluate_paper_protocol(const Corpus& corpus, const CvOrder& or
     }
     FoldResult& fold = result.trials[trial].folds[fold_index];
     fold.fold = fold_index;
-    train_and_score(make_grounder, data, options.recoloured ? evaluation_world : options.world, items, options, trial, true, &fold);
+    train_and_score(make_grounder, data, options.recoloured ? evaluation_world : options.world,
+                    items, options, trial, true, &fold);
     progress.step();
   });
   summarise_trials(&result);
