@@ -167,7 +167,12 @@ std::string cyclone_config_xml(const NetworkOptions& options) {
     xml << "<Peer address=\"" << xml_escaped(peer) << "\"/>";
   }
   xml << "</Peers></Discovery>";
-  xml << "<Internal><MaxSampleSize>" << options.max_sample_bytes << "B</MaxSampleSize></Internal>";
+  // A fixed write-history watermark: Cyclone's adaptive one stays at its 30 kB start while a
+  // reader that never acknowledges keeps the writer retransmitting, and every later write then
+  // blocks and times out, for all readers. The answer writers are keep-last (well below this).
+  xml << "<Internal><MaxSampleSize>" << options.max_sample_bytes
+      << "B</MaxSampleSize><Watermarks><WhcAdaptive>false</WhcAdaptive><WhcHigh>4MB</WhcHigh>"
+         "<WhcHighInit>4MB</WhcHighInit></Watermarks></Internal>";
   if (options.security) {
     const SecurityFiles& files = *options.security;
     const std::filesystem::path plugin_dir =

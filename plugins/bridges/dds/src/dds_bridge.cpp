@@ -19,6 +19,10 @@ constexpr std::size_t kMaxEchoedIdBytes = 4096;
 constexpr std::size_t kTakeBatch = 32;
 /// Samples the command readers hold before reliable flow control slows the writers down.
 constexpr int kReaderMaxSamples = 256;
+/// Statuses and results the server keeps for retransmission. Keep-last so that a client that
+/// stops reading (its history full, never acknowledging) cannot stall the answers to everybody
+/// else; a client that misses one asks again and is answered from memory.
+constexpr int kAnswerHistoryDepth = 1024;
 
 void warn(const std::string& message) {
   std::cerr << "[dds] " << message << "\n";
@@ -71,7 +75,7 @@ void DdsBridge::configure(const PluginContext& context, const ParameterValues& p
   accepted_ = std::make_unique<AcceptedIds>(params_.accepted_ids_file, params_.remembered_ids);
   const dds_entity_t pp = participant_->handle();
   const auto commands_qos = reliable_keep_all_qos(kReaderMaxSamples);
-  const auto results_qos = reliable_keep_all_qos(DDS_LENGTH_UNLIMITED);
+  const auto results_qos = reliable_keep_last_qos(kAnswerHistoryDepth);
   const auto pose_qos = sensor_data_qos();
   const auto default_qos = ros_default_qos();
   const auto reader = [&](const dds_topic_descriptor_t& type, const std::string& name,

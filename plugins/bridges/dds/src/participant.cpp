@@ -43,6 +43,12 @@ std::unique_ptr<Qos> reliable_keep_all_qos(const int max_samples) {
   return qos;
 }
 
+std::unique_ptr<Qos> reliable_keep_last_qos(const int depth) {
+  auto qos = reliable_keep_all_qos(DDS_LENGTH_UNLIMITED);
+  dds_qset_history(qos->get(), DDS_HISTORY_KEEP_LAST, depth);
+  return qos;
+}
+
 // Cyclone keeps one domain instance per id and process; it is created from our XML once and
 // deleted with its last participant.
 struct Participant::Domain {

@@ -72,6 +72,10 @@ std::unique_ptr<Qos> sensor_data_qos();
 /// synchronously on the receiving side.
 std::unique_ptr<Qos> reliable_keep_all_qos(int max_samples);
 
+/// Reliable, volatile, keep-last `depth`: a writer whose history never blocks on a reader that
+/// does not acknowledge (older samples are dropped for that reader instead).
+std::unique_ptr<Qos> reliable_keep_last_qos(int depth);
+
 /// A participant; several in one process share the process's domain instance, which must
 /// then have the same configuration.
 class Participant {
