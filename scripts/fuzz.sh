@@ -5,10 +5,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-30}
 build_dir="$root/build-fuzz"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTRATA_FUZZ=ON \
-  -DSTRATA_WITH_TESTS=OFF -DSTRATA_WITH_BENCHMARKS=OFF -DSTRATA_WITH_PHYSICS=OFF -DSTRATA_WITH_DDS=OFF \
+  -DSTRATA_WITH_TESTS=OFF -DSTRATA_WITH_BENCHMARKS=OFF -DSTRATA_WITH_PHYSICS=OFF \
   > "$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
 # Only the fuzz targets: each compiles its own instrumented copy of what it fuzzes.
-targets=$(ninja -C "$build_dir" -t targets all | sed -n 's/^\(fuzz_[a-z_]*\): phony$/\1/p' | sort -u)
+targets=$(ninja -C "$build_dir" -t targets all | sed -n 's/^\(fuzz_[a-z0-9_]*\): phony$/\1/p' | sort -u)
 [ -n "$targets" ] || { echo "FAIL: no fuzz targets were configured"; exit 1; }
 ninja -C "$build_dir" $targets
 status=0
@@ -18,7 +18,8 @@ for target in "$build_dir"/tests/fuzz/fuzz_*; do
   work="$build_dir/fuzz_corpus/$name"
   mkdir -p "$work"
   # Seeds: the checked-in ones, the shipped files of the target's kind, and for model files a
-  # tiny model the target trains and saves with the real code (STRATA_FUZZ_SEED_DIR).
+  # tiny model the target trains and saves with the real code, for DDS payloads well-formed
+  # samples of each topic type (STRATA_FUZZ_SEED_DIR).
   seed_dirs=()
   [ -d "$root/tests/fuzz/seeds/${name#fuzz_}" ] && seed_dirs+=("$root/tests/fuzz/seeds/${name#fuzz_}")
   case "$name" in
@@ -26,7 +27,7 @@ for target in "$build_dir"/tests/fuzz/fuzz_*; do
     fuzz_urdf) seed_dirs+=("$root/robots/turtlebot") ;;
   esac
   seed_env=()
-  if [[ "$name" == fuzz_model_* ]]; then
+  if [[ "$name" == fuzz_model_* || "$name" == fuzz_dds_payload ]]; then
     mkdir -p "$build_dir/fuzz_seeds/$name"
     seed_env=(env "STRATA_FUZZ_SEED_DIR=$build_dir/fuzz_seeds/$name")
     seed_dirs+=("$build_dir/fuzz_seeds/$name")

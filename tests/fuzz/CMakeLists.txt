@@ -127,3 +127,30 @@ if(STRATA_WITH_TESTS)
     set_tests_properties(fuzz_urdf_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
 endif()
+
+# DDS payloads (needs the DDS bridge configured for its generated types): Cyclone's validation
+# of a received sample, then the bridge's decoding and the clients' printing.
+if(TARGET strata_idl)
+  find_package(CycloneDDS REQUIRED)
+  set(strata_dds_dir "${PROJECT_SOURCE_DIR}/plugins/bridges/dds")
+  get_target_property(strata_fuzz_idl_sources strata_idl INTERFACE_SOURCES)
+  get_target_property(strata_fuzz_idl_include_dirs strata_idl INTERFACE_INCLUDE_DIRECTORIES)
+  add_executable(fuzz_dds_payload fuzz_dds_payload.cpp ${strata_dds_dir}/src/messages.cpp
+                 ${strata_dds_dir}/src/event_format.cpp ${strata_dds_dir}/src/accepted_ids.cpp
+                 ${strata_fuzz_idl_sources})
+  add_dependencies(fuzz_dds_payload strata_idl_generate)
+  target_include_directories(fuzz_dds_payload PRIVATE ${strata_dds_dir}/include
+                             ${strata_fuzz_idl_include_dirs})
+  target_compile_options(fuzz_dds_payload PRIVATE ${strata_fuzz_flags})
+  target_link_options(fuzz_dds_payload PRIVATE ${strata_fuzz_flags})
+  target_link_libraries(fuzz_dds_payload PRIVATE strata_sdk CycloneDDS::ddsc
+                        nlohmann_json::nlohmann_json)
+  if(STRATA_WITH_TESTS)
+    set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_dds_payload")
+    add_test(NAME fuzz_dds_payload_smoke
+             COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && STRATA_FUZZ_SEED_DIR='${work}' exec '$<TARGET_FILE:fuzz_dds_payload>' -runs=20000 '${work}'")
+    set_tests_properties(fuzz_dds_payload_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+  endif()
+else()
+  message(WARNING "the DDS bridge is not configured (STRATA_WITH_DDS=OFF): fuzz_dds_payload skipped")
+endif()

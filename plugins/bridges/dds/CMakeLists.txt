@@ -19,6 +19,7 @@ add_library(strata_dds_client STATIC
   src/cyclone_config.cpp
   src/messages.cpp
   src/participant.cpp
+  src/robot_discovery.cpp
   ${strata_idl_sources})
 add_dependencies(strata_dds_client strata_idl_generate)
 target_include_directories(strata_dds_client PUBLIC

@@ -5,17 +5,21 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <thread>
 
 #include "strata_dds/bridge_client.hpp"
 #include "strata_dds/client_flags.hpp"
 #include "strata_dds/event_format.hpp"
+#include "strata_dds/robot_discovery.hpp"
 
 namespace strata::cli {
 namespace {
 
 std::string usage() {
   return "usage: strata watch [options]\n"
-         "  Prints results, statuses and poses as they arrive, until Ctrl-C.\n"
+         "  Prints results, statuses and poses as they arrive, until Ctrl-C. Without --robot it\n"
+         "  shows every robot served on the domain (each line names its namespace); with\n"
+         "  --robot NS only that one.\n"
          "\n"
          "  --json               one JSON object per line\n"
          "  --no-pose            leave out poses\n"
@@ -56,16 +60,33 @@ int run_watch(const std::vector<std::string>& args) {
   }
   options.name = "strata-watch";
   options.listen_to_poses = !arguments.has("--no-pose");
-  dds::BridgeClient client(options);
   std::signal(SIGINT, stop_watching);
   std::signal(SIGTERM, stop_watching);
-  std::cerr << "watching DDS domain " << client.domain_id() << " (Ctrl-C to stop)\n";
   const bool json = arguments.has("--json");
+  const bool every_robot = !arguments.has("--robot");
+  std::unique_ptr<dds::RobotDiscovery> discovery;
+  std::vector<std::pair<std::string, std::unique_ptr<dds::BridgeClient>>> robots;
+  if (every_robot) {
+    discovery = std::make_unique<dds::RobotDiscovery>(options.network);
+  } else {
+    robots.emplace_back("", std::make_unique<dds::BridgeClient>(options));
+  }
+  std::cerr << "watching DDS domain " << dds::resolve_domain_id(options.network.domain_id)
+            << (every_robot ? ", every robot" : "") << " (Ctrl-C to stop)\n";
   const auto start = std::chrono::steady_clock::now();
   long long printed = 0;
   bool found = false;
   while (!watch_stopped) {
-    if (!found && client.server_matched()) {
+    if (discovery) {
+      for (const std::string& robot : discovery->newly_found()) {
+        dds::ClientOptions robot_options = options;
+        robot_options.robot_namespace = robot;
+        const std::string label = "/" + robot;
+        std::cerr << "found robot " << label << std::endl;
+        robots.emplace_back(label, std::make_unique<dds::BridgeClient>(robot_options));
+      }
+    }
+    if (!every_robot && !found && robots.front().second->server_matched()) {
       found = true;
       std::cerr << "found a Strata server" << std::endl;
     }
@@ -74,9 +95,16 @@ int run_watch(const std::vector<std::string>& args) {
             timeout_s) {
       break;
     }
-    for (const dds::ClientEvent& event : client.receive(std::chrono::milliseconds(100))) {
-      std::cout << (json ? dds::event_json(event) : dds::event_line(event)) << std::endl;
-      if (count > 0 && ++printed >= count) return 0;
+    if (robots.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // One pass over every robot takes about 100 ms.
+    const auto slice = std::chrono::milliseconds(std::max<long long>(
+        5, 100 / std::max<long long>(1, static_cast<long long>(robots.size()))));
+    for (const auto& [label, client] : robots) {
+      for (dds::ClientEvent& event : client->receive(slice)) {
+        event.robot = label;
+        std::cout << (json ? dds::event_json(event) : dds::event_line(event)) << std::endl;
+        if (count > 0 && ++printed >= count) return 0;
+      }
     }
   }
   return 0;

@@ -23,6 +23,11 @@ std::string fixed(const double value, const char* format) {
 }  // namespace
 
 std::string event_line(const ClientEvent& event) {
+  if (!event.robot.empty()) {
+    ClientEvent unnamed = event;
+    unnamed.robot.clear();
+    return padded("[" + event.robot + "]", 10) + " " + event_line(unnamed);
+  }
   switch (event.kind) {
     case ClientEvent::Kind::kPose:
       return "pose       x " + fixed(event.pose.x_m, "%.3f") + " m  y " +
@@ -55,6 +60,7 @@ std::string event_line(const ClientEvent& event) {
 std::string event_json(const ClientEvent& event) {
   nlohmann::json json;
   json["stamp"] = event.stamp_s;
+  if (!event.robot.empty()) json["robot"] = event.robot;
   switch (event.kind) {
     case ClientEvent::Kind::kPose:
       json["type"] = "pose";

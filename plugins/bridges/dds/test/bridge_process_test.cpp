@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "child_process.hpp"
@@ -372,6 +373,58 @@ TEST_F(BridgeProcessTest, Item4ASecondServerForTheSameNamespaceRefusesToStart) {
   EXPECT_NE(robot2.stderr_text().find("1 succeeded"), std::string::npos) << robot2.stderr_text();
   ASSERT_EQ(server_->terminate(20s).value_or(-1), 0);
   EXPECT_NE(server_->stderr_text().find("0 received"), std::string::npos) << server_->stderr_text();
+}
+
+// Issue 11, namespaces: `strata watch` without --robot shows every robot on the domain, each
+// line naming its robot; with --robot only that one.
+TEST_F(BridgeProcessTest, WatchShowsEveryRobotOnTheDomain) {
+  serve("bridge_goals.yaml", 157);
+  ChildProcess robot2({strata_cli(), "serve", test_world("bridge_goals.yaml"), "--domain", "157",
+                       "--set", "namespace=robot2"});
+  ASSERT_TRUE(robot2.wait_for_stdout("ready", 60s)) << robot2.stderr_text();
+  ChildProcess every(
+      {strata_cli(), "watch", "--json", "--no-pose", "--domain", "157", "--timeout", "90"});
+  ChildProcess only2({strata_cli(), "watch", "--json", "--no-pose", "--robot", "robot2", "--domain",
+                      "157", "--timeout", "90"});
+  ASSERT_TRUE(every.wait_for_stderr("found robot /robot2", 30s)) << every.stderr_text();
+  ASSERT_TRUE(every.wait_for_stderr("found robot /\n", 30s)) << every.stderr_text();
+  ASSERT_TRUE(only2.wait_for_stderr("found a Strata server", 30s)) << only2.stderr_text();
+  std::this_thread::sleep_for(500ms);  // the servers' side of the match may lag a little
+  for (const char* robot : {"", "robot2"}) {
+    std::vector<std::string> argv{strata_cli(), "send",     kReachGoal, "--goal",
+                                  "--wait",     "--domain", "157"};
+    if (*robot != '\0') argv.insert(argv.end(), {"--robot", robot});
+    ChildProcess send(argv);
+    ASSERT_EQ(send.wait_for_exit(60s).value_or(-1), 0) << send.stdout_text() << send.stderr_text();
+  }
+  std::this_thread::sleep_for(500ms);
+  every.terminate(10s);
+  only2.terminate(10s);
+  const auto finals = [](const std::string& seen, const std::string& robot) {
+    int count = 0;
+    std::istringstream lines(seen);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("\"robot\":\"" + robot + "\"") != std::string::npos &&
+          line.find("\"type\":\"result\"") != std::string::npos &&
+          line.find("\"status\":\"succeeded\"") != std::string::npos) {
+        ++count;
+      }
+    }
+    return count;
+  };
+  EXPECT_EQ(finals(every.stdout_text(), "/"), 1) << every.stdout_text();
+  EXPECT_EQ(finals(every.stdout_text(), "/robot2"), 1) << every.stdout_text();
+  // With --robot, only that robot's results, and no robot field (one robot: nothing to tell).
+  const std::string seen2 = only2.stdout_text();
+  EXPECT_EQ(seen2.find("\"robot\""), std::string::npos) << seen2;
+  int results2 = 0;
+  std::istringstream lines2(seen2);
+  for (std::string line; std::getline(lines2, line);) {
+    results2 += line.find("\"type\":\"result\"") != std::string::npos &&
+                line.find("\"status\":\"succeeded\"") != std::string::npos;
+  }
+  EXPECT_EQ(results2, 1) << seen2;
+  EXPECT_EQ(robot2.terminate(20s).value_or(-1), 0);
 }
 
 struct SeenEndpoint {

@@ -14,6 +14,7 @@
 #include "strata_dds/cyclone_config.hpp"
 #include "strata_dds/messages.hpp"
 #include "strata_dds/participant.hpp"
+#include "strata_dds/robot_discovery.hpp"
 
 namespace strata::dds {
 namespace {
@@ -135,6 +136,16 @@ TEST(Namespaces, PutEveryTopicUnderTheRobotsNamespace) {
   EXPECT_THROW(topic_names("robot 1"), std::invalid_argument);
   EXPECT_THROW(robot_namespace_from_flags({{"--robot", "r.1"}}), std::invalid_argument);
   EXPECT_EQ(robot_namespace_from_flags({{"--robot", "/robot1"}}), "robot1");
+}
+
+TEST(Namespaces, TheRobotOfAServersStatusTopicIsItsNamespace) {
+  EXPECT_EQ(robot_of_status_topic(topic_names("").status), "");
+  EXPECT_EQ(robot_of_status_topic(topic_names("/fleet/robot1/").status), "fleet/robot1");
+  EXPECT_EQ(robot_of_status_topic("rt/strata/result"), std::nullopt);
+  EXPECT_EQ(robot_of_status_topic("rt/xstrata/status"), std::nullopt);
+  EXPECT_EQ(robot_of_status_topic("rt/2bad/strata/status"), std::nullopt);
+  EXPECT_EQ(robot_of_status_topic("strata/status"), std::nullopt);
+  EXPECT_EQ(robot_of_status_topic("rt//strata/status"), std::nullopt);
 }
 
 TEST(BridgeParams, DefaultsComeFromTheSchemaAndTheNamespaceIsChecked) {

@@ -33,7 +33,7 @@ TEST_F(LanguageTest, CommandIsGroundedBoundAndExecutedWhileWatchSeesIt) {
   options.network.domain_id = 154;
   BridgeClient client(options);
   ASSERT_TRUE(client.wait_for_server(20s));
-  ASSERT_TRUE(watch.wait_for_stderr("found a Strata server", 30s)) << watch.stderr_text();
+  ASSERT_TRUE(watch.wait_for_stderr("found robot /", 30s)) << watch.stderr_text();
   std::this_thread::sleep_for(300ms);  // the server's side of the match may lag a little
 
   CommandRequest request{client.next_id(), "go to the green room", false, "", ""};

@@ -26,6 +26,9 @@ struct ClientEvent {
   CommandResult result;  ///< kResult
   BodyPose pose;         ///< kPose
   double stamp_s = 0.0;  ///< the sender's wall-clock time
+  /// The robot's namespace, set by clients that listen to several ("/" = the root one);
+  /// printed only when set.
+  std::string robot;
 };
 
 struct ClientOptions {
