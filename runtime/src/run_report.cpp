@@ -10,7 +10,7 @@ Failure failure_of(const GoalRun& goal) {
 }
 
 Failure failure_of(const RunReport& report) {
-  if (report.rejected) return {FailureKind::kRejected, report.reason};
+  if (report.rejected) return {report.rejection, report.reason};
   for (const GoalRun& goal : report.goals) {
     if (!goal.execution.reached) return failure_of(goal);
   }

@@ -264,6 +264,11 @@ std::vector<Goal> Session::read_goals(const RunRequest& request, RunReport* repo
       begin = end + 1;
     }
     return goals;
+  } catch (const GoalSyntaxError& error) {
+    report->rejected = true;
+    report->rejection = FailureKind::kBadInput;
+    report->reason = error.what();
+    return {};
   } catch (const std::exception& error) {
     report->rejected = true;
     report->reason = error.what();

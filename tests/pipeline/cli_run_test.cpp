@@ -67,6 +67,19 @@ TEST(CliRun, RefusedGoalSaysWhyInJson) {
   EXPECT_EQ(json["steps"], 0);
 }
 
+// A goal the world lacks is refused (kind rejected); one that does not parse is bad input.
+TEST(CliRun, RefusedAndMalformedGoalsHaveTheirOwnFailureKinds) {
+  const Result refused =
+      run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0 roomIsPurple' --json");
+  EXPECT_EQ(nlohmann::json::parse(refused.out)["failure"]["kind"], "rejected") << refused.out;
+  const Result malformed =
+      run("run " + world("cleanup.yaml") + " --goal 'L2 agentInRegion agent0' --json");
+  EXPECT_EQ(malformed.status, 3) << malformed.out;
+  const nlohmann::json json = nlohmann::json::parse(malformed.out);
+  EXPECT_EQ(json["failure"]["kind"], "bad_input") << malformed.out;
+  EXPECT_TRUE(json["rejected"].get<bool>());
+}
+
 TEST(CliRun, HumanOutputSaysWhatHappened) {
   const Result result = run("run " + world("cleanup.yaml") +
                             " --goal 'L1 blockInRegion block0 room1' --planner base");

@@ -87,6 +87,9 @@ struct STRATA_EXPORT RunReport {
   std::optional<GroundingReport> grounding;  ///< when a command was given
   bool rejected = false;  ///< nothing was executed: the reading was refused or could not be bound
   std::string reason;     ///< why rejected
+  /// kRejected (refused: a referent the world lacks, low confidence) or kBadInput (a formal
+  /// goal that does not parse).
+  FailureKind rejection = FailureKind::kRejected;
   std::vector<GoalRun> goals;
   std::string planner_id;
   std::string body_id;
@@ -109,7 +112,7 @@ struct STRATA_EXPORT RunReport {
 
 /// The typed failure of one goal's execution (kind kNone when it was reached).
 STRATA_EXPORT Failure failure_of(const GoalRun& goal);
-/// The typed failure of a run: kRejected with the reason, or its first unreached goal's failure.
+/// The typed failure of a run: its rejection kind with the reason, or its first unreached goal's failure.
 STRATA_EXPORT Failure failure_of(const RunReport& report);
 /// Completes a bridge result from a run's report: status, message, figures and every goal's
 /// outcome. The one place a report becomes a CommandResult.
