@@ -94,20 +94,51 @@ class AbstractMdp final : public CleanupLevelMdp {
  public:
   using CleanupLevelMdp::CleanupLevelMdp;
 
+  /// Keys hold the agent and the `tracked` blocks (ascending indices); the other blocks stay
+  /// where `start` (the initial state) has them and take no action, so the state count does not
+  /// grow with them.
+  void track(std::vector<int> tracked, const AbstractState& start) {
+    tracked_ = std::move(tracked);
+    fixed_ = start;
+    start_ = pack(start);
+  }
+
   int bits() const { return level_ == Level::kL1 ? data_->region_bits : data_->room_bits; }
-  int num_blocks() const { return static_cast<int>(data_->map.blocks.size()); }
+
+  StateKey pack(const AbstractState& state) const {
+    StateKey key = static_cast<StateKey>(state.agent);
+    int shift = bits();
+    for (const int b : tracked_) {
+      key |= static_cast<StateKey>(state.blocks[b]) << shift;
+      shift += bits();
+    }
+    return key;
+  }
+
+  AbstractState unpack(StateKey key) const {
+    const StateKey mask = (StateKey{1} << bits()) - 1;
+    AbstractState state = fixed_;
+    state.agent = static_cast<int>(key & mask);
+    int shift = bits();
+    for (const int b : tracked_) {
+      state.blocks[b] = static_cast<int>((key >> shift) & mask);
+      shift += bits();
+    }
+    return state;
+  }
 
   int num_actions() const override { return num_abstract_actions(*data_, level_); }
 
   void applicable_actions(StateKey key, std::vector<int>* out) const override {
     out->clear();
-    const AbstractState state = decode_abstract(bits(), num_blocks(), key);
+    const AbstractState state = unpack(key);
     const Geometry& g = data_->geometry;
     const int rooms = g.num_rooms;
     const int doors = g.num_doors;
+    const int num_blocks = state.num_blocks;
     if (level_ == Level::kL2) {
       for (const int r : g.rooms_next_to_room[state.agent]) out->push_back(r);
-      for (int b = 0; b < state.num_blocks; ++b) {
+      for (const int b : tracked_) {
         if (state.blocks[b] != state.agent) continue;  // the agent must be with the block
         for (const int r : g.rooms_next_to_room[state.blocks[b]])
           out->push_back(rooms + b * rooms + r);
@@ -120,7 +151,7 @@ class AbstractMdp final : public CleanupLevelMdp {
       for (const int r : g.rooms_of_door[state.agent - rooms]) out->push_back(doors + r);
     }
     const int block_base = doors + rooms;
-    for (int b = 0; b < state.num_blocks; ++b) {
+    for (const int b : tracked_) {
       const int block_region = state.blocks[b];
       if (g.region_is_room(block_region)) {
         if (state.agent != block_region) continue;
@@ -132,7 +163,7 @@ class AbstractMdp final : public CleanupLevelMdp {
         for (const int r : g.rooms_of_door[door]) agent_ok = agent_ok || state.agent == r;
         if (!agent_ok) continue;
         for (const int r : g.rooms_of_door[door]) {
-          out->push_back(block_base + state.num_blocks * doors + b * rooms + r);
+          out->push_back(block_base + num_blocks * doors + b * rooms + r);
         }
       }
     }
@@ -140,7 +171,7 @@ class AbstractMdp final : public CleanupLevelMdp {
 
   void outcomes(StateKey key, int action, std::vector<Outcome>* out) const override {
     out->clear();
-    AbstractState state = decode_abstract(bits(), num_blocks(), key);
+    AbstractState state = unpack(key);
     const AbstractAction decoded = decode_abstract_action(*data_, level_, action);
     const int rooms = data_->geometry.num_rooms;
     // Region ids at L1 put doors after rooms; at L2 targets are rooms.
@@ -161,20 +192,19 @@ class AbstractMdp final : public CleanupLevelMdp {
         break;
     }
     const double reward = holds_on_abstract(resolved_, state) ? 1.0 : 0.0;
-    out->push_back(Outcome{encode(bits(), state), 1.0, reward});
+    out->push_back(Outcome{pack(state), 1.0, reward});
   }
 
   bool is_terminal(StateKey key) const override {
-    return holds_on_abstract(resolved_, decode_abstract(bits(), num_blocks(), key));
+    return holds_on_abstract(resolved_, unpack(key));
   }
 
   double upper_bound(StateKey key) const override { return is_terminal(key) ? 0.0 : 1.0; }
 
   StateKey key_of(const WorldState& world) const override {
     const GridState grid = grid_state_of(*data_, world);
-    const AbstractState state = level_ == Level::kL1 ? abstract_l1(data_->geometry, grid)
-                                                     : abstract_l2(data_->geometry, grid);
-    return encode(bits(), state);
+    return pack(level_ == Level::kL1 ? abstract_l1(data_->geometry, grid)
+                                     : abstract_l2(data_->geometry, grid));
   }
   WorldState world_state_of(StateKey) const override {
     throw std::logic_error("world_state_of: an " + to_string(level_) +
@@ -188,19 +218,39 @@ class AbstractMdp final : public CleanupLevelMdp {
     return abstract_action_name(*data_, decode_abstract_action(*data_, level_, action));
   }
   std::string state_name(StateKey key) const override {
-    const AbstractState state = decode_abstract(bits(), num_blocks(), key);
+    const AbstractState state = unpack(key);
     const WorldMap& map = data_->map;
     const auto region_name = [&](int id) -> std::string {
       if (level_ == Level::kL2 || data_->geometry.region_is_room(id)) return map.rooms.at(id).name;
       return map.doors.at(id - data_->geometry.num_rooms).name;
     };
     std::string text = map.agent.name + " in " + region_name(state.agent);
-    for (int b = 0; b < state.num_blocks; ++b) {
+    for (const int b : tracked_) {
       text += "; " + map.blocks[b].name + " in " + region_name(state.blocks[b]);
     }
     return text;
   }
+
+ private:
+  std::vector<int> tracked_;
+  AbstractState fixed_;
 };
+
+// The blocks an abstract MDP for `goal` tracks: those the goal names and, at L1, any block
+// standing in a door (it is in the way there and may have to be moved). Other blocks stay in
+// their rooms as far as the level can tell; the L0 subtasks still respect them cell by cell.
+std::vector<int> tracked_blocks(const Geometry& geometry, Level level, const ResolvedGoal& goal,
+                                const GridState& grid) {
+  std::vector<int> tracked;
+  for (int b = 0; b < grid.num_blocks; ++b) {
+    bool named = false;
+    for (const ResolvedAtom& atom : goal.atoms) named = named || atom.object == b;
+    const bool in_door =
+        level == Level::kL1 && !geometry.region_is_room(geometry.region[grid.blocks[b]]);
+    if (named || in_door) tracked.push_back(b);
+  }
+  return tracked;
+}
 
 }  // namespace
 
@@ -292,8 +342,10 @@ std::unique_ptr<LevelMdp> make_level_mdp(std::shared_ptr<const DomainData> data,
   }
   const AbstractState state =
       level == Level::kL1 ? abstract_l1(data->geometry, grid) : abstract_l2(data->geometry, grid);
-  const StateKey key = encode(level == Level::kL1 ? data->region_bits : data->room_bits, state);
-  return std::make_unique<AbstractMdp>(data, level, goal, std::move(resolved), key, heuristic);
+  std::vector<int> tracked = tracked_blocks(data->geometry, level, resolved, grid);
+  auto mdp = std::make_unique<AbstractMdp>(data, level, goal, std::move(resolved), 0, heuristic);
+  mdp->track(std::move(tracked), state);
+  return mdp;
 }
 
 }  // namespace strata::cleanup

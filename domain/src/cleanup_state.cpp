@@ -72,25 +72,6 @@ GridState decode_grid(const DomainData& data, StateKey key) {
   return state;
 }
 
-StateKey encode(int bits_per_object, const AbstractState& state) {
-  StateKey key = static_cast<StateKey>(state.agent);
-  for (int b = 0; b < state.num_blocks; ++b) {
-    key |= static_cast<StateKey>(state.blocks[b]) << (bits_per_object * (b + 1));
-  }
-  return key;
-}
-
-AbstractState decode_abstract(int bits_per_object, int num_blocks, StateKey key) {
-  const StateKey mask = (StateKey{1} << bits_per_object) - 1;
-  AbstractState state;
-  state.agent = static_cast<int>(key & mask);
-  state.num_blocks = num_blocks;
-  for (int b = 0; b < num_blocks; ++b) {
-    state.blocks[b] = static_cast<int>((key >> (bits_per_object * (b + 1))) & mask);
-  }
-  return state;
-}
-
 GridState grid_state_of(const DomainData& data, const WorldState& state) {
   const Geometry& geometry = data.geometry;
   if (state.blocks.size() != data.map.blocks.size()) {

@@ -54,8 +54,6 @@ void init_key_layout(DomainData* data);
 
 StateKey encode(const DomainData& data, const GridState& state);
 GridState decode_grid(const DomainData& data, StateKey key);
-StateKey encode(int bits_per_object, const AbstractState& state);
-AbstractState decode_abstract(int bits_per_object, int num_blocks, StateKey key);
 
 /// Throws std::invalid_argument when the state does not fit the map (block count, cells).
 GridState grid_state_of(const DomainData& data, const WorldState& state);

@@ -49,6 +49,7 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
     problem.goal = grounded_goal;
     problem.start = state;
     problem.cancelled = options.cancelled;
+    problem.with_trace = plans == 0;  // the report keeps the first plan's trace only
     const auto plan_start = std::chrono::steady_clock::now();
     Plan plan = planner.plan(problem);
     report.plan_ms += milliseconds_since(plan_start);

@@ -24,6 +24,7 @@ struct PlanningProblem {
   Goal goal;  ///< grounded (room ids), at its level
   WorldState start;
   std::function<bool()> cancelled;  ///< optional; polled, a true result stops planning
+  bool with_trace = false;          ///< fill Plan::trace (strings built during planning)
 };
 
 struct PlanStep {
@@ -45,7 +46,7 @@ struct Plan {
   /// kNoPlanInBudget when it stopped first (detail gives the budget used and its limit).
   Failure failure;
   std::vector<PlanStep> steps;
-  std::vector<std::string> trace;  ///< human-readable subtask trace (AMDP)
+  std::vector<std::string> trace;  ///< human-readable trace, when the problem asked for it
   PlanStats stats;
 };
 

@@ -25,8 +25,12 @@ struct Region {
 
 /// The Cleanup World hierarchy (spec cleanup-domain.md).
 ///
-/// - L0 keys pack the agent cell, facing and every block cell; L1 keys each object's region
-///   (rooms first, then doors); L2 keys each object's room.
+/// - L0 keys pack the agent cell, facing and every block cell; L1 keys each tracked object's
+///   region (rooms first, then doors); L2 keys each tracked object's room.
+/// - Tracked objects of an L1/L2 MDP: the agent and the blocks its goal names, and at L1 any
+///   block standing in a door. The other blocks keep their start regions and get no actions, so
+///   abstract states stay small in maps with many blocks; L0 still moves around (or pushes)
+///   every block cell by cell, and state_name() lists the tracked objects only.
 /// - L2 abstraction of objects standing in a door: the agent counts as in the connected room it
 ///   faces (else the first connected room by index); a block counts as in the agent's L2 room
 ///   when that room is connected to the door (else the first connected room).

@@ -5,6 +5,10 @@
 namespace strata::amdp {
 namespace {
 
+// Jointly, 2 blocks and the agent in 36 rooms take ~17k L2 states; 3 blocks in 16 rooms
+// already exceed a million, where one object at a time takes a few hundred each.
+constexpr double kDefaultMaxJointStates = 100'000;
+
 std::string level_suffix(int level) {
   return "_l" + std::to_string(level);
 }
@@ -51,6 +55,13 @@ ParameterSchema AmdpParams::schema() {
       ParameterSpec::integer("max_abstract_states",
                              "states one exact L1/L2 search may expand before it gives up",
                              2'000'000, 1.0, 1e9),
+      ParameterSpec::integer("max_joint_states",
+                             "a command naming several objects (a conjunction) is first searched "
+                             "jointly at its level with at most this many states; beyond, it is "
+                             "planned one object at a time (the blocks in the goal's order, then "
+                             "the agent), each with only that object in the abstract state; 0: "
+                             "always jointly (exact abstract_solver only)",
+                             kDefaultMaxJointStates, 0.0, 1e9),
   };
   // The paper's settings: rollout depths L0 100, L1 200, L2 50; at most 2000 rollouts at L1;
   // 80k Bellman backups split 30/65/5 % over L0/L1/L2 (24k/52k/4k). A budget only matters when
@@ -86,6 +97,7 @@ AmdpParams AmdpParams::read(const ParameterValues& values) {
   params.max_abstract_actions = static_cast<int>(values.get_int("max_abstract_actions"));
   params.exact_abstract_levels = values.get_string("abstract_solver") == "exact";
   params.max_abstract_states = values.get_int("max_abstract_states");
+  params.max_joint_states = values.get_int("max_joint_states");
   for (int level = 0; level < kNumLevels; ++level) {
     SolveLimits& limits = params.level_limits[level];
     limits.max_depth = static_cast<int>(values.get_int("max_depth" + level_suffix(level)));

@@ -1,5 +1,6 @@
 #include "strata_amdp/amdp_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <memory>
@@ -59,6 +60,10 @@ class AmdpPlanner::Run {
     }
     if (hierarchy_.holds(goal, state_)) return true;
 
+    // A command about several objects is searched jointly only up to max_joint_states.
+    const std::int64_t joint_limit = planner_.params_.max_joint_states;
+    const bool may_split = depth == 0 && joint_limit > 0 &&
+                           planner_.params_.exact_abstract_levels && objects_of(goal).size() > 1;
     std::unique_ptr<LevelMdp> mdp;
     std::unique_ptr<MdpPolicy> policy;
     for (int taken = 0;; ++taken) {
@@ -71,7 +76,8 @@ class AmdpPlanner::Run {
       StateKey key = mdp ? mdp->key_of(state_) : 0;
       // Plan (again) when the true state left the part of the abstract MDP already solved.
       if (!mdp || policy->lower(key) <= 0.0) {
-        if (!solve(level, goal, depth, &mdp, &policy)) return false;
+        const std::int64_t limit = may_split ? joint_limit : planner_.params_.max_abstract_states;
+        if (!solve(level, goal, depth, &mdp, &policy, true, limit)) return false;
         key = mdp->initial_state();
         if (mdp->is_terminal(key)) {
           // The abstraction says the goal holds but the world does not: L2 counts an object on
@@ -79,6 +85,7 @@ class AmdpPlanner::Run {
           return achieve(static_cast<Level>(static_cast<int>(level) - 1), goal, depth);
         }
         if (policy->lower(key) <= 0.0) {
+          if (may_split && policy->stopped_on_limit()) return achieve_object_by_object(level, goal);
           return fail_without_path(level, goal, *mdp, *policy, key);
         }
       }
@@ -88,8 +95,7 @@ class AmdpPlanner::Run {
                     "no applicable " + to_string(level) + " action in " + mdp->state_name(key));
       }
       const Goal subgoal = hierarchy_.subtask_goal(*mdp, key, action);
-      plan_.trace.push_back(std::string(2 * depth, ' ') + to_string(level) + " " +
-                            mdp->action_name(action));
+      note(depth, [&] { return to_string(level) + " " + mdp->action_name(action); });
       if (!achieve(static_cast<Level>(static_cast<int>(level) - 1), subgoal, depth + 1)) {
         return false;
       }
@@ -100,6 +106,61 @@ class AmdpPlanner::Run {
                                                 " unchanged");
       }
     }
+  }
+
+  // The objects a goal's atoms are about, in the order they are named; the agent last.
+  static std::vector<std::string> objects_of(const Goal& goal) {
+    std::vector<std::string> objects;
+    std::string agent;
+    for (const GoalAtom& atom : goal.atoms) {
+      const bool about_agent = atom.predicate == Predicate::kAgentInRoom ||
+                               atom.predicate == Predicate::kAgentInRegion ||
+                               atom.predicate == Predicate::kGoDirection;
+      if (about_agent) {
+        agent = atom.object.empty() ? "agent" : atom.object;
+      } else if (std::find(objects.begin(), objects.end(), atom.object) == objects.end()) {
+        objects.push_back(atom.object);
+      }
+    }
+    if (!agent.empty()) objects.push_back(agent);
+    return objects;
+  }
+
+  // A conjunction too large to search jointly: each object's atoms are planned top-down on
+  // their own (so the abstract states hold that object and the agent only), the blocks in the
+  // goal's order and the agent last, until the whole goal holds. Rounds repeat the objects a
+  // later object's plan moved again; as many rounds as objects, then it gives up.
+  bool achieve_object_by_object(Level level, const Goal& goal) {
+    const std::vector<std::string> objects = objects_of(goal);
+    std::vector<Goal> parts;
+    for (const std::string& object : objects) {
+      Goal part{goal.level, {}};
+      for (const GoalAtom& atom : goal.atoms) {
+        if (objects_of(Goal{goal.level, {atom}}).front() == object) part.atoms.push_back(atom);
+      }
+      parts.push_back(std::move(part));
+    }
+    for (std::size_t round = 0; round < parts.size(); ++round) {
+      for (const Goal& part : parts) {
+        if (hierarchy_.holds(part, state_)) continue;
+        note(0, [&] { return to_string(level) + " one object at a time: " + label_of(part); });
+        if (!achieve(level, part, 0)) return false;
+      }
+      if (hierarchy_.holds(goal, state_)) return true;
+    }
+    return fail(FailureKind::kNoPlanInBudget,
+                "planning " + to_string(goal) + " one object at a time (more than " +
+                    std::to_string(planner_.params_.max_joint_states) +
+                    " joint states, max_joint_states): each object's plan moved another again "
+                    "in " +
+                    std::to_string(parts.size()) + " rounds");
+  }
+
+  // A trace line, built only when the caller wants the trace.
+  template <typename MakeLine>
+  void note(int depth, const MakeLine& make_line) {
+    if (!problem_.with_trace) return;
+    plan_.trace.push_back(std::string(2 * depth, ' ') + make_line());
   }
 
   Plan finish(std::chrono::steady_clock::time_point started) {
@@ -115,8 +176,9 @@ class AmdpPlanner::Run {
 
  private:
   // Solves `goal` at `level`; depth 0 is the command itself, deeper ones are subtasks.
+  // `max_states` bounds an exact abstract search (0: max_abstract_states).
   bool solve(Level level, const Goal& goal, int depth, std::unique_ptr<LevelMdp>* mdp,
-             std::unique_ptr<MdpPolicy>* policy, bool bounded = true) {
+             std::unique_ptr<MdpPolicy>* policy, bool bounded = true, std::int64_t max_states = 0) {
     if (problem_.cancelled && problem_.cancelled())
       return fail(FailureKind::kPreempted, "cancelled");
     std::unique_ptr<LevelMdp> fresh_mdp =
@@ -125,7 +187,8 @@ class AmdpPlanner::Run {
             : hierarchy_.make_mdp(level, goal, state_, planner_.params_.heuristic);
     std::unique_ptr<MdpPolicy> fresh_policy;
     if (level != Level::kL0 && planner_.params_.exact_abstract_levels) {
-      fresh_policy = solve_deterministic_exactly(*fresh_mdp, planner_.params_.max_abstract_states);
+      fresh_policy = solve_deterministic_exactly(
+          *fresh_mdp, max_states > 0 ? max_states : planner_.params_.max_abstract_states);
     }
     if (!fresh_policy) {
       fresh_policy = planner_.solver_->solve(*fresh_mdp, planner_.params_.solve_limits(level));
@@ -158,8 +221,11 @@ class AmdpPlanner::Run {
         const bool may_retry = bounded && depth > 0 && planner_.params_.end_subtasks_outside &&
                                plan_.steps.size() == first_step;
         if (may_retry && !policy->stopped_on_limit()) {
-          plan_.trace.push_back(std::string(2 * depth, ' ') + "L0 " + label_of(goal) +
-                                ": blocked inside its abstract state, planned over the level");
+          note(depth, [&] {
+            return "L0 " + label_of(goal) +
+                   ": blocked inside its abstract state, planned over "
+                   "the level";
+          });
           return achieve_with_primitives(goal, depth, false);
         }
         return fail_without_path(Level::kL0, goal, *mdp, *policy, key);
@@ -181,8 +247,10 @@ class AmdpPlanner::Run {
                                                      "abstract state; it ended at " +
                                                      mdp->state_name(key));
     }
-    plan_.trace.push_back(std::string(2 * depth, ' ') + "L0 " + label_of(goal) + ": " +
-                          std::to_string(plan_.steps.size() - first_step) + " primitives");
+    note(depth, [&] {
+      return "L0 " + label_of(goal) + ": " + std::to_string(plan_.steps.size() - first_step) +
+             " primitives";
+    });
     return true;
   }
 

@@ -1,6 +1,7 @@
 // Issue 14: planning in generated buildings of 36 and 100 rooms. AMDP reaches every agent and
 // every single-block goal to every room, no longer than BASE where BASE (flat BRTDP on its
-// default budget) finishes on the sampled goals, and a two-block conjunction in 36 rooms.
+// default budget) finishes on the sampled goals; conjunctions of the agent and two or three
+// blocks; goals that leave other blocks out of the abstract states still move around them.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -63,6 +64,107 @@ TEST(BuildingPlanning, AmdpReachesEveryRoomWithTheAgentAndTheChairIn36Rooms) {
 
 TEST(BuildingPlanning, AmdpReachesEveryRoomWithTheAgentAndTheChairIn100Rooms) {
   expect_every_room_reached(10, 10, 33);
+}
+
+// The agent and every block (the other blocks untracked at L1/L2) to every `every`-th room.
+TEST(BuildingPlanning, InAThreeBlockBuildingEachObjectAloneReachesTheSampledRooms) {
+  BuildingOptions options;
+  options.rows = 6;
+  options.cols = 6;
+  options.blocks = 3;
+#if defined(__SANITIZE_ADDRESS__)
+  const int every = 7;  // sanitizer build: ~10x slower; the release build plans every room
+#else
+  const int every = 1;
+#endif
+  PlanningWorld world(building_world_yaml(options), "building");
+  const WorldMap& map = world.config().map;
+  const auto amdp = world.planner("amdp");
+  int reached = 0;
+  for (std::size_t room = 0; room < map.rooms.size(); room += every) {
+    std::vector<std::string> objects{map.agent.name};
+    for (const BlockSpec& block : map.blocks) objects.push_back(block.name);
+    for (const std::string& object : objects) {
+      const Goal goal = region_goal({{object, map.rooms[room].name}}, map);
+      SCOPED_TRACE(to_string(goal));
+      const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+      ASSERT_TRUE(plan.solved) << to_string(plan.failure.kind) << ": " << plan.failure.detail;
+      EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
+      ++reached;
+    }
+  }
+  std::cout << "36 rooms, 3 blocks: " << reached << " single-object goals reached\n";
+}
+
+// A block the goal does not name stands in the door the shortest way would take: the plan
+// goes round it or pushes it, replays exactly, and stays close to the breadth-first optimum.
+TEST(BuildingPlanning, ABlockTheGoalDoesNotNameIsStillAnObstacleOnTheGrid) {
+  BuildingOptions options;
+  options.rows = 3;
+  options.cols = 3;
+  options.blocks = 2;
+  PlanningWorld world(building_world_yaml(options), "building");
+  const WorldMap& map = world.config().map;
+  WorldState start = world.start();
+  // door0 is in room0's east wall, at (5, 2); block1 starts in room1, just beyond it.
+  ASSERT_EQ(map.doors[0].bounds.left, kBuildingRoomCells + 1);
+  start.blocks[1] = BlockState{map.doors[0].bounds.left, map.doors[0].bounds.top};
+  ASSERT_EQ(world.hierarchy().region_of(start.blocks[1].x, start.blocks[1].y),
+            (Region{Region::Kind::kDoor, 0}));
+  const auto amdp = world.planner("amdp");
+  for (const std::string& object : {map.agent.name, map.blocks[0].name}) {
+    const Goal goal = region_goal({{object, map.rooms[1].name}}, map);
+    SCOPED_TRACE(to_string(goal));
+    const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, start, {}});
+    ASSERT_TRUE(plan.solved) << to_string(plan.failure.kind) << ": " << plan.failure.detail;
+    EXPECT_EQ(check_plan(world.hierarchy(), goal, start, plan), "");
+    const int optimal = shortest_plan_length(world.hierarchy(), goal, start);
+    ASSERT_GT(optimal, 0);
+    EXPECT_LE(static_cast<double>(plan.steps.size()), 1.5 * optimal) << "optimum " << optimal;
+  }
+}
+
+// The bench's conjunctions: the agent and block0 to the far room, block b to the b-th room
+// before it; and all blocks with the agent into one room.
+std::vector<Goal> conjunctions(const WorldMap& map) {
+  const std::size_t rooms = map.rooms.size();
+  std::vector<std::pair<std::string, std::string>> spread{{map.agent.name, map.rooms.back().name}};
+  std::vector<std::pair<std::string, std::string>> together{
+      {map.agent.name, map.rooms[rooms / 2].name}};
+  for (std::size_t b = 0; b < map.blocks.size(); ++b) {
+    spread.emplace_back(map.blocks[b].name, map.rooms[rooms - 1 - b].name);
+    together.emplace_back(map.blocks[b].name, map.rooms[rooms / 2].name);
+  }
+  return {region_goal(spread, map), region_goal(together, map)};
+}
+
+void expect_conjunctions_reached(int side, int blocks) {
+  BuildingOptions options;
+  options.rows = side;
+  options.cols = side;
+  options.blocks = blocks;
+  PlanningWorld world(building_world_yaml(options), "building");
+  const auto amdp = world.planner("amdp");
+  for (const Goal& goal : conjunctions(world.config().map)) {
+    SCOPED_TRACE(to_string(goal));
+    const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+    ASSERT_TRUE(plan.solved) << to_string(plan.failure.kind) << ": " << plan.failure.detail;
+    EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
+    std::cout << side * side << " rooms, " << blocks << " blocks: " << plan.steps.size()
+              << " steps in " << plan.stats.plan_ms << " ms\n";
+  }
+}
+
+TEST(BuildingPlanning, ThreeBlockConjunctionsAreReachedIn36Rooms) {
+  expect_conjunctions_reached(6, 3);
+}
+
+TEST(BuildingPlanning, ThreeBlockConjunctionsAreReachedIn100Rooms) {
+  expect_conjunctions_reached(10, 3);
+}
+
+TEST(BuildingPlanning, TwoBlockConjunctionsAreReachedIn100Rooms) {
+  expect_conjunctions_reached(10, 2);
 }
 
 TEST(BuildingPlanning, ATwoBlockConjunctionIsReachedIn36Rooms) {

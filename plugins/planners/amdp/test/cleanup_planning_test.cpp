@@ -49,7 +49,8 @@ TEST(CleanupPlanning, AmdpTakesTheBlockToTheGreenRoomInTwelveStepsThroughTheHier
   const Goal goal = world.bind(Level::kL2, "blockInRegion block0 roomIsGreen");
   ASSERT_EQ(goal.atoms.front().region, "room1");
   const auto amdp = world.planner("amdp");
-  const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+  const Plan plan =
+      amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}, /*with_trace=*/true});
   ASSERT_TRUE(plan.solved) << plan.failure.detail;
   EXPECT_EQ(plan.steps.size(), 12u);
   EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
@@ -93,11 +94,28 @@ TEST(CleanupPlanning, AnL0GoalIsPlannedAtL0Only) {
   PlanningWorld world("cleanup.yaml");
   const Goal goal = world.bind(Level::kL0, "agentInRoom agent0 roomIsRed");
   const auto amdp = world.planner("amdp");
-  const Plan plan = amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+  const Plan plan =
+      amdp->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}, /*with_trace=*/true});
   ASSERT_TRUE(plan.solved) << plan.failure.detail;
   EXPECT_EQ(plan.stats.subtasks, 1);
   ASSERT_EQ(plan.trace.size(), 1u);
   EXPECT_EQ(plan.trace.front().rfind("L0 ", 0), 0u) << plan.trace.front();
+}
+
+TEST(CleanupPlanning, TheTraceIsBuiltOnlyWhenAskedFor) {
+  PlanningWorld world("cleanup.yaml");
+  const Goal goal = world.bind(Level::kL2, "blockInRegion block0 roomIsGreen");
+  for (const std::string id : {"amdp", "base"}) {
+    SCOPED_TRACE(id);
+    const Plan plan =
+        world.planner(id)->plan(PlanningProblem{&world.hierarchy(), goal, world.start(), {}});
+    ASSERT_TRUE(plan.solved) << plan.failure.detail;
+    EXPECT_TRUE(plan.trace.empty()) << testing::PrintToString(plan.trace);
+    const Plan traced = world.planner(id)->plan(
+        PlanningProblem{&world.hierarchy(), goal, world.start(), {}, /*with_trace=*/true});
+    EXPECT_FALSE(traced.trace.empty());
+    EXPECT_EQ(traced.steps.size(), plan.steps.size());
+  }
 }
 
 TEST(CleanupPlanning, HeuristicSavesBackupsAndBothAreMuchCheaperThanFlat) {

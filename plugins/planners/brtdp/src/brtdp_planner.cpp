@@ -59,13 +59,15 @@ Plan BrtdpPlanner::plan(const PlanningProblem& problem) {
     plan.stats.bellman_updates = policy->bellman_updates();
     plan.stats.rollouts = policy->rollouts();
     plan.stats.subtasks = 1;
-    std::ostringstream summary;
-    summary << "L0 brtdp " << to_string(problem.goal) << ": " << describe(policy->stop_reason())
-            << ", " << policy->rollouts() << " rollouts, " << policy->bellman_updates()
-            << " backups, " << policy->states_seen() << " states, V0 in ["
-            << policy->lower(mdp->initial_state()) << ", " << policy->upper(mdp->initial_state())
-            << "]";
-    plan.trace.push_back(summary.str());
+    if (problem.with_trace) {
+      std::ostringstream summary;
+      summary << "L0 brtdp " << to_string(problem.goal) << ": " << describe(policy->stop_reason())
+              << ", " << policy->rollouts() << " rollouts, " << policy->bellman_updates()
+              << " backups, " << policy->states_seen() << " states, V0 in ["
+              << policy->lower(mdp->initial_state()) << ", " << policy->upper(mdp->initial_state())
+              << "]";
+      plan.trace.push_back(summary.str());
+    }
 
     // Follow the greedy lower-bound policy through the model, taking the most likely outcome.
     StateKey state = mdp->initial_state();

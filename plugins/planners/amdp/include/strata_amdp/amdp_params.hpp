@@ -27,6 +27,9 @@ struct AmdpParams {
   /// solver's budgets; falls back to the subtask solver on a level that is not deterministic.
   bool exact_abstract_levels = true;
   std::int64_t max_abstract_states = 2'000'000;
+  /// A command naming several objects is first solved jointly at its level with at most this
+  /// many exact-search states; beyond, it is planned one object at a time. 0 = always jointly.
+  std::int64_t max_joint_states = 0;
   /// Per-level limits of a subtask solve, index = level.
   std::array<SolveLimits, kNumLevels> level_limits{};
 
