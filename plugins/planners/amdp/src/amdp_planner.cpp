@@ -5,6 +5,7 @@
 #include <exception>
 #include <memory>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "strata/stopwatch.hpp"
 #include "strata_amdp/exact_solver.hpp"
@@ -66,6 +67,7 @@ class AmdpPlanner::Run {
                            planner_.params_.exact_abstract_levels && objects_of(goal).size() > 1;
     std::unique_ptr<LevelMdp> mdp;
     std::unique_ptr<MdpPolicy> policy;
+    std::unordered_set<StateKey> visited;  // abstract states acted in since the last solve
     for (int taken = 0;; ++taken) {
       if (taken >= max_abstract_actions_) {
         return fail(FailureKind::kNoPlanInBudget, "planning " + to_string(goal) + " at " +
@@ -78,6 +80,7 @@ class AmdpPlanner::Run {
       if (!mdp || policy->lower(key) <= 0.0) {
         const std::int64_t limit = may_split ? joint_limit : planner_.params_.max_abstract_states;
         if (!solve(level, goal, depth, &mdp, &policy, true, limit)) return false;
+        visited.clear();
         key = mdp->initial_state();
         if (mdp->is_terminal(key)) {
           // The abstraction says the goal holds but the world does not: L2 counts an object on
@@ -100,10 +103,22 @@ class AmdpPlanner::Run {
         return false;
       }
       if (hierarchy_.holds(goal, state_)) return true;
-      if (mdp->key_of(state_) == key) {
+      const StateKey reached = mdp->key_of(state_);
+      if (reached == key) {
         return fail(FailureKind::kInternal, to_string(level) + " " + mdp->action_name(action) +
                                                 " left the abstract state " + mdp->state_name(key) +
                                                 " unchanged");
+      }
+      visited.insert(key);
+      if (visited.count(reached) > 0) {
+        // Back where this level already acted: its model hides what goes wrong on the grid
+        // (e.g. a block pushed into a room stops the next one in the door). The rest is
+        // planned on the grid, over the whole level.
+        note(depth, [&] {
+          return to_string(level) + " back in " + mdp->state_name(reached) +
+                 ": the rest planned at L0 over the level";
+        });
+        return achieve_with_primitives(goal, depth, false);
       }
     }
   }
@@ -128,32 +143,22 @@ class AmdpPlanner::Run {
 
   // A conjunction too large to search jointly: each object's atoms are planned top-down on
   // their own (so the abstract states hold that object and the agent only), the blocks in the
-  // goal's order and the agent last, until the whole goal holds. Rounds repeat the objects a
-  // later object's plan moved again; as many rounds as objects, then it gives up.
+  // goal's order and the agent last. When a later object's plan undid an earlier one (e.g. the
+  // agent, entering a room, pulled the last block back into the door), the rest is planned on
+  // the grid, over the whole level, from where the objects now are.
   bool achieve_object_by_object(Level level, const Goal& goal) {
-    const std::vector<std::string> objects = objects_of(goal);
-    std::vector<Goal> parts;
-    for (const std::string& object : objects) {
+    for (const std::string& object : objects_of(goal)) {
       Goal part{goal.level, {}};
       for (const GoalAtom& atom : goal.atoms) {
         if (objects_of(Goal{goal.level, {atom}}).front() == object) part.atoms.push_back(atom);
       }
-      parts.push_back(std::move(part));
+      if (hierarchy_.holds(part, state_)) continue;
+      note(0, [&] { return to_string(level) + " one object at a time: " + label_of(part); });
+      if (!achieve(level, part, 0)) return false;
     }
-    for (std::size_t round = 0; round < parts.size(); ++round) {
-      for (const Goal& part : parts) {
-        if (hierarchy_.holds(part, state_)) continue;
-        note(0, [&] { return to_string(level) + " one object at a time: " + label_of(part); });
-        if (!achieve(level, part, 0)) return false;
-      }
-      if (hierarchy_.holds(goal, state_)) return true;
-    }
-    return fail(FailureKind::kNoPlanInBudget,
-                "planning " + to_string(goal) + " one object at a time (more than " +
-                    std::to_string(planner_.params_.max_joint_states) +
-                    " joint states, max_joint_states): each object's plan moved another again "
-                    "in " +
-                    std::to_string(parts.size()) + " rounds");
+    if (hierarchy_.holds(goal, state_)) return true;
+    note(0, [&] { return to_string(level) + " one object undid another: the rest planned at L0"; });
+    return achieve_with_primitives(goal, 0, false);
   }
 
   // A trace line, built only when the caller wants the trace.
