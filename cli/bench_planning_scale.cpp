@@ -1,15 +1,14 @@
 // `strata bench planning --scale`: plans far agent, block and conjunctive goals (and, with one
 // block, the agent and the block to every room) in buildings of 4..400 rooms with AMDP and
-// BASE; prints time, backups, length and reached per goal, the log-log growth slope of each
-// planner's time in the number of rooms, and a PNG chart of time against rooms.
+// BASE. The report (floors, slopes, chart) is in bench_planning_scale_report.cpp.
 #include "bench_planning_scale.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <fstream>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "strata/domain/cleanup_domain.hpp"
@@ -24,20 +23,6 @@
 namespace strata::cli {
 namespace {
 
-struct ScaleResult {
-  int rooms = 0;
-  int blocks = 0;
-  std::string kind;  // agent_far, block_far, conjunction, agent_room, block_room
-  std::string planner;
-  std::string goal;
-  double ms = 0.0;
-  std::int64_t backups = 0;
-  int steps = 0;
-  bool reached = false;
-  int lower_bound = -1;  // agent goals: breadth-first steps on the grid ignoring blocks
-  std::string failure;
-};
-
 GoalAtom region_atom(const WorldMap& map, const std::string& object, const std::string& room) {
   GoalAtom atom;
   atom.predicate = object == map.agent.name ? Predicate::kAgentInRegion : Predicate::kBlockInRegion;
@@ -46,17 +31,16 @@ GoalAtom region_atom(const WorldMap& map, const std::string& object, const std::
   return atom;
 }
 
-// Fewest moves of the agent alone into `room` (blocks ignored: a lower bound on any plan).
-int walking_distance(const CleanupHierarchy& hierarchy, const WorldState& start, int room) {
+// Breadth-first moves from (x, y) to every cell, walls only (blocks ignored); -1 = unreachable.
+std::vector<int> walking_distances(const CleanupHierarchy& hierarchy, int x0, int y0) {
   const WorldMap& map = hierarchy.map();
   std::vector<int> distance(static_cast<std::size_t>(map.width * map.height), -1);
-  std::deque<std::pair<int, int>> frontier{{start.agent.x, start.agent.y}};
-  distance[start.agent.y * map.width + start.agent.x] = 0;
+  std::deque<std::pair<int, int>> frontier{{x0, y0}};
+  distance[y0 * map.width + x0] = 0;
   while (!frontier.empty()) {
     const auto [x, y] = frontier.front();
     frontier.pop_front();
     const int here = distance[y * map.width + x];
-    if (hierarchy.room_of(x, y) == room) return here;
     const int dx[4] = {0, 0, 1, -1};
     const int dy[4] = {1, -1, 0, 0};
     for (int d = 0; d < 4; ++d) {
@@ -67,7 +51,52 @@ int walking_distance(const CleanupHierarchy& hierarchy, const WorldState& start,
       frontier.emplace_back(nx, ny);
     }
   }
-  return -1;
+  return distance;
+}
+
+// The fewest of `distance` over the cells of `room`, -1 if none is reachable.
+int distance_to_room(const CleanupHierarchy& hierarchy, const std::vector<int>& distance,
+                     int room) {
+  const WorldMap& map = hierarchy.map();
+  int best = -1;
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      const int d = distance[y * map.width + x];
+      if (d >= 0 && hierarchy.room_of(x, y) == room && (best < 0 || d < best)) best = d;
+    }
+  }
+  return best;
+}
+
+// The bounds of ScaleResult::bound for the agent and for block 0, per room.
+struct LengthBounds {
+  std::vector<int> agent;
+  std::vector<int> block;
+};
+
+LengthBounds length_bounds(const CleanupHierarchy& hierarchy, const WorldState& start) {
+  const WorldMap& map = hierarchy.map();
+  const std::vector<int> from_agent = walking_distances(hierarchy, start.agent.x, start.agent.y);
+  const BlockState& block = start.blocks.front();
+  const std::vector<int> from_block = walking_distances(hierarchy, block.x, block.y);
+  // The block moves one cell per primitive at most, and only once the agent stands next to it.
+  int to_block = -1;
+  const int dx[4] = {0, 0, 1, -1};
+  const int dy[4] = {1, -1, 0, 0};
+  for (int d = 0; d < 4; ++d) {
+    const int x = block.x + dx[d];
+    const int y = block.y + dy[d];
+    if (hierarchy.is_wall(x, y)) continue;
+    const int steps = from_agent[y * map.width + x];
+    if (steps >= 0 && (to_block < 0 || steps < to_block)) to_block = steps;
+  }
+  LengthBounds bounds;
+  for (int room = 0; room < static_cast<int>(map.rooms.size()); ++room) {
+    bounds.agent.push_back(distance_to_room(hierarchy, from_agent, room));
+    const int block_steps = distance_to_room(hierarchy, from_block, room);
+    bounds.block.push_back(block_steps < 0 || to_block < 0 ? -1 : to_block + block_steps);
+  }
+  return bounds;
 }
 
 class ScaleBench {
@@ -118,12 +147,14 @@ class ScaleBench {
       if (with_base) run(hierarchy, start, *base, "base", kind, goal, rooms, blocks);
     }
     if (!every_room) return;
+    const LengthBounds bounds = length_bounds(hierarchy, start);
     for (int room = 0; room < rooms; ++room) {
       for (const std::string& object : {map.agent.name, map.blocks[0].name}) {
         const Goal goal{Level::kL2, {region_atom(map, object, map.rooms[room].name)}};
-        const std::string kind = object == map.agent.name ? "agent_room" : "block_room";
-        ScaleResult& result = run(hierarchy, start, *amdp, "amdp", kind, goal, rooms, blocks);
-        if (object == map.agent.name) result.lower_bound = walking_distance(hierarchy, start, room);
+        const bool agent = object == map.agent.name;
+        ScaleResult& result = run(hierarchy, start, *amdp, "amdp",
+                                  agent ? "agent_room" : "block_room", goal, rooms, blocks);
+        result.bound = agent ? bounds.agent[room] : bounds.block[room];
       }
     }
   }
@@ -165,28 +196,15 @@ class ScaleBench {
   std::vector<ScaleResult> results_;
 };
 
-// Least-squares slope of log(time) on log(rooms).
-double log_log_slope(const std::vector<std::pair<double, double>>& rooms_and_ms) {
-  if (rooms_and_ms.size() < 2) return std::nan("");
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& [rooms, ms] : rooms_and_ms) {
-    const double x = std::log(rooms);
-    const double y = std::log(std::max(ms, 1e-6));
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-  }
-  const double n = static_cast<double>(rooms_and_ms.size());
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 std::vector<int> parse_room_counts(const std::string& text) {
   std::vector<int> sides;
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
-    const int rooms = std::atoi(item.c_str());
+    const bool digits =
+        !item.empty() && item.size() < 4 &&
+        std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; });
+    const int rooms = digits ? std::stoi(item) : -1;
     const int side = static_cast<int>(std::lround(std::sqrt(rooms)));
     if (rooms < 1 || side * side != rooms || side > 20) {
       throw UsageError{"--rooms takes square room counts up to 400 (4,16,...), not '" + item + "'"};
@@ -196,9 +214,24 @@ std::vector<int> parse_room_counts(const std::string& text) {
   return sides;
 }
 
+// The 1-minute load average, or -1 where /proc/loadavg is missing.
+double load_average() {
+  std::ifstream file("/proc/loadavg");
+  double load = -1.0;
+  file >> load;
+  return file ? load : -1.0;
+}
+
 }  // namespace
 
 int run_bench_planning_scale(const Arguments& arguments) {
+  for (const char* flag : {"--base-trials", "--corpus", "--only"}) {
+    if (arguments.has(flag)) {
+      throw UsageError{std::string(flag) +
+                       " is for a world file's attested goals; --scale plans its own goals in "
+                       "generated buildings"};
+    }
+  }
   const std::vector<int> sides = parse_room_counts(arguments.value("--rooms", "4,16,36,64,100"));
   const long long trials = arguments.integer("--trials", 5);
   if (trials < 1) throw UsageError{"--trials must be at least 1"};
@@ -206,112 +239,33 @@ int run_bench_planning_scale(const Arguments& arguments) {
   if (max_blocks < 1 || max_blocks > 3) throw UsageError{"--blocks must be 1, 2 or 3"};
   const std::string png_file = arguments.value("--png");
   if (!png_file.empty() && !box_plot_available()) throw UsageError{"--png needs OpenCV"};
-  const bool cpu_clock = arguments.value("--clock", "wall") == "cpu";
+  const long long base_rooms = arguments.integer("--base-rooms", 100);
+  if (base_rooms < 0) throw UsageError{"--base-rooms must be 0 (never) or more"};
+  const std::string clock = arguments.value("--clock", "wall");
+  if (clock != "wall" && clock != "cpu")
+    throw UsageError{"--clock must be wall or cpu, not '" + clock + "'"};
 
-  ScaleBench bench(static_cast<int>(trials), cpu_clock);
+  ScaleReport report;
+  report.cpu_clock = clock == "cpu";
+  report.load_before = load_average();
+  ScaleBench bench(static_cast<int>(trials), report.cpu_clock);
   for (const int side : sides) {
-    const bool base_affordable = side * side <= 100;
+    const bool base_affordable = side * side <= base_rooms;
     for (int blocks = 1; blocks <= max_blocks; ++blocks) {
       std::cerr << "planning in " << side * side << " rooms, " << blocks << " block(s)\n";
       bench.measure_building(side, blocks, blocks == 1, base_affordable);
     }
   }
-  const std::vector<ScaleResult>& results = bench.results();
-
-  // Per size: AMDP's p50/p90 over the every-room goals, its length over the walking bound.
-  std::map<int, std::vector<double>> amdp_times;
-  std::map<int, std::vector<double>> base_times;
-  std::map<int, std::pair<double, int>> length_ratio;
-  std::map<int, int> amdp_missed;
-  for (const ScaleResult& r : results) {
-    if (r.planner == "amdp" && r.blocks == 1) {
-      amdp_times[r.rooms].push_back(r.ms);
-      if (!r.reached) ++amdp_missed[r.rooms];
-      if (r.reached && r.lower_bound > 0) {
-        length_ratio[r.rooms].first += static_cast<double>(r.steps) / r.lower_bound;
-        ++length_ratio[r.rooms].second;
-      }
-    }
-    if (r.planner == "base" && r.blocks == 1 && r.kind == "agent_far" && r.reached) {
-      base_times[r.rooms].push_back(r.ms);
-    }
-  }
-  std::vector<std::pair<double, double>> amdp_growth;
-  std::vector<std::pair<double, double>> base_growth;
-  for (const auto& [rooms, times] : amdp_times) amdp_growth.emplace_back(rooms, median(times));
-  for (const auto& [rooms, times] : base_times) base_growth.emplace_back(rooms, median(times));
-  const double amdp_slope = log_log_slope(amdp_growth);
-  const double base_slope = log_log_slope(base_growth);
-
+  report.load_after = load_average();
+  report.results = bench.results();
   if (arguments.has("--json")) {
-    nlohmann::json out;
-    for (const ScaleResult& r : results) {
-      out["results"].push_back({{"rooms", r.rooms},
-                                {"blocks", r.blocks},
-                                {"kind", r.kind},
-                                {"planner", r.planner},
-                                {"goal", r.goal},
-                                {"ms", r.ms},
-                                {"backups", r.backups},
-                                {"steps", r.steps},
-                                {"reached", r.reached},
-                                {"walking_bound", r.lower_bound},
-                                {"failure", r.failure}});
-    }
-    for (const auto& [rooms, times] : amdp_times) {
-      out["summary"][std::to_string(rooms)] = {
-          {"amdp_p50_ms", percentile(times, 50)},
-          {"amdp_p90_ms", percentile(times, 90)},
-          {"amdp_missed", amdp_missed[rooms]},
-          {"length_over_walking_bound", length_ratio[rooms].second > 0
-                                            ? length_ratio[rooms].first / length_ratio[rooms].second
-                                            : 0.0}};
-    }
-    out["amdp_log_log_slope"] = amdp_slope;
-    out["base_log_log_slope"] = base_slope;
-    std::cout << out.dump(2) << "\n";
+    print_scale_report_json(report);
   } else {
-    std::printf("%6s %6s %-12s %-5s %10s %10s %6s %-7s %s\n", "rooms", "blocks", "goal", "plan",
-                "ms", "backups", "steps", "reached", "failure");
-    for (const ScaleResult& r : results) {
-      if (r.kind == "agent_room" || r.kind == "block_room") continue;
-      std::printf("%6d %6d %-12s %-5s %10.3f %10lld %6d %-7s %s\n", r.rooms, r.blocks,
-                  r.kind.c_str(), r.planner.c_str(), r.ms, static_cast<long long>(r.backups),
-                  r.steps, r.reached ? "yes" : "NO", r.failure.c_str());
-    }
-    std::printf("\nevery agent and block goal to every room, 1 block (AMDP):\n");
-    std::printf("%6s %8s %10s %10s %8s %s\n", "rooms", "goals", "p50 ms", "p90 ms", "missed",
-                "length / walking bound (mean)");
-    for (const auto& [rooms, times] : amdp_times) {
-      const auto& [sum, count] = length_ratio[rooms];
-      std::printf("%6d %8zu %10.3f %10.3f %8d %.3f\n", rooms, times.size(), percentile(times, 50),
-                  percentile(times, 90), amdp_missed[rooms], count > 0 ? sum / count : 0.0);
-    }
-    std::printf(
-        "\nlog-log slope of time in rooms: AMDP %.2f (median over every-room goals), "
-        "BASE %.2f (agent to the far room)\n",
-        amdp_slope, base_slope);
+    print_scale_report(report);
   }
-  if (!png_file.empty()) {
-    std::vector<BoxPlotSeries> series;
-    for (const auto& [rooms, times] : amdp_times) {
-      series.push_back({"AMDP " + std::to_string(rooms), times});
-    }
-    for (const auto& [rooms, times] : base_times) {
-      series.push_back({"BASE " + std::to_string(rooms), times});
-    }
-    BoxPlotOptions options;
-    options.title = "plan time against rooms (" + std::string(cpu_clock ? "CPU" : "wall") + ")";
-    options.y_label = "ms (log scale)";
-    options.log_scale = true;
-    for (auto& s : series) {
-      for (double& v : s.values) v = std::max(v, 1e-4);
-    }
-    write_box_plot_png(png_file, series, options);
-    std::cerr << "chart: " << png_file << "\n";
-  }
+  if (!png_file.empty()) write_scale_chart(report, png_file);
   int missed = 0;
-  for (const ScaleResult& r : results) missed += (r.planner == "amdp" && !r.reached) ? 1 : 0;
+  for (const ScaleResult& r : report.results) missed += (r.planner == "amdp" && !r.reached) ? 1 : 0;
   return missed == 0 ? 0 : 1;
 }
 

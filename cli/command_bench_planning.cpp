@@ -47,13 +47,16 @@ const char* kUsage =
     "AMDP p90 <= 2 ms.\n"
     "\n"
     "usage: strata bench planning --scale [--rooms 4,16,36,64,100] [--blocks 1..3] [--trials N]\n"
-    "                             [--clock wall|cpu] [--json] [--png FILE]\n"
+    "                             [--base-rooms N] [--clock wall|cpu] [--json] [--png FILE]\n"
     "  Generated buildings (strata world building): far agent, block and conjunctive goals\n"
-    "  with AMDP and BASE (BASE up to 100 rooms), and with one block the agent and the block to\n"
-    "  every room with AMDP; the log-log slope of time in rooms; --png charts time per size.\n"
-    "  Floors: 100 rooms, 1 block: every goal reached, AMDP p90 <= 20 ms, length within 10 %\n"
-    "  of the walking bound on average; 36 rooms, 2 blocks: conjunction in <= 200 ms; AMDP\n"
-    "  slope <= 1.5 from 4 to 100 rooms.";
+    "  (the agent and 2 or 3 blocks) with AMDP and BASE (BASE up to --base-rooms, default\n"
+    "  100; 0: never; BASE takes seconds a goal from 16 rooms on), and with one\n"
+    "  block the agent and the chair to every room with AMDP; the log-log slope of time in\n"
+    "  rooms; the floors below with their measured values; --png: a log-log line chart of time\n"
+    "  against rooms, one line per planner and goal kind.\n"
+    "  Floors: 100 rooms, 1 block: every goal reached, AMDP p90 <= 20 ms, agent plans within\n"
+    "  10 % of the breadth-first optimum on average; 36 rooms, 2 blocks: conjunction in\n"
+    "  <= 200 ms; AMDP slope <= 1.5 from 4 to 100 rooms (BASE's printed beside it).";
 
 const std::vector<std::string> kPlannerIds = {"amdp", "nh", "base"};
 // Each trial lasts at least this long (a batch of identical plans), at most kMaxBatch plans.
@@ -152,6 +155,13 @@ struct PlanningBenchOptions {
 };
 
 PlanningBenchOptions parse_options(const Arguments& arguments) {
+  for (const char* flag : {"--rooms", "--blocks", "--base-rooms"}) {
+    if (arguments.has(flag)) {
+      throw UsageError{std::string(flag) +
+                       " belongs to --scale (generated buildings); a world file is benchmarked "
+                       "as it is (add --scale, without the world file)"};
+    }
+  }
   if (arguments.positionals().size() != 1) throw UsageError{"expected exactly one world file"};
   PlanningBenchOptions options;
   options.world = arguments.positionals()[0];
@@ -490,7 +500,7 @@ void print_summary(const PlanningRun& run) {
 int run_bench_planning(const std::vector<std::string>& args) {
   const Arguments arguments(args,
                             {"--trials", "--base-trials", "--corpus", "--png", "--only", "--clock",
-                             "--rooms", "--blocks"},
+                             "--rooms", "--blocks", "--base-rooms"},
                             {"--json", "--scale"});
   if (arguments.has("--scale")) {
     if (!arguments.positionals().empty())

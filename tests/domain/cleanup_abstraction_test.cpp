@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "domain_test_support.hpp"
+#include "strata/runtime/building_world.hpp"
 
 namespace strata {
 namespace {
@@ -310,6 +311,64 @@ TEST_F(CleanupAbstractionTest, FourRoomsAdjacencyAndL2Moves) {
   EXPECT_EQ(applicable_names(*l2, l2->initial_state()),
             (std::set<std::string>{"agentToRoom(room0)", "agentToRoom(room2)"}));
   EXPECT_EQ(l2->num_actions(), 4 + 2 * 4);
+}
+
+// States reachable from the initial state (terminal states counted, not expanded).
+std::size_t reachable_states(const LevelMdp& mdp) {
+  std::vector<StateKey> frontier{mdp.initial_state()};
+  std::set<StateKey> seen{mdp.initial_state()};
+  std::vector<int> actions;
+  std::vector<Outcome> outcomes;
+  for (std::size_t i = 0; i < frontier.size(); ++i) {
+    if (mdp.is_terminal(frontier[i])) continue;
+    mdp.applicable_actions(frontier[i], &actions);
+    for (const int action : actions) {
+      mdp.outcomes(frontier[i], action, &outcomes);
+      for (const Outcome& outcome : outcomes) {
+        if (seen.insert(outcome.next).second) frontier.push_back(outcome.next);
+      }
+    }
+  }
+  return seen.size();
+}
+
+// Issue 14 item 2: in a 16-room building with three blocks, an abstract MDP holds the agent
+// and the blocks its goal names (plus, at L1, any block standing in a door), not all of them.
+TEST(CleanupAbstractionScale, AbstractStatesHoldOnlyTheBlocksTheGoalNames) {
+  BuildingOptions options;
+  options.rows = 4;
+  options.cols = 4;
+  options.blocks = 3;
+  const WorldMap map = parse_world_config(building_world_yaml(options), "building", nullptr).map;
+  const CleanupHierarchy building(map, ActionSet::kCardinal);
+  const WorldState start = initial_state(map);
+  const auto agent_l2 = building.make_mdp(
+      Level::kL2, parse_goal("L2 agentInRegion agent0 room15"), start, Heuristic::kNone);
+  EXPECT_EQ(agent_l2->state_name(agent_l2->initial_state()), "agent0 in room0");
+  EXPECT_EQ(reachable_states(*agent_l2), 16u);  // the agent's room is the whole state
+  const auto agent_l1 = building.make_mdp(
+      Level::kL1, parse_goal("L2 agentInRegion agent0 room15"), start, Heuristic::kNone);
+  EXPECT_EQ(reachable_states(*agent_l1), map.rooms.size() + map.doors.size());
+  const auto block_l2 = building.make_mdp(
+      Level::kL2, parse_goal("L2 blockInRegion block1 room15"), start, Heuristic::kNone);
+  EXPECT_EQ(block_l2->state_name(block_l2->initial_state()), "agent0 in room0; block1 in room1");
+  EXPECT_GT(reachable_states(*block_l2), 16u);
+  EXPECT_LE(reachable_states(*block_l2), 16u * 16u);
+  const auto both_l2 = building.make_mdp(
+      Level::kL2, parse_goal("L2 blockInRegion block1 room15 blockInRegion block2 room14"), start,
+      Heuristic::kNone);
+  EXPECT_EQ(both_l2->state_name(both_l2->initial_state()),
+            "agent0 in room0; block1 in room1; block2 in room2");
+
+  // block0 moved into door0 (room0's east wall): at L1 it is in the way, so it is tracked.
+  WorldState blocked = start;
+  blocked.blocks[0] = BlockState{map.doors[0].bounds.left, map.doors[0].bounds.top};
+  const auto around_l1 = building.make_mdp(
+      Level::kL1, parse_goal("L2 agentInRegion agent0 room1"), blocked, Heuristic::kNone);
+  EXPECT_EQ(around_l1->state_name(around_l1->initial_state()), "agent0 in room0; block0 in door0");
+  const auto around_l2 = building.make_mdp(
+      Level::kL2, parse_goal("L2 agentInRegion agent0 room1"), blocked, Heuristic::kNone);
+  EXPECT_EQ(around_l2->state_name(around_l2->initial_state()), "agent0 in room0");
 }
 
 }  // namespace

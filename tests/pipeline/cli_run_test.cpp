@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "strata/evaluation/box_plot.hpp"
 #include "strata/plugin.hpp"
 #include "strata_testing/run_cli.hpp"
 
@@ -143,6 +144,55 @@ TEST(CliBenchPlanning, TimesEveryPlannerOnTheChosenClockWithTheOtherAlongside) {
       }
     }
   }
+}
+
+TEST(CliBenchPlanning, RoomsAndBlocksWithoutScaleAreAUsageError) {
+  for (const char* flag : {"--rooms 36", "--blocks 2"}) {
+    const Result result = strata::testing::run_command_line(
+        std::string(std::getenv("STRATA_CLI")) + " bench planning " + world("cleanup.yaml") + " " +
+        flag + " 2>&1");
+    EXPECT_EQ(result.status, 2) << flag << ": " << result.out;
+    EXPECT_NE(result.out.find("belongs to --scale"), std::string::npos)
+        << flag << ": " << result.out;
+  }
+  const Result other = strata::testing::run_command_line(std::string(std::getenv("STRATA_CLI")) +
+                                                         " bench planning --scale --only L2 2>&1");
+  EXPECT_EQ(other.status, 2) << other.out;
+}
+
+// Issue 14: the scale benchmark in its smallest building, with every block count: every goal
+// reached, the floors reported with their values, and the log-log line chart written.
+TEST(CliBenchPlanning, ScaleReachesTheConjunctionsOfThreeBlocksAndChartsTimeAgainstRooms) {
+  const fs::path png =
+      fs::temp_directory_path() / ("strata_bench_scale_" + std::to_string(::getpid()) + ".png");
+  // BASE left out: it takes seconds a conjunction even here (minutes under the sanitizers).
+  const Result result =
+      run("bench planning --scale --rooms 4,16 --blocks 3 --base-rooms 0 "
+          "--trials 1 --json" +
+          std::string(strata::box_plot_available() ? " --png " + png.string() : ""));
+  ASSERT_EQ(result.status, 0) << result.out;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  int conjunctions = 0;
+  for (const auto& r : json["results"]) {
+    if (r["planner"] != "amdp") continue;
+    EXPECT_TRUE(r["reached"].get<bool>()) << r.dump();
+    if (r["kind"] == "conjunction") ++conjunctions;
+  }
+  EXPECT_EQ(conjunctions, 4);  // 2 and 3 blocks in 4 and 16 rooms
+  ASSERT_TRUE(json.contains("floors"));
+  bool slope_listed = false;
+  for (const auto& floor : json["floors"]) {
+    if (floor["name"].get<std::string>().find("slope") != std::string::npos) slope_listed = true;
+    // 100-room floors are listed as not run here.
+    if (floor["name"].get<std::string>().rfind("100 rooms", 0) == 0) {
+      EXPECT_FALSE(floor["measured"].get<bool>()) << floor.dump();
+    }
+  }
+  EXPECT_TRUE(slope_listed);
+  if (!strata::box_plot_available()) return;
+  ASSERT_TRUE(fs::exists(png));
+  EXPECT_GT(fs::file_size(png), 5000u);
+  fs::remove(png);
 }
 
 TEST(CliPlugins, ListsTheBuiltInPlugins) {

@@ -5,8 +5,8 @@
 namespace strata::amdp {
 namespace {
 
-// Jointly, 2 blocks and the agent in 36 rooms take ~17k L2 states; 3 blocks in 16 rooms
-// already exceed a million, where one object at a time takes a few hundred each.
+// The agent and 2 blocks in 36 rooms have 36^3 = 46,656 L2 states, searched jointly in tens of
+// milliseconds; 3 blocks in 36 rooms have 1.7 M, where one object at a time needs 36^2 each.
 constexpr double kDefaultMaxJointStates = 100'000;
 
 std::string level_suffix(int level) {
