@@ -161,10 +161,10 @@ cv::Mat draw_chart(const std::vector<LineChartSeries>& series, const LineChartOp
     cv::putText(image, series[i].label, entry + cv::Point(40, 5), font, 0.45, black, 1,
                 cv::LINE_AA);
   }
-  cv::putText(image, options.title, {left, 30}, font, 0.6, black, 1, cv::LINE_AA);
+  cv::putText(image, options.title, {left + 140, 22}, font, 0.6, black, 1, cv::LINE_AA);
   cv::putText(image, options.x_label + (options.log_x ? " (log scale)" : ""),
               {left + plot_width / 2 - 60, options.height - 20}, font, 0.5, black, 1, cv::LINE_AA);
-  cv::putText(image, options.y_label + (options.log_y ? " (log scale)" : ""), {8, top - 12}, font,
+  cv::putText(image, options.y_label + (options.log_y ? " (log scale)" : ""), {8, top - 10}, font,
               0.45, black, 1, cv::LINE_AA);
   return image;
 }
