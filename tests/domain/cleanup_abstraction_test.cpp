@@ -342,15 +342,15 @@ TEST(CleanupAbstractionScale, AbstractStatesHoldOnlyTheBlocksTheGoalNames) {
   const WorldMap map = parse_world_config(building_world_yaml(options), "building", nullptr).map;
   const CleanupHierarchy building(map, ActionSet::kCardinal);
   const WorldState start = initial_state(map);
-  const auto agent_l2 = building.make_mdp(
-      Level::kL2, parse_goal("L2 agentInRegion agent0 room15"), start, Heuristic::kNone);
+  const auto agent_l2 = building.make_mdp(Level::kL2, parse_goal("L2 agentInRegion agent0 room15"),
+                                          start, Heuristic::kNone);
   EXPECT_EQ(agent_l2->state_name(agent_l2->initial_state()), "agent0 in room0");
   EXPECT_EQ(reachable_states(*agent_l2), 16u);  // the agent's room is the whole state
-  const auto agent_l1 = building.make_mdp(
-      Level::kL1, parse_goal("L2 agentInRegion agent0 room15"), start, Heuristic::kNone);
+  const auto agent_l1 = building.make_mdp(Level::kL1, parse_goal("L2 agentInRegion agent0 room15"),
+                                          start, Heuristic::kNone);
   EXPECT_EQ(reachable_states(*agent_l1), map.rooms.size() + map.doors.size());
-  const auto block_l2 = building.make_mdp(
-      Level::kL2, parse_goal("L2 blockInRegion block1 room15"), start, Heuristic::kNone);
+  const auto block_l2 = building.make_mdp(Level::kL2, parse_goal("L2 blockInRegion block1 room15"),
+                                          start, Heuristic::kNone);
   EXPECT_EQ(block_l2->state_name(block_l2->initial_state()), "agent0 in room0; block1 in room1");
   EXPECT_GT(reachable_states(*block_l2), 16u);
   EXPECT_LE(reachable_states(*block_l2), 16u * 16u);
@@ -363,11 +363,11 @@ TEST(CleanupAbstractionScale, AbstractStatesHoldOnlyTheBlocksTheGoalNames) {
   // block0 moved into door0 (room0's east wall): at L1 it is in the way, so it is tracked.
   WorldState blocked = start;
   blocked.blocks[0] = BlockState{map.doors[0].bounds.left, map.doors[0].bounds.top};
-  const auto around_l1 = building.make_mdp(
-      Level::kL1, parse_goal("L2 agentInRegion agent0 room1"), blocked, Heuristic::kNone);
+  const auto around_l1 = building.make_mdp(Level::kL1, parse_goal("L2 agentInRegion agent0 room1"),
+                                           blocked, Heuristic::kNone);
   EXPECT_EQ(around_l1->state_name(around_l1->initial_state()), "agent0 in room0; block0 in door0");
-  const auto around_l2 = building.make_mdp(
-      Level::kL2, parse_goal("L2 agentInRegion agent0 room1"), blocked, Heuristic::kNone);
+  const auto around_l2 = building.make_mdp(Level::kL2, parse_goal("L2 agentInRegion agent0 room1"),
+                                           blocked, Heuristic::kNone);
   EXPECT_EQ(around_l2->state_name(around_l2->initial_state()), "agent0 in room0");
 }
 
