@@ -3,9 +3,10 @@
 name: cleanup_large
 grid: {width: 17, height: 17, cell_size_m: 0.3048}
 # also_called: the corpus's workers saw the red room drawn pink and the blue room purple
-# (401 "pink room" and 181 "purple room" commands, labelled roomIsRed and roomIsBlue).
+# (401 "pink room" and 181 "purple room" commands, labelled roomIsRed and roomIsBlue; 18 say
+# "orange room" for the red room).
 rooms:
-  - {name: room0, colour: red,   top: 8,  left: 0, bottom: 0, right: 16, also_called: [pink]}
+  - {name: room0, colour: red,   top: 8,  left: 0, bottom: 0, right: 16, also_called: [pink, orange]}
   - {name: room1, colour: green, top: 16, left: 0, bottom: 8, right: 8}
   - {name: room2, colour: blue,  top: 16, left: 8, bottom: 8, right: 16, also_called: [purple]}
 doors:

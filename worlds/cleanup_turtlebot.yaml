@@ -7,7 +7,7 @@ grid: {width: 9, height: 9, cell_size_m: 0.3048}
 # also_called: the corpus's workers saw the red room drawn pink and the blue room purple
 # (401 "pink room" and 181 "purple room" commands, labelled roomIsRed and roomIsBlue).
 rooms:            # top, left, bottom, right inclusive; boundary = walls; list order = room0, room1, ...
-  - {name: room0, colour: red,   top: 4, left: 0, bottom: 0, right: 8, also_called: [pink]}
+  - {name: room0, colour: red,   top: 4, left: 0, bottom: 0, right: 8, also_called: [pink, orange]}
   - {name: room1, colour: green, top: 8, left: 0, bottom: 4, right: 4}
   - {name: room2, colour: blue,  top: 8, left: 4, bottom: 4, right: 8, also_called: [purple]}
 doors:

@@ -59,7 +59,9 @@ struct ValidationItem {
 };
 
 // Grounds every item with top-1 and scores it (§2.5); `compare_level` is off for cross-level.
-// A refusal counts as a miss: the command was not executed.
+// A refusal counts as a miss: the command was not executed. A reading that is a sequence of
+// goals is scored by the goal it ends in: the corpus labels a multi-step command ("go to the red
+// room then push the chair into the blue room") with the goal its last step reaches.
 void score_items(const Grounder& grounder, const GroundingWorld& world,
                  const std::vector<ValidationItem>& items, bool compare_level, bool keep,
                  FoldResult* fold) {
@@ -69,9 +71,11 @@ void score_items(const Grounder& grounder, const GroundingWorld& world,
   for (const ValidationItem& item : items) {
     const GroundingResult result = grounder.ground(item.example->text, world, 1);
     const std::vector<GroundingHypothesis>& best = result.hypotheses;
+    const GroundedGoal last =
+        best.empty() ? GroundedGoal{} : goals_of(best.front()).back();
     const bool level_ok = !result.refused() && !best.empty() &&
-                          (!compare_level || best.front().level == item.example->level);
-    const bool reward_ok = level_ok && best.front().label == item.gold_label;
+                          (!compare_level || last.level == item.example->level);
+    const bool reward_ok = level_ok && last.label == item.gold_label;
     level_hits += level_ok ? 1 : 0;
     reward_hits += reward_ok ? 1 : 0;
     fold->outcomes.push_back(
@@ -84,8 +88,8 @@ void score_items(const Grounder& grounder, const GroundingWorld& world,
       prediction.text = item.example->text;
       prediction.gold_label = item.gold_label;
       if (!best.empty()) {
-        prediction.predicted_level = best.front().level;
-        prediction.predicted_label = best.front().label;
+        prediction.predicted_level = last.level;
+        prediction.predicted_label = last.label;
         prediction.probability = best.front().probability;
       }
       prediction.refused = result.refused();

@@ -14,7 +14,7 @@ GroundingWorld paper_grounding_world() {
   map.width = 9;
   map.height = 9;
   map.cell_size_m = 0.3048;
-  map.rooms = {RoomSpec{"room0", "red", Rect{4, 0, 0, 8}, {"pink"}},
+  map.rooms = {RoomSpec{"room0", "red", Rect{4, 0, 0, 8}, {"pink", "orange"}},
                RoomSpec{"room1", "green", Rect{8, 0, 4, 4}, {}},
                RoomSpec{"room2", "blue", Rect{8, 4, 4, 8}, {"purple"}}};
   map.doors = {DoorSpec{"door0", Rect{4, 6, 4, 6}, false},

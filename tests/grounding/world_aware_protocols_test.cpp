@@ -101,7 +101,7 @@ TEST(WorldAwareProtocols, RecolouringUsesOnlyColoursTheCorpusNeverUses) {
   }
   const GroundingWorld world = recoloured_world(paper_grounding_world());
   EXPECT_EQ(world.map.rooms[0].colour, "magenta");
-  EXPECT_EQ(world.map.rooms[0].also_called, std::vector<std::string>{"lilac"});
+  EXPECT_EQ(world.map.rooms[0].also_called, (std::vector<std::string>{"lilac", "amber"}));
 }
 
 }  // namespace

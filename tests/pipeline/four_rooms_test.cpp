@@ -66,10 +66,8 @@ TEST_F(FourRooms, TakeTheYellowBasketMovesTheBasketNotTheChair) {
   EXPECT_EQ(end.blocks[0], start.blocks[0]) << "the red chair moved";
 }
 
-// Disabled until the lifted grounder reads sequences: its first version grounds this command to
-// its first goal only (the SDK, the session, --json and DDS carry sequences already: see
-// Session.SequenceRunsEachGoalInOrderAtItsOwnLevel). Enable by dropping DISABLED_.
-TEST_F(FourRooms, DISABLED_GoToTheRedRoomThenNorthTwiceIsASequence) {
+// A natural-language sequence: three goals, each at its own level, executed in order.
+TEST_F(FourRooms, GoToTheRedRoomThenNorthTwiceIsASequence) {
   const RunReport report = run("go to the red room and then go north twice");
   ASSERT_TRUE(report.reached()) << report.failure();
   ASSERT_EQ(report.goals.size(), 3u);

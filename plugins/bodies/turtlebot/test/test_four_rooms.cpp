@@ -63,9 +63,8 @@ TEST(TurtlebotFourRooms, YellowRoomBasketAndAbsentPurpleRoom) {
             std::optional<int>(1));
 }
 
-// Disabled until the lifted grounder reads sequences (its first version returns the first goal
-// only); the runtime executes them (see the grid's Session.SequenceRunsEachGoalInOrder...).
-TEST(TurtlebotFourRooms, DISABLED_RedRoomThenNorthTwice) {
+// The sequence on the TurtleBot: the red room, then two cells north of where it got there.
+TEST(TurtlebotFourRooms, RedRoomThenNorthTwice) {
   if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
   const std::unique_ptr<Session> session = open_four_rooms();
   const CleanupHierarchy& hierarchy = session->hierarchy();

@@ -1,11 +1,11 @@
 // The lifted grounder's reading of a command in a world: refusal, the network's lifted
 // structure substituted with the world's rooms and blocks, and goal sequences.
 #include <algorithm>
-#include <map>
 #include <optional>
 
 #include "strata/goal_grammar.hpp"
 #include "strata/text.hpp"
+#include "strata_lifted/discourse.hpp"
 #include "strata_lifted/lifted_grounder.hpp"
 
 namespace strata::lifted {
@@ -14,75 +14,91 @@ namespace {
 
 // Grounding reads at most this many tokens before cutting to the model's max length.
 constexpr std::size_t kMaxGroundTokens = 4096;
-// A segment of a sequence counts when its best reading is at least this probable.
-constexpr double kSegmentConfidence = 0.25;
+// A clause of a sequence counts when its best reading is at least this probable.
+constexpr double kClauseConfidence = 0.25;
 constexpr int kMaxRepeats = 10;
-// Longer commands, or moves told in more words, are routes narrated step by step.
-constexpr std::size_t kMaxSegments = 3;
-constexpr std::size_t kMaxMoveTokens = 5;
-
-struct Scored {
-  double probability = 0.0;
-  int level = 0;
-  int move = -1;          ///< 0..3 for a move, else -1
-  int agent_region = -1;  ///< index into the level's grammar regions, -1 = no agent atom
-  int block = -1;         ///< index into the world's blocks, -1 = no block atom
-  int block_region = -1;
-};
+// More clauses than this are routes narrated step by step, read as one goal.
+constexpr std::size_t kMaxClauses = 4;
 
 const char* const kMoves[4] = {"goNorth", "goSouth", "goEast", "goWest"};
 
-bool is_connector(const std::vector<std::string>& tokens, std::size_t i, std::size_t* width) {
-  const std::string& word = tokens[i];
-  const auto next_is = [&](const char* text) {
-    return i + 1 < tokens.size() && tokens[i + 1] == text;
-  };
-  *width = 1;
-  if (word == "then" || word == "afterwards" || word == "finally" || word == "lastly") return true;
-  if (word == "after" && next_is("that")) {
-    *width = 2;
-    return true;
-  }
-  if (word == "and" && next_is("then")) {
-    *width = 2;
-    return true;
-  }
-  return false;
+bool same_goal(const LiftedReading& a, const LiftedReading& b) {
+  return a.move == b.move && a.agent_region == b.agent_region && a.block == b.block &&
+         (a.block < 0 || a.block_region == b.block_region);
 }
 
-std::vector<std::vector<std::string>> segments_of(const std::vector<std::string>& tokens) {
-  std::vector<std::vector<std::string>> segments(1);
-  for (std::size_t i = 0; i < tokens.size();) {
-    std::size_t width = 1;
-    if (is_connector(tokens, i, &width)) {
-      if (!segments.back().empty()) segments.emplace_back();
-      i += width;
+// The one goal a sequence ends in, as the corpus labels its multi-step commands: a block goal
+// replaces the agent goals before it (the agent moves on to do it) and an agent goal after a
+// block goal keeps the block where it was put. Nothing when it ends with a move or moves two
+// blocks (one block slot).
+std::optional<LiftedReading> end_goal(const std::vector<LiftedReading>& goals) {
+  LiftedReading end;
+  for (const LiftedReading& goal : goals) {
+    if (goal.move >= 0) {
+      end = goal;
       continue;
     }
-    segments.back().push_back(tokens[i++]);
-  }
-  if (segments.back().empty()) segments.pop_back();
-  return segments;
-}
-
-// "twice", "three times", "3 steps" (digits arrive as words): how often a move repeats.
-int repeats_in(const std::vector<std::string>& tokens) {
-  static const std::map<std::string, int> numbers = {
-      {"one", 1}, {"two", 2},   {"three", 3}, {"four", 4}, {"five", 5},
-      {"six", 6}, {"seven", 7}, {"eight", 8}, {"nine", 9}, {"ten", 10}};
-  for (std::size_t i = 0; i < tokens.size(); ++i) {
-    if (tokens[i] == "twice") return 2;
-    if (tokens[i] == "thrice") return 3;
-    const auto number = numbers.find(tokens[i]);
-    if (number != numbers.end() && i + 1 < tokens.size()) {
-      const std::string& unit = tokens[i + 1];
-      if (unit == "times" || unit == "steps" || unit == "step" || unit == "squares" ||
-          unit == "spaces" || unit == "cells") {
-        return std::min(number->second, kMaxRepeats);
-      }
+    if (end.move >= 0) end = LiftedReading{};
+    if (goal.block >= 0) {
+      if (end.block >= 0 && end.block != goal.block) return std::nullopt;
+      end.block = goal.block;
+      end.block_region = goal.block_region;
+      end.agent_region = goal.agent_region;
+    } else {
+      end.agent_region = goal.agent_region;
     }
   }
-  return 1;
+  if (end.move >= 0) return std::nullopt;
+  return end;
+}
+
+GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, double probability,
+                                  const WorldMap& map) {
+  std::vector<GroundedGoal> grounded;
+  for (const LiftedReading& goal : goals) {
+    GroundedGoal out{static_cast<Level>(goal.level), {}};
+    if (goal.move >= 0) {
+      out.label = kMoves[goal.move];
+    } else {
+      const GoalGrammar grammar = goal_grammar(map, out.level);
+      std::vector<std::string> block_regions(map.blocks.size());
+      if (goal.block >= 0) block_regions[goal.block] = grammar.regions[goal.block_region];
+      out.label = conjunction_label(
+          grammar, goal.agent_region >= 0 ? grammar.regions[goal.agent_region] : "", block_regions);
+    }
+    grounded.push_back(std::move(out));
+  }
+  GroundingHypothesis hypothesis;
+  hypothesis.level = grounded.front().level;
+  hypothesis.label = grounded.front().label;
+  hypothesis.then.assign(grounded.begin() + 1, grounded.end());
+  hypothesis.probability = std::clamp(probability, 0.0, 1.0);
+  return hypothesis;
+}
+
+// The doors a door reading means in a world whose door names do not transfer: those joining
+// the most rooms the command names, else those of the robot's room.
+std::vector<int> doors_meant(const LiftedText& lifted, const GroundingWorld& world) {
+  const std::vector<std::vector<int>> joined = door_rooms(world.map);
+  std::vector<int> touching(joined.size(), 0);
+  int most = 0;
+  for (std::size_t d = 0; d < joined.size(); ++d) {
+    for (const int room : joined[d]) {
+      if (std::find(lifted.slot_rooms.begin(), lifted.slot_rooms.end(), room) !=
+          lifted.slot_rooms.end())
+        ++touching[d];
+    }
+    most = std::max(most, touching[d]);
+  }
+  std::vector<int> doors;
+  const int here = room_at(world.map, world.state.agent.x, world.state.agent.y);
+  for (std::size_t d = 0; d < joined.size(); ++d) {
+    const bool meant = most > 0
+                           ? touching[d] == most
+                           : std::find(joined[d].begin(), joined[d].end(), here) != joined[d].end();
+    if (meant) doors.push_back(static_cast<int>(d));
+  }
+  return doors;
 }
 
 }  // namespace
@@ -104,83 +120,136 @@ std::string LiftedGrounder::refusal(const LiftedText& lifted, const WorldMap& ma
   return {};
 }
 
-std::vector<GroundingHypothesis> LiftedGrounder::readings(
-    const std::vector<std::string>& /*tokens*/, const LiftedText& lifted,
-    const GroundingWorld& world, int k) const {
+std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
+                                                 const std::array<nn::Matrix<float>, kHeads>& p,
+                                                 const int column, const GroundingWorld& world,
+                                                 const bool literals,
+                                                 const int preferred_block) const {
   const WorldMap& map = world.map;
-  const std::vector<int> ids = vocabulary_.ids(lifted.tokens);
-  const std::array<nn::Matrix<float>, kHeads> p = network_->predict({&ids}, max_length_);
-  // Mass of each world region (rooms in map order, then doors) from slots and literals.
-  const auto region_mass = [&](int head) {
+  // Mass of each world region (rooms in map order, then doors) from slots and literals, and
+  // whether more of it came from a literal than from a room the command names.
+  std::vector<int> meant_doors;
+  if (!literals) meant_doors = doors_meant(lifted, world);
+  const auto region_mass = [&](int head, std::vector<char>* literal) {
     std::vector<double> mass;
     for (std::size_t r = 0; r < map.rooms.size(); ++r) {
-      double total = 0.0;
+      double named = 0.0;
       for (std::size_t s = 0; s < lifted.slot_rooms.size() && s < kMaxSlots; ++s)
-        if (lifted.slot_rooms[s] == static_cast<int>(r)) total += p[head](static_cast<int>(s), 0);
-      if (const auto literal = regions_.literal_class(map.rooms[r].name))
-        total += p[head](*literal, 0);
-      mass.push_back(total);
+        if (lifted.slot_rooms[s] == static_cast<int>(r))
+          named += p[head](static_cast<int>(s), column);
+      double literal_mass = 0.0;
+      if (literals)
+        if (const auto c = regions_.literal_class(map.rooms[r].name))
+          literal_mass = p[head](*c, column);
+      mass.push_back(named + literal_mass);
+      literal->push_back(literal_mass > named ? 1 : 0);
     }
-    for (const DoorSpec& door : map.doors) {
-      const auto literal = regions_.literal_class(door.name);
-      mass.push_back(literal ? p[head](*literal, 0) : 0.0);
+    double door_total = 0.0;  // the network's mass on any door, for doors that do not transfer
+    for (const std::string& name : regions_.literals())
+      if (name.rfind("door", 0) == 0) door_total += p[head](*regions_.literal_class(name), column);
+    for (std::size_t d = 0; d < map.doors.size(); ++d) {
+      double door_mass = 0.0;
+      if (literals) {
+        if (const auto c = regions_.literal_class(map.doors[d].name))
+          door_mass = p[head](*c, column);
+      } else if (std::find(meant_doors.begin(), meant_doors.end(), static_cast<int>(d)) !=
+                 meant_doors.end()) {
+        door_mass = door_total / static_cast<double>(meant_doors.size());
+      }
+      mass.push_back(door_mass);
+      literal->push_back(literals ? 1 : 0);
     }
     return mass;
   };
-  const std::vector<double> agent_mass = region_mass(kAgentRegionHead);
-  const std::vector<double> block_mass = region_mass(kBlockRegionHead);
+  std::vector<char> agent_literal, block_literal;
+  const std::vector<double> agent_mass = region_mass(kAgentRegionHead, &agent_literal);
+  const std::vector<double> block_mass = region_mass(kBlockRegionHead, &block_literal);
   std::vector<int> candidates;
   for (const BlockMention& mention : lifted.blocks) {
     candidates = blocks_fitting(mention, map);
     if (!candidates.empty()) break;
   }
+  if (candidates.empty() && lifted.blocks.empty() && preferred_block >= 0)
+    candidates.push_back(preferred_block);
   if (candidates.empty())
     for (int b = 0; b < static_cast<int>(map.blocks.size()); ++b) candidates.push_back(b);
   const double block_share =
       candidates.empty() ? 0.0 : 1.0 / static_cast<double>(candidates.size());
 
-  std::vector<Scored> scored;
+  std::vector<LiftedReading> scored;
+  const auto add = [&](double probability, int level, int agent, int block, int block_region) {
+    const bool literal = (agent >= 0 && agent_literal[agent] != 0) ||
+                         (block >= 0 && block_literal[block_region] != 0);
+    scored.push_back({probability, level, -1, agent, block, block_region, literal});
+  };
   for (int level = 0; level < kNumLevels; ++level) {
-    const double p_level = p[kLevelHead](level, 0);
+    const double p_level = p[kLevelHead](level, column);
     if (level == 0) {
       for (int move = 0; move < 4; ++move)
-        scored.push_back({p_level * p[kTemplateHead](move, 0), 0, move});
+        scored.push_back({p_level * p[kTemplateHead](move, column), 0, move});
     }
     const int regions = static_cast<int>(map.rooms.size() + (level == 1 ? map.doors.size() : 0));
-    const double p_agent = p_level * p[kTemplateHead](kAgentOnly, 0);
-    const double p_block = p_level * p[kTemplateHead](kBlockOnly, 0) * block_share;
-    const double p_both = p_level * p[kTemplateHead](kAgentAndBlock, 0) * block_share;
-    for (int a = 0; a < regions; ++a) scored.push_back({p_agent * agent_mass[a], level, -1, a});
+    const double p_agent = p_level * p[kTemplateHead](kAgentOnly, column);
+    const double p_block = p_level * p[kTemplateHead](kBlockOnly, column) * block_share;
+    const double p_both = p_level * p[kTemplateHead](kAgentAndBlock, column) * block_share;
+    for (int a = 0; a < regions; ++a) add(p_agent * agent_mass[a], level, a, -1, -1);
     for (const int b : candidates) {
       for (int r = 0; r < regions; ++r) {
-        scored.push_back({p_block * block_mass[r], level, -1, -1, b, r});
+        add(p_block * block_mass[r], level, -1, b, r);
         for (int a = 0; a < regions; ++a)
-          scored.push_back({p_both * agent_mass[a] * block_mass[r], level, -1, a, b, r});
+          add(p_both * agent_mass[a] * block_mass[r], level, a, b, r);
       }
     }
   }
-  const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
-  std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count),
-                    scored.end(),
-                    [](const Scored& x, const Scored& y) { return x.probability > y.probability; });
-  std::vector<GroundingHypothesis> hypotheses;
-  for (std::size_t i = 0; i < count; ++i) {
-    const Scored& best = scored[i];
-    GroundingHypothesis hypothesis;
-    hypothesis.level = static_cast<Level>(best.level);
-    hypothesis.probability = std::clamp(best.probability, 0.0, 1.0);
-    if (best.move >= 0) {
-      hypothesis.label = kMoves[best.move];
-    } else {
-      const GoalGrammar grammar = goal_grammar(map, hypothesis.level);
-      std::vector<std::string> block_regions(map.blocks.size());
-      if (best.block >= 0) block_regions[best.block] = grammar.regions[best.block_region];
-      hypothesis.label = conjunction_label(
-          grammar, best.agent_region >= 0 ? grammar.regions[best.agent_region] : "", block_regions);
-    }
-    hypotheses.push_back(std::move(hypothesis));
+  // Where literal places do not transfer their mass is gone; the rest is the distribution.
+  if (!literals) {
+    double total = 0.0;
+    for (const LiftedReading& reading : scored) total += reading.probability;
+    if (total > 0.0)
+      for (LiftedReading& reading : scored) reading.probability /= total;
   }
-  return hypotheses;
+  return scored;
+}
+
+std::vector<LiftedReading> LiftedGrounder::sequence(
+    const std::vector<LiftedText>& clauses, const std::vector<std::vector<std::string>>& words,
+    const std::array<nn::Matrix<float>, kHeads>& p, const LiftedReading& whole,
+    const GroundingWorld& world, const bool literals) const {
+  std::vector<LiftedReading> goals;
+  bool moves = false;
+  double probability = 1.0;
+  int last_block = -1;
+  for (std::size_t c = 0; c < clauses.size(); ++c) {
+    const std::vector<LiftedReading> scored =
+        score(clauses[c], p, static_cast<int>(c) + 1, world, literals, last_block);
+    const auto best = std::max_element(scored.begin(), scored.end(),
+                                       [](const LiftedReading& x, const LiftedReading& y) {
+                                         return x.probability < y.probability;
+                                       });
+    if (best == scored.end() || best->probability < kClauseConfidence) return {};
+    probability *= best->probability;
+    const int repeats = best->move >= 0 ? repeats_in(words[c], kMaxRepeats) : 1;
+    moves = moves || best->move >= 0;
+    if (best->block >= 0) last_block = best->block;
+    for (int r = 0; r < repeats; ++r) goals.push_back(*best);
+  }
+  const std::optional<LiftedReading> end = end_goal(goals);
+  if (end && same_goal(*end, whole)) {
+    goals.back() = whole;  // the whole command's reading, at its level
+    goals.back().probability = whole.probability;
+    // A goal the sequence already ended in does not repeat.
+    while (goals.size() > 1 && same_goal(goals[goals.size() - 2], goals.back()) &&
+           goals[goals.size() - 2].level == goals.back().level)
+      goals.erase(goals.end() - 2);
+    if (goals.size() < 2) return {};
+    goals.front().probability = whole.probability;
+    return goals;
+  }
+  // A relative move cannot be folded into one goal; unless the whole command reads as a route
+  // told without naming its room, which the corpus grounds to where such routes led.
+  if (!moves || (whole.literal && whole.move < 0)) return {};
+  goals.front().probability = probability;
+  return goals;
 }
 
 GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWorld& world,
@@ -188,45 +257,59 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
   GroundingResult result;
   if (!trained() || k <= 0) return result;
   try {
-    const std::vector<std::string> tokens =
-        tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens);
+    const auto known = [this](const std::string& word) {
+      return vocabulary_.id(word) != nn::Vocabulary::kUnknown;
+    };
+    const std::vector<std::string> tokens = corrected(
+        tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens), world.map, lexicon_, known);
     if (tokens.empty()) return result;
     const LiftedText lifted = lift(tokens, world.map, lexicon_);
     result.refusal = refusal(lifted, world.map);
     if (result.refused()) return result;
-    result.hypotheses = readings(tokens, lifted, world, k);
-    // A sequence: confident segments, at least one a move and one a room goal (a move after
-    // reaching a room cannot be folded into one goal; the corpus's multi-step commands can).
-    const std::vector<std::vector<std::string>> segments = segments_of(tokens);
-    if (segments.size() < 2 || segments.size() > kMaxSegments) return result;
-    GroundingHypothesis sequence;
-    std::vector<GroundedGoal> goals;
-    double probability = 1.0;
-    bool moves = false;
-    bool rooms = false;
-    for (const std::vector<std::string>& segment : segments) {
-      const LiftedText segment_lifted = lift(segment, world.map, lexicon_);
-      const std::vector<GroundingHypothesis> best = readings(segment, segment_lifted, world, 1);
-      if (best.empty() || best[0].probability < kSegmentConfidence) return result;
-      const bool move = best[0].label.rfind("go", 0) == 0;
-      // A move is a short step of its own ("go north twice"); a goal names its room. Anything
-      // else is a route narrated in steps, which the corpus labels with one goal.
-      const bool mentions = !segment_lifted.slot_rooms.empty() || !segment_lifted.blocks.empty();
-      if (move ? (segment.size() > kMaxMoveTokens || mentions) : segment_lifted.slot_rooms.empty())
-        return result;
-      (move ? moves : rooms) = true;
-      probability *= best[0].probability;
-      const int repeats = move ? repeats_in(segment) : 1;
-      for (int r = 0; r < repeats; ++r) goals.push_back(GroundedGoal{best[0].level, best[0].label});
+    const bool literals = layout_signature(world) == training_layout_;
+    // The whole command and, when it has several clauses, each clause: one batch (column 0 is
+    // the whole command, column c + 1 clause c).
+    std::vector<std::vector<std::string>> clauses = clauses_of(text, kMaxGroundTokens);
+    if (clauses.size() < 2 || clauses.size() > kMaxClauses) clauses.clear();
+    std::vector<LiftedText> clause_lifted;
+    std::vector<std::vector<int>> ids = {vocabulary_.ids(lifted.tokens)};
+    for (std::vector<std::string>& clause : clauses) {
+      clause = corrected(clause, world.map, lexicon_, known);
+      clause_lifted.push_back(lift(clause, world.map, lexicon_));
+      ids.push_back(vocabulary_.ids(clause_lifted.back().tokens));
+      if (ids.back().empty()) {  // nothing left to read ("the red robot"): no sequence
+        clauses.clear();
+        clause_lifted.clear();
+        ids.resize(1);
+        break;
+      }
     }
-    if (!moves || !rooms) return result;
-    sequence.level = goals.front().level;
-    sequence.label = goals.front().label;
-    sequence.then.assign(goals.begin() + 1, goals.end());
-    sequence.probability = probability;
-    result.hypotheses.insert(result.hypotheses.begin(), sequence);
-    if (static_cast<int>(result.hypotheses.size()) > k)
-      result.hypotheses.resize(static_cast<std::size_t>(k));
+    std::vector<const std::vector<int>*> batch;
+    for (const std::vector<int>& sentence : ids) batch.push_back(&sentence);
+    const std::array<nn::Matrix<float>, kHeads> p = network_->predict(batch, max_length_);
+    std::vector<LiftedReading> scored = score(lifted, p, 0, world, literals, -1);
+    const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
+    std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count),
+                      scored.end(), [](const LiftedReading& x, const LiftedReading& y) {
+                        return x.probability > y.probability;
+                      });
+    for (std::size_t i = 0; i < count; ++i)
+      result.hypotheses.push_back(hypothesis_of({scored[i]}, scored[i].probability, world.map));
+    if (result.hypotheses.empty()) return result;
+
+    std::vector<LiftedReading> goals;
+    if (!clauses.empty())
+      goals = sequence(clause_lifted, clauses, p, scored.front(), world, literals);
+    if (goals.empty() && scored.front().move >= 0) {
+      const int repeats = repeats_in(tokens, kMaxRepeats);
+      if (repeats > 1) goals.assign(static_cast<std::size_t>(repeats), scored.front());
+    }
+    if (!goals.empty()) {
+      result.hypotheses.insert(result.hypotheses.begin(),
+                               hypothesis_of(goals, goals.front().probability, world.map));
+      if (static_cast<int>(result.hypotheses.size()) > k)
+        result.hypotheses.resize(static_cast<std::size_t>(k));
+    }
   } catch (const std::exception&) {
     return GroundingResult{};
   }

@@ -18,7 +18,7 @@ namespace strata::lifted {
 namespace {
 
 constexpr const char* kPluginName = "lifted";
-constexpr std::uint32_t kModelFormatVersion = 1;
+constexpr std::uint32_t kModelFormatVersion = 2;  // 2: the training layout
 
 ParameterSpec number_spec(const std::string& name, ParameterType type,
                           const std::string& description, double value, double minimum,
@@ -138,6 +138,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   RegionClasses regions;
   for (const RoomSpec& room : data.world.map.rooms) regions.add_literal(room.name);
   for (const DoorSpec& door : data.world.map.doors) regions.add_literal(door.name);
+  const std::string training_layout = layout_signature(data.world);
 
   std::vector<std::vector<std::string>> lifted_tokens;
   std::vector<std::array<int, kHeads>> targets;
@@ -202,6 +203,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   regions_ = std::move(regions);
   vocabulary_ = std::move(vocabulary);
   max_length_ = max_length;
+  training_layout_ = training_layout;
   network_ = std::move(network);
 }
 
@@ -218,6 +220,7 @@ void LiftedGrounder::save(const std::filesystem::path& file) const {
   lexicon_.write(&writer);
   writer.u64(regions_.literals().size());
   for (const std::string& name : regions_.literals()) writer.str(name);
+  writer.str(training_layout_);
   nn::write_parameters(&writer, network_->parameters());
   write_model_file(file, kPluginName, kModelFormatVersion, writer.bytes());
 }
@@ -250,6 +253,7 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
     if (literals > 4096) fail("implausible region count " + std::to_string(literals));
     RegionClasses regions;
     for (std::uint64_t i = 0; i < literals; ++i) regions.add_literal(reader.str());
+    std::string training_layout = reader.str();
     if (sizes.classes[0] != kNumLevels || sizes.classes[1] != kTemplates ||
         sizes.classes[2] != regions.size() || sizes.classes[3] != regions.size()) {
       fail("head sizes disagree with the levels, templates or regions");
@@ -270,6 +274,7 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
     regions_ = std::move(regions);
     vocabulary_ = std::move(vocabulary);
     max_length_ = max_length;
+    training_layout_ = std::move(training_layout);
     network_ = std::move(network);
   } catch (const ModelFileError& error) {
     const std::string message = error.what();

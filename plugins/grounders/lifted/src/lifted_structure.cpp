@@ -44,6 +44,41 @@ std::string region_name(const std::string& lifted_region, const WorldMap& map) {
   return {};
 }
 
+std::vector<std::vector<int>> door_rooms(const WorldMap& map) {
+  std::vector<std::vector<int>> joined;
+  for (const DoorSpec& door : map.doors) {
+    std::vector<int> rooms;
+    for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r) {
+      const Rect& bounds = map.rooms[r].bounds;
+      if (bounds.contains(door.bounds.left, door.bounds.bottom)) rooms.push_back(r);
+    }
+    joined.push_back(std::move(rooms));
+  }
+  return joined;
+}
+
+int room_at(const WorldMap& map, int x, int y) {
+  for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r)
+    if (map.rooms[r].bounds.strictly_contains(x, y)) return r;
+  for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r)
+    if (map.rooms[r].bounds.contains(x, y)) return r;
+  return -1;
+}
+
+std::string layout_signature(const GroundingWorld& world) {
+  const WorldMap& map = world.map;
+  std::string signature = "rooms";
+  for (const RoomSpec& room : map.rooms) signature += " " + room.name;
+  const std::vector<std::vector<int>> joined = door_rooms(map);
+  for (std::size_t d = 0; d < map.doors.size(); ++d) {
+    signature += "; " + map.doors[d].name + ":";
+    for (const int r : joined[d]) signature += " " + map.rooms[r].name;
+  }
+  const int agent_room = room_at(map, world.state.agent.x, world.state.agent.y);
+  signature += "; agent in " + (agent_room >= 0 ? map.rooms[agent_room].name : std::string("-"));
+  return signature;
+}
+
 std::optional<std::array<int, kHeads>> targets_of(const TrainingExample& example,
                                                   const LiftedText& text,
                                                   const GroundingWorld& world,

@@ -152,6 +152,75 @@ void Lexicon::read(BinaryReader* reader) {
   for (std::uint64_t i = 0; i < count; ++i) object_nouns_.insert(reader->str());
 }
 
+namespace {
+
+// Optimal string alignment distance of at most one edit.
+bool one_edit_apart(const std::string& a, const std::string& b) {
+  if (a == b) return false;
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  if (n == m) {
+    std::size_t first = 0;
+    while (a[first] == b[first]) ++first;
+    if (a.compare(first + 1, std::string::npos, b, first + 1, std::string::npos) == 0) return true;
+    return first + 1 < n && a[first] == b[first + 1] && a[first + 1] == b[first] &&
+           a.compare(first + 2, std::string::npos, b, first + 2, std::string::npos) == 0;
+  }
+  if (n + 1 != m && m + 1 != n) return false;
+  const std::string& shorter = n < m ? a : b;
+  const std::string& longer = n < m ? b : a;
+  std::size_t first = 0;
+  while (first < shorter.size() && shorter[first] == longer[first]) ++first;
+  return shorter.compare(first, std::string::npos, longer, first + 1, std::string::npos) == 0;
+}
+
+}  // namespace
+
+std::vector<std::string> corrected(const std::vector<std::string>& tokens, const WorldMap& map,
+                                   const Lexicon& lexicon,
+                                   const std::function<bool(const std::string&)>& known) {
+  std::vector<std::string> world_words;
+  for (const RoomSpec& room : map.rooms) {
+    world_words.push_back(lower(room.colour));
+    for (const std::string& other : room.also_called) world_words.push_back(lower(other));
+  }
+  for (const BlockSpec& block : map.blocks) {
+    world_words.push_back(lower(block.colour));
+    world_words.push_back(lower(block.shape));
+  }
+  // Beyond the world's words only the basic colour terms: a rare one ("lime", "teal") is too
+  // near to common words ("like", "tell") to correct to.
+  std::vector<std::string> general = {"black",  "white",  "green", "yellow", "brown",
+                                      "purple", "orange", "pink",  "blue",   "grey"};
+  general.insert(general.end(), lexicon.object_nouns().begin(), lexicon.object_nouns().end());
+  // Spellings of one colour: the world's own spelling wins.
+  static const std::map<std::string, std::string> variants = {{"gray", "grey"}, {"grey", "gray"}};
+  std::vector<std::string> out = tokens;
+  for (std::string& word : out) {
+    const auto variant = variants.find(word);
+    if (variant != variants.end() &&
+        std::find(world_words.begin(), world_words.end(), word) == world_words.end() &&
+        std::find(world_words.begin(), world_words.end(), variant->second) != world_words.end()) {
+      word = variant->second;
+      continue;
+    }
+    if (word.size() <= 3 || known(word) || lexicon.is_colour(word, map) ||
+        lexicon.is_object_noun(word, map))
+      continue;
+    for (const std::vector<std::string>* words : {&world_words, &general}) {
+      std::set<std::string> near;
+      for (const std::string& candidate : *words)
+        if (candidate.size() > 3 && one_edit_apart(word, candidate)) near.insert(candidate);
+      if (near.size() == 1) {
+        word = *near.begin();
+        break;
+      }
+      if (!near.empty()) break;  // ambiguous: keep the word
+    }
+  }
+  return out;
+}
+
 std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
   std::vector<int> rooms;
   for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r) {

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "strata/model_file.hpp"
 #include "strata/evaluation/corpus.hpp"
+#include "strata/model_file.hpp"
 #include "strata/runtime/world_config.hpp"
 
 namespace strata::lifted {
@@ -97,9 +97,37 @@ TEST(LiftedGrounder, AMoveAfterAGoalIsASequence) {
   EXPECT_EQ(goals[0].label, "agentInRegion agent0 roomIsRed");
   EXPECT_EQ(goals[1], (GroundedGoal{Level::kL0, "goNorth"}));
   EXPECT_EQ(goals[2], (GroundedGoal{Level::kL0, "goNorth"}));
-  // The corpus's own multi-step commands stay one goal.
-  EXPECT_TRUE(
-      best("go to the red room then push the chair to the blue room", four_rooms).then.empty());
+  // Two room goals are a sequence too; it ends in the goal the whole command reads as.
+  const std::vector<GroundedGoal> fetch =
+      goals_of(best("go to the red room then push the chair to the blue room", four_rooms));
+  ASSERT_EQ(fetch.size(), 2u);
+  EXPECT_EQ(fetch[0].label, "agentInRegion agent0 roomIsRed");
+  EXPECT_EQ(fetch[1].label, "blockInRegion block0 roomIsBlue");
+}
+
+TEST(LiftedGrounder, AGoalThenAnotherKeepsTheBlockWhereItWasPut) {
+  const std::vector<GroundedGoal> goals = goals_of(
+      best("First take the yellow basket to the red room. After that, go to the blue room.",
+           world("four_rooms")));
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_EQ(goals[0].label, "blockInRegion block1 roomIsRed");
+  EXPECT_EQ(goals[1].label, "agentInRegion agent0 roomIsBlue blockInRegion block1 roomIsRed");
+}
+
+TEST(LiftedGrounder, ARepeatedMoveIsOneGoalPerRepetition) {
+  const std::vector<GroundedGoal> goals = goals_of(best("go east twice", world("four_rooms")));
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_EQ(goals[0], (GroundedGoal{Level::kL0, "goEast"}));
+  EXPECT_EQ(goals[1], (GroundedGoal{Level::kL0, "goEast"}));
+  EXPECT_EQ(goals_of(best("go west", world("four_rooms"))).size(), 1u);
+}
+
+TEST(LiftedGrounder, ADoorIsTheOneJoiningTheRoomsTheCommandNames) {
+  // four_rooms' door3 joins the red and the yellow room; door names are not what transfers.
+  const GroundingHypothesis door =
+      best("go to the door between the red room and the yellow room", world("four_rooms"));
+  EXPECT_EQ(door.level, Level::kL1);
+  EXPECT_EQ(door.label, "agentInRegion agent0 door3");
 }
 
 TEST(LiftedGrounder, ProbabilitiesAreRankedAndBounded) {

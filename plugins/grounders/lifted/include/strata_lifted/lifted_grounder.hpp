@@ -3,7 +3,7 @@
 // colours, objects) to placeholders, predicts the goal's lifted structure with a GRU network
 // trained on the corpus, substitutes the world's own rooms and blocks back, and scores every
 // goal of the world's grammar that fits. Commands naming a room or object the world lacks are
-// refused with what exists; "X, then Y" commands with a relative move become goal sequences.
+// refused with what exists; "X, then Y" commands become goal sequences (see ground()).
 
 #include <cstdint>
 #include <memory>
@@ -31,6 +31,20 @@ struct LiftedOptions {
   double synthetic_fraction = 0.25;
 };
 
+/// One single-goal reading in a world: a level and either a move or an agent region and/or one
+/// block's region (indices into the level's goal-grammar regions and the world's blocks).
+struct LiftedReading {
+  double probability = 0.0;
+  int level = 0;
+  int move = -1;          ///< 0..3 = north, south, east, west; -1 = not a move
+  int agent_region = -1;  ///< -1 = no agent atom
+  int block = -1;         ///< -1 = no block atom
+  int block_region = -1;
+  /// A region came from the training world's literal classes (a route told without naming the
+  /// room), not from a room the command names.
+  bool literal = false;
+};
+
 class LiftedGrounder : public Grounder {
  public:
   static ParameterSchema parameter_schema();
@@ -40,13 +54,28 @@ class LiftedGrounder : public Grounder {
   bool trained() const override { return network_ != nullptr; }
   void save(const std::filesystem::path& file) const override;
   void load(const std::filesystem::path& file) override;
+  /// The readings of `text` in `world`. A command whose clauses are joined by connectives of
+  /// succession ("then", "after that", ...) is read clause by clause into a sequence of goals
+  /// when every clause is confidently a goal and the sequence either ends where the network's
+  /// reading of the whole command ends (its last goal is then that reading) or holds a relative
+  /// move no single goal can say; "go north twice" repeats its move.
   GroundingResult ground(std::string_view text, const GroundingWorld& world, int k) const override;
 
  private:
-  /// Every single-goal reading of already tokenised text, most probable first.
-  std::vector<GroundingHypothesis> readings(const std::vector<std::string>& tokens,
-                                            const LiftedText& lifted, const GroundingWorld& world,
-                                            int k) const;
+  /// Every single-goal reading of column `column` of the network's output `p` for `lifted`,
+  /// unsorted. `literals`: the training world's literal regions mean the same places here.
+  /// `preferred_block`: the block a clause without a block mention refers to (-1 = any).
+  std::vector<LiftedReading> score(const LiftedText& lifted,
+                                   const std::array<nn::Matrix<float>, kHeads>& p, int column,
+                                   const GroundingWorld& world, bool literals,
+                                   int preferred_block) const;
+  /// The goals of a multi-clause command (clause c lifted, its words, its network output in
+  /// column c + 1 of `p`), or empty when it reads better as the one goal `whole`.
+  std::vector<LiftedReading> sequence(const std::vector<LiftedText>& clauses,
+                                      const std::vector<std::vector<std::string>>& words,
+                                      const std::array<nn::Matrix<float>, kHeads>& p,
+                                      const LiftedReading& whole, const GroundingWorld& world,
+                                      bool literals) const;
   /// Why the command cannot be said in this world (an absent room or object), or empty.
   std::string refusal(const LiftedText& lifted, const WorldMap& map) const;
 
@@ -55,6 +84,7 @@ class LiftedGrounder : public Grounder {
   RegionClasses regions_;
   nn::Vocabulary vocabulary_;
   int max_length_ = 1;
+  std::string training_layout_;  ///< layout_signature() of the training world
   std::unique_ptr<LiftedNetwork<float>> network_;
 };
 

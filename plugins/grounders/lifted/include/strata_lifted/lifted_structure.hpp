@@ -46,6 +46,17 @@ std::optional<std::array<int, kHeads>> targets_of(const TrainingExample& example
                                                   const GroundingWorld& world,
                                                   const RegionClasses& regions);
 
+/// The rooms (indices into map.rooms) each door of `map` joins, in map order.
+std::vector<std::vector<int>> door_rooms(const WorldMap& map);
+
+/// The room the cell is inside (a door cell counts for the first room holding it), or -1.
+int room_at(const WorldMap& map, int x, int y);
+
+/// What a literal region of the training world ("room0", "door1": where a route told without
+/// naming a room led) depends on: the room names, the rooms each door joins and the room the
+/// robot stands in. Equal signatures mean the literals name the same places.
+std::string layout_signature(const GroundingWorld& world);
+
 /// A training world's region name for a lifted region ("roomIsRed" -> "room0"); empty if none.
 std::string region_name(const std::string& lifted_region, const WorldMap& map);
 

@@ -3,6 +3,7 @@
 // the lifted token sequence the network reads: room colours become mention slots (<r1>, <r2>,
 // ... in order of first mention), object nouns <obj>, their colour adjectives <objc>.
 
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -48,6 +49,15 @@ class Lexicon {
  private:
   std::set<std::string> object_nouns_;
 };
+
+/// `tokens` with each word the grounder does not know (`known` false, not a colour or object
+/// noun) that is one edit (insertion, deletion, substitution or swap of neighbours) from exactly
+/// one colour or object word replaced by it: "yelow" -> "yellow", "bleu" -> "blue"; "gray" is
+/// the world's "grey". Words of three letters or fewer are kept. The world's own colours and
+/// shapes are tried first, then the basic colour terms and the object nouns.
+std::vector<std::string> corrected(const std::vector<std::string>& tokens, const WorldMap& map,
+                                   const Lexicon& lexicon,
+                                   const std::function<bool(const std::string&)>& known);
 
 /// Finds the mentions of `tokens` in `map` and lifts them.
 LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,

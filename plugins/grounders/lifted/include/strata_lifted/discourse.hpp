@@ -1,0 +1,22 @@
+#pragma once
+// A command split into its clauses at general discourse connectives of succession ("then",
+// "and then", "after that", "afterwards", "finally", sentence ends), and the repetition a clause
+// asks for ("twice", "three times"). No knowledge of any world or corpus.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace strata::lifted {
+
+/// The clauses of raw text in order, each tokenised (normalised tokens, as the grounder reads
+/// them), without the connectives and without leading markers such as "first" or "and".
+/// A text without connectives is one clause.
+std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::size_t max_tokens);
+
+/// How often a clause asks its action to be done: "twice" 2, "three times" 3, "4 steps" 4
+/// (digits arrive as words), else 1; at most `max_repeats`.
+int repeats_in(const std::vector<std::string>& tokens, int max_repeats);
+
+}  // namespace strata::lifted

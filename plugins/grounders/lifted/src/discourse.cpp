@@ -1,0 +1,91 @@
+// Clauses and repetitions of a command (see discourse.hpp).
+#include "strata_lifted/discourse.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "strata/text.hpp"
+
+namespace strata::lifted {
+namespace {
+
+// Width of the connective of succession starting at tokens[i], 0 when there is none.
+std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i) {
+  const auto word = [&](std::size_t at) -> const std::string& {
+    static const std::string none;
+    return at < tokens.size() ? tokens[at] : none;
+  };
+  static const std::set<std::string> single = {"then",    "afterwards", "afterward",
+                                               "finally", "lastly",     "subsequently"};
+  if (single.count(word(i)) != 0) return 1;
+  if (word(i) == "after" && (word(i + 1) == "that" || word(i + 1) == "this" ||
+                             word(i + 1) == "which" || word(i + 1) == "it"))
+    return 2;
+  if (word(i) == "followed" && word(i + 1) == "by") return 2;
+  if (word(i) == "and" && connective_at(tokens, i + 1) != 0)
+    return 1 + connective_at(tokens, i + 1);
+  return 0;
+}
+
+// Words that only frame a clause ("first go ...", "... and", "please ...").
+bool is_framing_word(const std::string& word) {
+  static const std::set<std::string> words = {"first", "firstly", "and", "please", "now",
+                                              "next",  "also",    "so",  "second", "secondly"};
+  return words.count(word) != 0;
+}
+
+void trim_framing(std::vector<std::string>* clause) {
+  while (!clause->empty() && is_framing_word(clause->front())) clause->erase(clause->begin());
+  while (!clause->empty() && is_framing_word(clause->back())) clause->pop_back();
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::size_t max_tokens) {
+  std::vector<std::vector<std::string>> clauses;
+  std::size_t used = 0;
+  // Sentence ends separate clauses too; the tokenizer drops punctuation, so split first.
+  std::size_t begin = 0;
+  while (begin <= text.size() && used < max_tokens) {
+    std::size_t end = text.find_first_of(".;!?", begin);
+    if (end == std::string_view::npos) end = text.size();
+    const std::vector<std::string> tokens =
+        tokenize(text.substr(begin, end - begin), TokenizerMode::kNormalized, max_tokens - used);
+    used += tokens.size();
+    std::vector<std::string> clause;
+    for (std::size_t i = 0; i < tokens.size();) {
+      const std::size_t width = connective_at(tokens, i);
+      if (width == 0) {
+        clause.push_back(tokens[i++]);
+        continue;
+      }
+      trim_framing(&clause);
+      if (!clause.empty()) clauses.push_back(std::move(clause));
+      clause.clear();
+      i += width;
+    }
+    trim_framing(&clause);
+    if (!clause.empty()) clauses.push_back(std::move(clause));
+    begin = end + 1;
+  }
+  return clauses;
+}
+
+int repeats_in(const std::vector<std::string>& tokens, int max_repeats) {
+  static const std::map<std::string, int> numbers = {
+      {"one", 1}, {"two", 2},   {"three", 3}, {"four", 4}, {"five", 5},
+      {"six", 6}, {"seven", 7}, {"eight", 8}, {"nine", 9}, {"ten", 10}};
+  static const std::set<std::string> units = {"times",  "time",   "steps", "step",  "squares",
+                                              "square", "spaces", "space", "cells", "cell"};
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i] == "twice") return std::min(2, max_repeats);
+    if (tokens[i] == "thrice") return std::min(3, max_repeats);
+    const auto number = numbers.find(tokens[i]);
+    if (number != numbers.end() && i + 1 < tokens.size() && units.count(tokens[i + 1]) != 0)
+      return std::min(number->second, max_repeats);
+  }
+  return 1;
+}
+
+}  // namespace strata::lifted
