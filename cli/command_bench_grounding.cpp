@@ -2,6 +2,7 @@
 // wall time of the paper's full cross-validation; `--study`: the paper's planning-time study.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -18,20 +19,30 @@ namespace {
 
 const char* const kBenchGroundingUsage =
     "usage: strata bench grounding [--grounder NAME|all] [--corpus DIR] [--queries N]\n"
-    "                              [--params k=v,...] [--no-cv] [--json] [--quiet]\n"
+    "                              [--params k=v,...] [--clock wall|cpu] [--no-cv] [--json]\n"
+    "                              [--quiet]\n"
     "       strata bench grounding --study [--corpus DIR] [--limit N] [--png FILE] [--json]\n"
     "\n"
     "Per grounder (default ibm2): training time on the whole corpus, ground() latency p50 / p99\n"
     "over N queries (default 2000, the corpus commands in turn, top 5), and the wall time of\n"
     "one trial of the paper's 10-fold cross-validation (skip with --no-cv).\n"
+    "--clock cpu times each ground() call on the calling thread's CPU clock instead of the wall\n"
+    "clock: single-thread latency without the time other processes take the core away.\n"
     "--study: the paper's planning-time study: the commands Single-RNN grounds correctly under\n"
     "CV, planned with amdp, nh and base on worlds/cleanup.yaml and worlds/cleanup_large.yaml;\n"
     "time ratios, Wilcoxon signed-rank tests and a box plot (--png). --limit N uses every\n"
     "k-th correct command so that about N are planned (default 200; 0 = all).";
 
+// The calling thread's CPU time in ms.
+double thread_cpu_ms() {
+  timespec now{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
 nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Corpus& corpus,
                          const CvOrder& order, const std::string& params_flag, long long queries,
-                         bool with_cv, bool quiet) {
+                         bool with_cv, bool cpu_clock, bool quiet) {
   const PluginInfo info = loader->find(PluginKind::kGrounder, name);
   const std::map<std::string, ParameterValue> parameters = parse_parameter_list(info, params_flag);
   PluginPtr<Grounder> grounder =
@@ -55,12 +66,14 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
     const std::string& text =
         data.examples[static_cast<std::size_t>(query) % data.examples.size()].text;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start_ms = thread_cpu_ms();
     const std::vector<GroundingHypothesis> hypotheses = grounder->ground(text, world, 5).hypotheses;
-    latencies_ms.push_back(milliseconds_since(start));
+    latencies_ms.push_back(cpu_clock ? thread_cpu_ms() - cpu_start_ms : milliseconds_since(start));
     if (hypotheses.empty() && !text.empty())
       std::cerr << "warning: " << name << " returned nothing for '" << text << "'\n";
   }
   nlohmann::json json = {{"grounder", name},
+                         {"clock", cpu_clock ? "cpu" : "wall"},
                          {"parameters", describe_parameters(parameters)},
                          {"corpus_commands", corpus.size()},
                          {"train_s", train_ms / 1000.0},
@@ -87,9 +100,9 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
 }
 
 int run_bench_grounding(const std::vector<std::string>& args) {
-  const Arguments arguments(args,
-                            {"--grounder", "--corpus", "--queries", "--params", "--limit", "--png"},
-                            {"--no-cv", "--json", "--quiet", "--study"});
+  const Arguments arguments(
+      args, {"--grounder", "--corpus", "--queries", "--params", "--limit", "--png", "--clock"},
+      {"--no-cv", "--json", "--quiet", "--study"});
   if (!arguments.positionals().empty())
     throw UsageError{"unexpected argument '" + arguments.positionals()[0] + "'"};
   const bool quiet = arguments.has("--quiet");
@@ -106,6 +119,9 @@ int run_bench_grounding(const std::vector<std::string>& args) {
   }
 
   const long long queries = arguments.integer("--queries", 2000);
+  const std::string clock = arguments.value("--clock", "wall");
+  if (clock != "wall" && clock != "cpu")
+    throw UsageError{"--clock must be wall or cpu, not '" + clock + "'"};
   if (queries < 1) throw UsageError{"--queries must be >= 1"};
   PluginLoader loader;
   const std::vector<std::string> names =
@@ -114,12 +130,12 @@ int run_bench_grounding(const std::vector<std::string>& args) {
   for (const std::string& name : names) {
     const nlohmann::json result =
         bench_one(&loader, name, corpus, *order, arguments.value("--params"), queries,
-                  !arguments.has("--no-cv"), quiet);
+                  !arguments.has("--no-cv"), clock == "cpu", quiet);
     if (!arguments.has("--json")) {
-      std::printf("%-11s train %8.3f s   ground p50 %8.3f ms  p99 %8.3f ms  (%lld queries)",
-                  name.c_str(), result["train_s"].get<double>(),
-                  result["ground_p50_ms"].get<double>(), result["ground_p99_ms"].get<double>(),
-                  queries);
+      std::printf(
+          "%-11s train %8.3f s   ground p50 %8.3f ms  p99 %8.3f ms  (%lld queries, %s clock)",
+          name.c_str(), result["train_s"].get<double>(), result["ground_p50_ms"].get<double>(),
+          result["ground_p99_ms"].get<double>(), queries, clock.c_str());
       if (result.contains("cv_wall_s")) {
         std::printf("   full CV (10 folds) %7.2f s  [level %.2f %%, reward %.2f %%]",
                     result["cv_wall_s"].get<double>(), result["cv_level_accuracy"].get<double>(),

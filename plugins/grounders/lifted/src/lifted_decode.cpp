@@ -17,8 +17,10 @@ constexpr std::size_t kMaxGroundTokens = 4096;
 // A clause of a sequence counts when its best reading is at least this probable.
 constexpr double kClauseConfidence = 0.25;
 constexpr int kMaxRepeats = 10;
-// More clauses than this are routes narrated step by step, read as one goal.
+// More clauses than this, or more words, are routes narrated step by step, read as one goal
+// (and reading every clause of a long narration again would double its grounding time).
 constexpr std::size_t kMaxClauses = 4;
+constexpr std::size_t kMaxSequenceTokens = 30;
 
 const char* const kMoves[4] = {"goNorth", "goSouth", "goEast", "goWest"};
 
@@ -60,11 +62,20 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
     if (goal.move >= 0) {
       out.label = kMoves[goal.move];
     } else {
-      const GoalGrammar grammar = goal_grammar(map, out.level);
+      // Only the regions this goal names: a whole grammar costs rooms^2 in a big building.
+      GoalGrammar grammar;
+      grammar.level = out.level;
+      grammar.agent = map.agent.name;
+      for (const BlockSpec& block : map.blocks) grammar.blocks.push_back(block.name);
+      const auto region = [&map](int index) {
+        const std::size_t rooms = map.rooms.size();
+        const std::size_t at = static_cast<std::size_t>(index);
+        return at < rooms ? lifted_room_name(map, at) : map.doors.at(at - rooms).name;
+      };
       std::vector<std::string> block_regions(map.blocks.size());
-      if (goal.block >= 0) block_regions[goal.block] = grammar.regions[goal.block_region];
+      if (goal.block >= 0) block_regions[goal.block] = region(goal.block_region);
       out.label = conjunction_label(
-          grammar, goal.agent_region >= 0 ? grammar.regions[goal.agent_region] : "", block_regions);
+          grammar, goal.agent_region >= 0 ? region(goal.agent_region) : "", block_regions);
     }
     grounded.push_back(std::move(out));
   }
@@ -123,8 +134,8 @@ std::string LiftedGrounder::refusal(const LiftedText& lifted, const WorldMap& ma
 std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
                                                  const std::array<nn::Matrix<float>, kHeads>& p,
                                                  const int column, const GroundingWorld& world,
-                                                 const bool literals,
-                                                 const int preferred_block) const {
+                                                 const bool literals, const int preferred_block,
+                                                 const int limit) const {
   const WorldMap& map = world.map;
   // Mass of each world region (rooms in map order, then doors) from slots and literals, and
   // whether more of it came from a literal than from a room the command names.
@@ -176,6 +187,23 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
   const double block_share =
       candidates.empty() ? 0.0 : 1.0 / static_cast<double>(candidates.size());
 
+  // The `limit` most probable regions of a mass over the first `regions`: a conjunction among
+  // the top `limit` readings has each of its two regions among these (the factors are >= 0).
+  const auto top_regions = [limit](const std::vector<double>& mass, int regions) {
+    std::vector<int> order(static_cast<std::size_t>(regions));
+    for (int r = 0; r < regions; ++r) order[static_cast<std::size_t>(r)] = r;
+    const std::size_t keep = std::min(order.size(), static_cast<std::size_t>(std::max(1, limit)));
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end(),
+                      [&](int x, int y) { return mass[x] > mass[y]; });
+    order.resize(keep);
+    return order;
+  };
+  const auto sum = [](const std::vector<double>& mass, int regions) {
+    double total = 0.0;
+    for (int r = 0; r < regions; ++r) total += mass[static_cast<std::size_t>(r)];
+    return total;
+  };
+  double total = 0.0;  // of every reading, the conjunctions not enumerated included
   std::vector<LiftedReading> scored;
   const auto add = [&](double probability, int level, int agent, int block, int block_region) {
     const bool literal = (agent >= 0 && agent_literal[agent] != 0) ||
@@ -193,21 +221,25 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
     const double p_block = p_level * p[kTemplateHead](kBlockOnly, column) * block_share;
     const double p_both = p_level * p[kTemplateHead](kAgentAndBlock, column) * block_share;
     for (int a = 0; a < regions; ++a) add(p_agent * agent_mass[a], level, a, -1, -1);
+    const std::vector<int> top_agent = top_regions(agent_mass, regions);
+    const std::vector<int> top_block = top_regions(block_mass, regions);
     for (const int b : candidates) {
-      for (int r = 0; r < regions; ++r) {
-        add(p_block * block_mass[r], level, -1, b, r);
-        for (int a = 0; a < regions; ++a)
-          add(p_both * agent_mass[a] * block_mass[r], level, a, b, r);
-      }
+      for (int r = 0; r < regions; ++r) add(p_block * block_mass[r], level, -1, b, r);
+      for (const int r : top_block)
+        for (const int a : top_agent) add(p_both * agent_mass[a] * block_mass[r], level, a, b, r);
     }
+    const double agents = sum(agent_mass, regions);
+    const double blocks = sum(block_mass, regions);
+    total += (level == 0 ? p_level * (1.0 - p[kTemplateHead](kAgentOnly, column) -
+                                      p[kTemplateHead](kBlockOnly, column) -
+                                      p[kTemplateHead](kAgentAndBlock, column))
+                         : 0.0) +
+             p_agent * agents +
+             static_cast<double>(candidates.size()) * (p_block * blocks + p_both * agents * blocks);
   }
   // Where literal places do not transfer their mass is gone; the rest is the distribution.
-  if (!literals) {
-    double total = 0.0;
-    for (const LiftedReading& reading : scored) total += reading.probability;
-    if (total > 0.0)
-      for (LiftedReading& reading : scored) reading.probability /= total;
-  }
+  if (!literals && total > 0.0)
+    for (LiftedReading& reading : scored) reading.probability /= total;
   return scored;
 }
 
@@ -221,7 +253,7 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
   int last_block = -1;
   for (std::size_t c = 0; c < clauses.size(); ++c) {
     const std::vector<LiftedReading> scored =
-        score(clauses[c], p, static_cast<int>(c) + 1, world, literals, last_block);
+        score(clauses[c], p, static_cast<int>(c) + 1, world, literals, last_block, 1);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
@@ -270,7 +302,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
     // the whole command, column c + 1 clause c).
     std::vector<std::vector<std::string>> clauses = clauses_of(text, kMaxGroundTokens);
-    if (clauses.size() < 2 || clauses.size() > kMaxClauses) clauses.clear();
+    if (clauses.size() < 2 || clauses.size() > kMaxClauses || tokens.size() > kMaxSequenceTokens)
+      clauses.clear();
     std::vector<LiftedText> clause_lifted;
     std::vector<std::vector<int>> ids = {vocabulary_.ids(lifted.tokens)};
     for (std::vector<std::string>& clause : clauses) {
@@ -287,7 +320,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     std::vector<const std::vector<int>*> batch;
     for (const std::vector<int>& sentence : ids) batch.push_back(&sentence);
     const std::array<nn::Matrix<float>, kHeads> p = network_->predict(batch, max_length_);
-    std::vector<LiftedReading> scored = score(lifted, p, 0, world, literals, -1);
+    std::vector<LiftedReading> scored = score(lifted, p, 0, world, literals, -1, k);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count),
                       scored.end(), [](const LiftedReading& x, const LiftedReading& y) {

@@ -179,6 +179,12 @@ bool one_edit_apart(const std::string& a, const std::string& b) {
 std::vector<std::string> corrected(const std::vector<std::string>& tokens, const WorldMap& map,
                                    const Lexicon& lexicon,
                                    const std::function<bool(const std::string&)>& known) {
+  const auto needs_look = [&](const std::string& word) {
+    return word == "gray" || word == "grey" ||
+           (word.size() > 3 && !known(word) && !lexicon.is_colour(word, map) &&
+            !lexicon.is_object_noun(word, map));
+  };
+  if (std::none_of(tokens.begin(), tokens.end(), needs_look)) return tokens;
   std::vector<std::string> world_words;
   for (const RoomSpec& room : map.rooms) {
     world_words.push_back(lower(room.colour));

@@ -65,10 +65,11 @@ class LiftedGrounder : public Grounder {
   /// Every single-goal reading of column `column` of the network's output `p` for `lifted`,
   /// unsorted. `literals`: the training world's literal regions mean the same places here.
   /// `preferred_block`: the block a clause without a block mention refers to (-1 = any).
+  /// Conjunctions are enumerated only as far as the `limit` most probable readings need.
   std::vector<LiftedReading> score(const LiftedText& lifted,
                                    const std::array<nn::Matrix<float>, kHeads>& p, int column,
-                                   const GroundingWorld& world, bool literals,
-                                   int preferred_block) const;
+                                   const GroundingWorld& world, bool literals, int preferred_block,
+                                   int limit) const;
   /// The goals of a multi-clause command (clause c lifted, its words, its network output in
   /// column c + 1 of `p`), or empty when it reads better as the one goal `whole`.
   std::vector<LiftedReading> sequence(const std::vector<LiftedText>& clauses,
