@@ -120,8 +120,9 @@ TEST(HeldoutSet, LiftedRefusesAbsentReferentsAndNothingElse) {
 TEST(HeldoutSet, LiftedMeetsTheExecutionFloor) {
   if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
 #if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "sanitizer build: its model, trained with other floating-point code, is not "
-                  "the one the floor was measured with; the normal build runs this floor";
+  GTEST_SKIP() << "sanitizer build: a model it trains itself (differently optimised floating "
+                  "point) can land a command or two from the measured 85.7 %; the normal build "
+                  "runs this floor";
 #endif
   EXPECT_GE(lifted_score().satisfied_percent(), 85.0);
 }
