@@ -10,6 +10,12 @@
 namespace strata::lifted {
 namespace {
 
+const std::set<std::string>& single_connectives() {
+  static const std::set<std::string> words = {"then",    "afterwards", "afterward",
+                                              "finally", "lastly",     "subsequently"};
+  return words;
+}
+
 // Width of the connective of succession starting at tokens[i], 0 when there is none.
 std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i) {
   const auto word = [&](std::size_t at) -> const std::string& {
@@ -41,6 +47,13 @@ void trim_framing(std::vector<std::string>* clause) {
 }
 
 }  // namespace
+
+bool may_have_clauses(std::string_view text, const std::vector<std::string>& tokens) {
+  if (text.find_first_of(".;!?") != std::string_view::npos) return true;
+  for (std::size_t i = 0; i < tokens.size(); ++i)
+    if (connective_at(tokens, i) != 0) return true;
+  return false;
+}
 
 std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::size_t max_tokens) {
   std::vector<std::vector<std::string>> clauses;

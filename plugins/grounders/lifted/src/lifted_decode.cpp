@@ -301,9 +301,10 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const bool literals = layout_signature(world) == training_layout_;
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
     // the whole command, column c + 1 clause c).
-    std::vector<std::vector<std::string>> clauses = clauses_of(text, kMaxGroundTokens);
-    if (clauses.size() < 2 || clauses.size() > kMaxClauses || tokens.size() > kMaxSequenceTokens)
-      clauses.clear();
+    std::vector<std::vector<std::string>> clauses;
+    if (tokens.size() <= kMaxSequenceTokens && may_have_clauses(text, tokens))
+      clauses = clauses_of(text, kMaxGroundTokens);
+    if (clauses.size() < 2 || clauses.size() > kMaxClauses) clauses.clear();
     std::vector<LiftedText> clause_lifted;
     std::vector<std::vector<int>> ids = {vocabulary_.ids(lifted.tokens)};
     for (std::vector<std::string>& clause : clauses) {

@@ -56,7 +56,24 @@ bool is_determiner(const std::string& word) {
   return word == "the" || word == "a" || word == "an" || word == "that" || word == "this";
 }
 
+// Whether `text` equals the lower-case `word` ignoring case, without allocating (this runs for
+// every token against every room and block).
+bool same_word(const std::string& text, const std::string& word) {
+  if (text.size() != word.size()) return false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(text[i])) != static_cast<unsigned char>(word[i]))
+      return false;
+  }
+  return true;
+}
+
+bool has_upper(const std::string& text) {
+  return std::any_of(text.begin(), text.end(),
+                     [](char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; });
+}
+
 std::string lower(std::string text) {
+  if (!has_upper(text)) return text;
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return text;
 }
@@ -123,19 +140,21 @@ void Lexicon::learn(const std::vector<std::vector<std::string>>& commands,
 bool Lexicon::is_colour(const std::string& word, const WorldMap& map) const {
   if (colour_lexicon().count(word) != 0) return true;
   for (const RoomSpec& room : map.rooms) {
-    if (lower(room.colour) == word) return true;
+    if (same_word(room.colour, word)) return true;
     for (const std::string& other : room.also_called)
-      if (lower(other) == word) return true;
+      if (same_word(other, word)) return true;
   }
   for (const BlockSpec& block : map.blocks)
-    if (lower(block.colour) == word) return true;
+    if (same_word(block.colour, word)) return true;
   return false;
 }
 
 bool Lexicon::is_object_noun(const std::string& word, const WorldMap& map) const {
   if (object_nouns_.count(word) != 0) return true;
   for (const BlockSpec& block : map.blocks)
-    if (shape_matches(word, lower(block.shape))) return true;
+    if (has_upper(block.shape) ? shape_matches(word, lower(block.shape))
+                               : shape_matches(word, block.shape))
+      return true;
   return false;
 }
 
@@ -231,8 +250,8 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
   std::vector<int> rooms;
   for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r) {
     const RoomSpec& room = map.rooms[r];
-    bool named = lower(room.colour) == colour;
-    for (const std::string& other : room.also_called) named = named || lower(other) == colour;
+    bool named = same_word(room.colour, colour);
+    for (const std::string& other : room.also_called) named = named || same_word(other, colour);
     if (named) rooms.push_back(r);
   }
   return rooms;
@@ -241,9 +260,11 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
 LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
                 const Lexicon& lexicon) {
   LiftedText lifted;
-  const auto noun_at = [&](std::size_t i) {
-    return i < tokens.size() && lexicon.is_object_noun(tokens[i], map);
-  };
+  // Each token's word class, looked up once.
+  std::vector<char> noun(tokens.size());
+  for (std::size_t i = 0; i < tokens.size(); ++i)
+    noun[i] = lexicon.is_object_noun(tokens[i], map) ? 1 : 0;
+  const auto noun_at = [&](std::size_t i) { return i < tokens.size() && noun[i] != 0; };
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& word = tokens[i];
     if (lexicon.is_colour(word, map)) {
@@ -271,7 +292,7 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
       lifted.tokens.push_back("<r" + std::to_string(std::min(slot, kMaxSlots - 1) + 1) + ">");
       continue;
     }
-    if (lexicon.is_object_noun(word, map)) {
+    if (noun[i] != 0) {
       const bool continues = !lifted.tokens.empty() && lifted.tokens.back() == "<obj>";
       const bool has_colour = !lifted.tokens.empty() && lifted.tokens.back() == "<objc>";
       if (continues || has_colour) {

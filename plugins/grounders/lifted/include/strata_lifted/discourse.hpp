@@ -15,6 +15,9 @@ namespace strata::lifted {
 /// A text without connectives is one clause.
 std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::size_t max_tokens);
 
+/// Cheap test before clauses_of(): false when `text` (tokenised as `tokens`) surely is one clause.
+bool may_have_clauses(std::string_view text, const std::vector<std::string>& tokens);
+
 /// How often a clause asks its action to be done: "twice" 2, "three times" 3, "4 steps" 4
 /// (digits arrive as words), else 1; at most `max_repeats`.
 int repeats_in(const std::vector<std::string>& tokens, int max_repeats);
