@@ -48,6 +48,25 @@ TEST(BenchGrounding, RejectsBadOptions) {
       run_command(std::string(cli) + " bench grounding --queries 0 2>&1", &status);
   EXPECT_NE(status, 0);
   EXPECT_NE(output.find("--queries"), std::string::npos) << output;
+  const std::string clock =
+      run_command(std::string(cli) + " bench grounding --clock sundial 2>&1", &status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(clock.find("--clock must be wall or cpu"), std::string::npos) << clock;
+}
+
+TEST(BenchGrounding, TimesOnTheThreadsCpuClockWhenAsked) {
+  const char* cli = std::getenv("STRATA_CLI");
+  ASSERT_NE(cli, nullptr);
+  int status = -1;
+  const std::string output =
+      run_command(std::string(cli) + " bench grounding --grounder ibm2 --corpus " +
+                      (testing::source_dir() / "corpus").string() +
+                      " --queries 100 --clock cpu --no-cv --json --quiet",
+                  &status);
+  ASSERT_EQ(status, 0) << output;
+  const nlohmann::json json = nlohmann::json::parse(output);
+  EXPECT_EQ(json.at("clock"), "cpu");
+  EXPECT_GT(json.at("ground_p99_ms").get<double>(), 0.0);
 }
 
 }  // namespace
