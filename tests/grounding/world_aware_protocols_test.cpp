@@ -69,7 +69,7 @@ TEST(WorldAwareProtocols, RecolouredFoldsKeepNinetyPercentOfThePaperReward) {
   const EvaluationResult recoloured =
       evaluate_paper_protocol(*corpus, order, "lifted", factory(&loader, "lifted"), options);
   EXPECT_EQ(recoloured.protocol, "recoloured");
-  // Measured 95.61 / 77.79 (one trial); the issue asks 96.0 / 80.5, not reached yet: these
+  // Measured 95.61 / 77.82 (one trial); the issue asks 96.0 / 80.5, not reached yet: these
   // floors guard against regressions only.
   EXPECT_GE(paper.level_accuracy, 0.93);
   EXPECT_GE(paper.reward_accuracy, 0.75);
