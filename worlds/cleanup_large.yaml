@@ -3,9 +3,10 @@
 name: cleanup_large
 grid: {width: 17, height: 17, cell_size_m: 0.3048}
 # also_called: the corpus's workers saw the red room drawn pink and the blue room purple
-# (401 "pink room" and 181 "purple room" commands, labelled roomIsRed and roomIsBlue).
+# (401 "pink room" and 181 "purple room" commands, labelled roomIsRed and roomIsBlue; 18 say
+# "orange room" for the red room).
 rooms:
-  - {name: room0, colour: red,   top: 8,  left: 0, bottom: 0, right: 16, also_called: [pink]}
+  - {name: room0, colour: red,   top: 8,  left: 0, bottom: 0, right: 16, also_called: [pink, orange]}
   - {name: room1, colour: green, top: 16, left: 0, bottom: 8, right: 8}
   - {name: room2, colour: blue,  top: 16, left: 8, bottom: 8, right: 16, also_called: [purple]}
 doors:
@@ -26,6 +27,6 @@ bodies:
 bridges:
   dds: {plugin: dds}
 defaults: {planner: amdp, grounder: lifted, body: grid, bridge: dds}
-# min_confidence 0.2: the lifted grounder then refuses 1.16 % of the paper's test-fold commands
+# min_confidence 0.2: the lifted grounder then refuses 0.66 % of the paper's test-fold commands
 # (strata eval --grounder lifted --protocol paper --trials 1: its calibration curve).
 run: {max_steps: 255, max_replans: 20, min_confidence: 0.2}

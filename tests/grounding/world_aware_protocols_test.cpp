@@ -69,7 +69,7 @@ TEST(WorldAwareProtocols, RecolouredFoldsKeepNinetyPercentOfThePaperReward) {
   const EvaluationResult recoloured =
       evaluate_paper_protocol(*corpus, order, "lifted", factory(&loader, "lifted"), options);
   EXPECT_EQ(recoloured.protocol, "recoloured");
-  // Measured 95.02 / 77.46 (one trial); the issue asks 96.0 / 80.5, not reached yet: these
+  // Measured 95.61 / 77.82 (one trial); the issue asks 96.0 / 80.5, not reached yet: these
   // floors guard against regressions only.
   EXPECT_GE(paper.level_accuracy, 0.93);
   EXPECT_GE(paper.reward_accuracy, 0.75);
@@ -101,7 +101,7 @@ TEST(WorldAwareProtocols, RecolouringUsesOnlyColoursTheCorpusNeverUses) {
   }
   const GroundingWorld world = recoloured_world(paper_grounding_world());
   EXPECT_EQ(world.map.rooms[0].colour, "magenta");
-  EXPECT_EQ(world.map.rooms[0].also_called, std::vector<std::string>{"lilac"});
+  EXPECT_EQ(world.map.rooms[0].also_called, (std::vector<std::string>{"lilac", "amber"}));
 }
 
 }  // namespace
