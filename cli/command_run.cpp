@@ -11,6 +11,7 @@
 #include "strata/runtime/map_renderer.hpp"
 #include "strata/runtime/progress_bar.hpp"
 #include "strata/runtime/session.hpp"
+#include "scene_outputs.hpp"
 
 namespace strata::cli {
 namespace {
@@ -35,6 +36,8 @@ constexpr const char* kUsage =
     "  --png FILE           draw the map and the trajectory\n"
     "  --video FILE         record a top-down video (bodies that can: turtlebot)\n"
     "  --realtime           pace a simulated body to real time\n"
+    "  --record FILE        record the run as MCAP (map, pose, plan, primitives, command log;\n"
+    "                       simulated time) for Foxglove or `strata replay`\n"
     "  exit status: 0 when every goal was reached, 1 when one was not, 2 on bad usage,\n"
     "  3 when a command or goal was refused (not executed: e.g. it names something the world "
     "lacks)";
@@ -186,7 +189,7 @@ void print_human(const RunReport& report, const std::string& text, double wall_s
 int run_world(const std::vector<std::string>& args) {
   const Arguments arguments(args,
                             {"--goal", "--command", "--planner", "--body", "--grounder",
-                             "--min-confidence", "--corpus", "--png", "--video"},
+                             "--min-confidence", "--corpus", "--png", "--video", "--record"},
                             {"--json", "--realtime"});
   if (arguments.positionals().size() != 1) throw UsageError{"give exactly one world file"};
   if (arguments.has("--goal") && arguments.has("--command"))
@@ -214,6 +217,8 @@ int run_world(const std::vector<std::string>& args) {
       throw std::runtime_error("--video: " + error);
     }
   }
+  SceneOutputs scene = open_scene_outputs(*session, "", arguments.value("--record"), true);
+  int commands_run = 0;
   std::optional<double> min_confidence;
   if (arguments.has("--min-confidence")) min_confidence = confidence_flag(arguments);
   // Load (or train) the grounder before any command is timed: its training is not the body's.
@@ -226,8 +231,17 @@ int run_world(const std::vector<std::string>& args) {
   const auto run_one = [&](RunRequest request, const std::string& text) {
     request.planner_id = arguments.value("--planner");
     request.min_confidence = min_confidence;
+    const std::string command_id = "run-" + std::to_string(++commands_run);
+    if (scene.scene) show_run(&request, scene.scene.get(), command_id);
     const auto start = std::chrono::steady_clock::now();
     const RunReport report = session->run(request);
+    if (scene.scene) {
+      CommandResult result;
+      result.id = command_id;
+      result.text = text;
+      fill_command_result(report, &result);
+      scene.scene->result(result);
+    }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (json) {
@@ -280,6 +294,7 @@ int run_world(const std::vector<std::string>& args) {
     }
   }
   session->body().stop_recording();
+  scene.close(false);
   if (arguments.has("--png")) {
     RenderOptions render;
     render.title = fs::path(arguments.positionals()[0]).filename().string() + ": " + last_input;

@@ -5,6 +5,8 @@
 #include <iostream>
 
 #include "cli_command.hpp"
+#include "scene_outputs.hpp"
+#include "strata/runtime/bridge_group.hpp"
 #include "strata/runtime/command_server.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/runtime/session.hpp"
@@ -33,6 +35,10 @@ constexpr const char* kUsage =
     "  --set KEY=VALUE      any other bridge parameter (repeatable as --set a=1,b=2)\n"
     "  --ground-only        answer the grounding of each command but do not execute it\n"
     "  --corpus DIR         corpus to train a missing grounder model from\n"
+    "  --foxglove [HOST:]PORT  also serve a Foxglove WebSocket live view (host default\n"
+    "                       127.0.0.1; Foxglove's port is 8765): map, pose, plan, command log;\n"
+    "                       clients may publish {\"text\": ...} on /strata/command\n"
+    "  --record DIR         record the session as DIR/serve-<UTC time>.mcap (closed on stop)\n"
     "  --quiet              no log lines on stderr\n"
     "  Prints \"ready\" on stdout once it listens; exit status 0 after a clean stop.";
 
@@ -64,7 +70,7 @@ void override_parameter(const PluginInfo& info, std::map<std::string, ParameterV
 int run_serve(const std::vector<std::string>& args) {
   const Arguments arguments(args,
                             {"--bridge", "--body", "--grounder", "--domain", "--interfaces",
-                             "--peers", "--queue-depth", "--set", "--corpus"},
+                             "--peers", "--queue-depth", "--set", "--corpus", "--foxglove", "--record"},
                             {"--ground-only", "--quiet"});
   if (arguments.positionals().size() != 1) throw UsageError{"expected one WORLD file"};
   const bool quiet = arguments.has("--quiet");
@@ -131,12 +137,19 @@ int run_serve(const std::vector<std::string>& args) {
   options.ground_only = arguments.has("--ground-only");
   if (!quiet)
     options.log = [](const std::string& line) { std::cerr << "[serve] " << line << "\n"; };
+  SceneOutputs scene = open_scene_outputs(
+      *session, arguments.value("--foxglove"),
+      arguments.has("--record") ? recording_file_in(arguments.value("--record")) : "", quiet);
+  options.scene = scene.scene.get();
+  std::vector<Bridge*> bridges = {bridge.get()};
+  if (scene.live_view) bridges.push_back(scene.live_view.get());
+  BridgeGroup all_bridges(bridges);
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   std::signal(SIGPIPE, SIG_IGN);
   {
-    CommandServer server(*session, *bridge, options);
+    CommandServer server(*session, all_bridges, options);
     std::string domain = "ROS_DOMAIN_ID or 0";
     if (values.has("domain_id") && values.get_int("domain_id") >= 0)
       domain = std::to_string(values.get_int("domain_id"));
@@ -155,6 +168,7 @@ int run_serve(const std::vector<std::string>& args) {
                 << " failed, " << counters.preempted << " preempted\n";
     }
   }
+  scene.close(quiet);
   bridge.reset();
   return 0;
 }

@@ -8,6 +8,7 @@ add_library(strata_sdk SHARED
   src/grounding_world.cpp
   src/input_file.cpp
   src/interfaces.cpp
+  src/message_channels.cpp
   src/model_file.cpp
   src/parallel_for.cpp
   src/parameters.cpp

@@ -6,7 +6,13 @@ packages=(
   libeigen3-dev libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev
   libopencv-dev cyclonedds-dev cyclonedds-tools libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev openssl iproute2 python3 util-linux
+  libwebsockets-dev
 )
+# The Foxglove tests run Node clients; Debian's nodejs/npm only where node or npm is missing
+# (Debian's npm may not install beside a node that came another way).
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")

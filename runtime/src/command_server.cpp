@@ -10,6 +10,7 @@
 
 #include "strata/goal.hpp"
 #include "strata/level.hpp"
+#include "strata/runtime/scene_stream.hpp"
 #include "strata/runtime/session.hpp"
 #include "strata/stopwatch.hpp"
 
@@ -33,6 +34,14 @@ struct CommandServer::Impl {
   void reject(CommandResult answer, const std::string& message);
   void work();
   void execute(QueuedCommand command);
+  void publish_status(const std::string& id, CommandStatus status, const std::string& message) {
+    bridge.publish_status(id, status, message);
+    if (options.scene) options.scene->status(id, status, message);
+  }
+  void publish_result(const CommandResult& result) {
+    bridge.publish_result(result);
+    if (options.scene) options.scene->result(result);
+  }
   void log(const std::string& line) const {
     if (options.log) options.log(line);
   }
@@ -82,9 +91,9 @@ CommandServer::~CommandServer() {
   for (QueuedCommand& command : dropped) {
     command.answer.status = CommandStatus::kPreempted;
     command.answer.message = "the server stopped before this command ran";
-    impl_->bridge.publish_status(command.request.id, CommandStatus::kPreempted,
+    impl_->publish_status(command.request.id, CommandStatus::kPreempted,
                                  command.answer.message);
-    impl_->bridge.publish_result(command.answer);
+    impl_->publish_result(command.answer);
   }
 }
 
@@ -133,8 +142,8 @@ void CommandServer::Impl::handle(CommandRequest request) {
       const std::lock_guard<std::mutex> lock(mutex);
       ++counters.grounded;
     }
-    bridge.publish_status(request.id, CommandStatus::kGrounded, answer.grounded);
-    bridge.publish_result(answer);
+    publish_status(request.id, CommandStatus::kGrounded, answer.grounded);
+    publish_result(answer);
     return;
   }
   std::size_t waiting = 0;
@@ -153,8 +162,8 @@ void CommandServer::Impl::handle(CommandRequest request) {
                                   std::to_string(options.queue_depth) + ")");
     return;
   }
-  bridge.publish_status(request.id, CommandStatus::kGrounded, answer.grounded);
-  bridge.publish_result(answer);
+  publish_status(request.id, CommandStatus::kGrounded, answer.grounded);
+  publish_result(answer);
   {
     const std::lock_guard<std::mutex> lock(mutex);
     ++counters.grounded;
@@ -180,8 +189,8 @@ void CommandServer::Impl::stop_running(const CommandRequest& request) {
   result.text = request.text;
   result.status = CommandStatus::kSucceeded;
   result.message = message;
-  bridge.publish_status(request.id, CommandStatus::kSucceeded, message);
-  bridge.publish_result(result);
+  publish_status(request.id, CommandStatus::kSucceeded, message);
+  publish_result(result);
 }
 
 bool CommandServer::Impl::ground(const CommandRequest& request, CommandResult* answer,
@@ -235,8 +244,8 @@ void CommandServer::Impl::reject(CommandResult answer, const std::string& messag
   log(answer.id + ": rejected: " + message);
   answer.status = CommandStatus::kRejected;
   answer.message = message;
-  bridge.publish_status(answer.id, CommandStatus::kRejected, message);
-  bridge.publish_result(answer);
+  publish_status(answer.id, CommandStatus::kRejected, message);
+  publish_result(answer);
 }
 
 void CommandServer::Impl::work() {
@@ -260,7 +269,7 @@ void CommandServer::Impl::work() {
 void CommandServer::Impl::execute(QueuedCommand command) {
   const std::string id = command.request.id;
   CommandStatus last_status = CommandStatus::kPlanning;
-  bridge.publish_status(id, CommandStatus::kPlanning, command.answer.grounded);
+  publish_status(id, CommandStatus::kPlanning, command.answer.grounded);
   RunRequest run;
   run.goals = std::move(command.goals);
   run.cancelled = [this] { return preempt_running.load(); };
@@ -268,10 +277,23 @@ void CommandServer::Impl::execute(QueuedCommand command) {
   run.on_progress = [&](const CommandStatus status, const std::string& message) {
     if (status != last_status) {
       last_status = status;
-      bridge.publish_status(id, status, message);
+      publish_status(id, status, message);
     }
   };
-  run.on_sample = [this](const BodySample& sample) { bridge.publish_pose(sample); };
+  run.on_sample = [this](const BodySample& sample) {
+    bridge.publish_pose(sample);
+    if (options.scene) options.scene->sample(sample);
+  };
+  if (options.scene) {
+    SceneStream& scene = *options.scene;
+    run.on_plan = [&scene, &id](const WorldState& start, const std::vector<PlanStep>& steps) {
+      scene.plan(id, start, steps);
+    };
+    run.on_primitive = [&scene, &id](std::size_t index, PrimitiveAction action) {
+      scene.primitive(id, index, action);
+    };
+    run.on_step = [&scene](const WorldState& observed) { scene.state(observed); };
+  }
   CommandResult result = std::move(command.answer);
   try {
     const RunReport report = session.run(run);
@@ -291,8 +313,8 @@ void CommandServer::Impl::execute(QueuedCommand command) {
     if (result.status == CommandStatus::kRejected) ++counters.rejected;
   }
   log(id + ": " + to_string(result.status) + ": " + result.message);
-  bridge.publish_status(id, result.status, result.message);
-  bridge.publish_result(result);
+  publish_status(id, result.status, result.message);
+  publish_result(result);
 }
 
 }  // namespace strata

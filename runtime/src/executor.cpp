@@ -74,9 +74,11 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
       return report;
     }
     notify(options, CommandStatus::kExecuting, std::to_string(plan.steps.size()) + " steps");
+    if (options.on_plan) options.on_plan(state, plan.steps);
     const auto execute_start = std::chrono::steady_clock::now();
     bool drifted = false;
-    for (const PlanStep& step : plan.steps) {
+    for (std::size_t index = 0; index < plan.steps.size(); ++index) {
+      const PlanStep& step = plan.steps[index];
       if (is_cancelled()) {
         report.execute_ms += milliseconds_since(execute_start);
         report.failure = preempted();
@@ -89,6 +91,7 @@ ExecutionReport execute_goal(const TaskHierarchy& hierarchy, Planner& planner, B
             "step limit of " + std::to_string(options.max_steps) + " primitives reached"};
         return report;
       }
+      if (options.on_primitive) options.on_primitive(index, step.action);
       const BodyStepResult result = body.execute(step.action);
       ++report.steps;
       state = result.observed;

@@ -297,7 +297,12 @@ RunReport Session::run(const RunRequest& request) {
   options.max_replans = impl_->config.max_replans;
   options.cancelled = request.cancelled;
   options.on_status = request.on_progress;
-  options.on_step = [this](const WorldState& state) { impl_->set_snapshot(state); };
+  options.on_step = [this, &request](const WorldState& state) {
+    impl_->set_snapshot(state);
+    if (request.on_step) request.on_step(state);
+  };
+  options.on_plan = request.on_plan;
+  options.on_primitive = request.on_primitive;
   impl_->body->set_observer(request.on_sample);
   try {
     for (std::size_t i = 0; i < lifted_goals.size(); ++i) {

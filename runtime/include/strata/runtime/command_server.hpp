@@ -16,6 +16,8 @@
 
 namespace strata {
 
+class SceneStream;
+
 class Session;
 
 struct CommandServerOptions {
@@ -27,6 +29,9 @@ struct CommandServerOptions {
   std::chrono::milliseconds poll_timeout{50};
   /// One line per notable event (received, rejected, finished); empty = silent.
   std::function<void(const std::string&)> log;
+  /// Also shows every status, result, pose, plan and primitive here (a live view, a
+  /// recording); must outlive the server. nullptr = none.
+  SceneStream* scene = nullptr;
 };
 
 /// What the server has done so far.

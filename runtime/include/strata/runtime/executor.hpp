@@ -23,6 +23,10 @@ struct ExecutionOptions {
   std::function<bool()> cancelled;  ///< polled before every primitive
   std::function<void(CommandStatus, const std::string&)> on_status;
   std::function<void(const WorldState&)> on_step;  ///< the observed state after every primitive
+  /// Every plan about to be executed (the first and each replan), from `start`.
+  std::function<void(const WorldState& start, const std::vector<PlanStep>& steps)> on_plan;
+  /// The primitive about to be executed: its index in the current plan and the action.
+  std::function<void(std::size_t index, PrimitiveAction action)> on_primitive;
 };
 
 /// What executing one goal did. When the goal was not reached, `failure` says why as a kind:

@@ -72,6 +72,11 @@ struct RunRequest {
   /// the report, so a caller that publishes statuses owns them all.
   std::function<void(CommandStatus, const std::string&)> on_progress;
   std::function<void(const BodySample&)> on_sample;
+  /// Each plan before it runs and each primitive as it starts (see ExecutionOptions), and the
+  /// observed state after every primitive: for live views and recordings.
+  std::function<void(const WorldState& start, const std::vector<PlanStep>& steps)> on_plan;
+  std::function<void(std::size_t index, PrimitiveAction action)> on_primitive;
+  std::function<void(const WorldState& observed)> on_step;
 };
 
 /// One goal of a run: as read, as bound, and how its execution went.

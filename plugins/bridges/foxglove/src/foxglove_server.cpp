@@ -1,0 +1,347 @@
+// The Foxglove WebSocket server. libwebsockets is single-threaded: only its service thread
+// touches connections; publishers queue frames under the mutex and wake it with
+// lws_cancel_service, the one call lws allows from other threads.
+#include "strata_foxglove/foxglove_server.hpp"
+
+#include <libwebsockets.h>
+
+#include <atomic>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+
+namespace strata::foxglove {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kSubprotocol = "foxglove.websocket.v1";
+constexpr std::uint8_t kMessageDataOpcode = 0x01;  // server -> client binary
+constexpr std::uint8_t kClientMessageOpcode = 0x01;  // client -> server binary
+
+struct Frame {
+  std::string bytes;  ///< LWS_PRE bytes of room, then the payload
+  bool binary = false;
+  bool data = false;  ///< a message frame (may be dropped), else a control frame
+};
+
+Frame make_frame(const std::string& payload, bool binary, bool data) {
+  Frame frame{std::string(LWS_PRE, '\0'), binary, data};
+  frame.bytes += payload;
+  return frame;
+}
+
+template <typename T>
+void put_le(std::string& out, T value) {
+  for (std::size_t i = 0; i < sizeof(T); ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+}
+
+std::string status_op(int level, const std::string& message) {
+  return json{{"op", "status"}, {"level", level}, {"message", message}}.dump();
+}
+
+}  // namespace
+
+struct Client {
+  std::string name;
+  std::map<std::uint32_t, std::uint16_t> subscriptions;   ///< subscription id -> channel
+  std::map<std::uint32_t, std::string> client_channels;   ///< client channel id -> topic
+  std::deque<Frame> queue;
+  std::size_t data_frames = 0;
+  std::string incoming;  ///< a message arriving in fragments
+  std::uint64_t sent = 0, dropped = 0;
+};
+
+struct FoxgloveServer::Impl {
+  FoxgloveServerOptions options;
+  std::function<void(const ClientMessage&)> on_message;
+  std::function<void(const std::string&)> log;
+  mutable std::mutex mutex;  ///< guards everything below but the lws context
+  std::map<lws*, std::unique_ptr<Client>> clients;
+  std::vector<MessageChannel> channels;
+  std::map<std::uint16_t, std::pair<std::uint64_t, std::string>> latest;
+  FoxgloveServerCounters counters;
+  std::vector<lws_protocols> protocols;
+  lws_context* context = nullptr;
+  std::atomic<bool> stopping{false};
+  std::thread service;
+
+  void say(const std::string& line) const {
+    if (log) log(line);
+  }
+  std::string advertise_op() const;
+  void push(Client& client, Frame frame);
+  void queue_message(Client& client, std::uint32_t subscription, std::uint64_t time_ns,
+                     const std::string& payload);
+  void on_text(lws* wsi, Client& client, const std::string& text);
+  void on_binary(Client& client, const std::string& bytes);
+  int write_one(lws* wsi);
+  static int callback(lws* wsi, lws_callback_reasons reason, void* user, void* in, size_t length);
+};
+
+std::string FoxgloveServer::Impl::advertise_op() const {
+  json list = json::array();
+  for (const MessageChannel& channel : channels) {
+    list.push_back({{"id", channel.id},
+                    {"topic", channel.topic},
+                    {"encoding", channel.message_encoding},
+                    {"schemaName", channel.schema_name},
+                    {"schema", channel.schema},
+                    {"schemaEncoding", channel.schema_encoding}});
+  }
+  return json{{"op", "advertise"}, {"channels", list}}.dump();
+}
+
+void FoxgloveServer::Impl::push(Client& client, Frame frame) {
+  if (frame.data) {
+    // Bounded: a client that does not keep up loses its oldest frames, the newest still go out.
+    while (client.data_frames >= options.client_queue_frames) {
+      auto oldest = client.queue.begin();
+      while (oldest != client.queue.end() && !oldest->data) ++oldest;
+      if (oldest == client.queue.end()) break;
+      client.queue.erase(oldest);
+      --client.data_frames;
+      ++client.dropped;
+      ++counters.frames_dropped;
+    }
+    ++client.data_frames;
+  }
+  client.queue.push_back(std::move(frame));
+}
+
+void FoxgloveServer::Impl::queue_message(Client& client, std::uint32_t subscription,
+                                         std::uint64_t time_ns, const std::string& payload) {
+  std::string bytes;
+  bytes.reserve(13 + payload.size());
+  put_le<std::uint8_t>(bytes, kMessageDataOpcode);
+  put_le<std::uint32_t>(bytes, subscription);
+  put_le<std::uint64_t>(bytes, time_ns);
+  bytes += payload;
+  push(client, make_frame(bytes, true, true));
+}
+
+void FoxgloveServer::Impl::on_text(lws* wsi, Client& client, const std::string& text) {
+  json op;
+  try {
+    op = json::parse(text);
+    const std::string name = op.at("op").get<std::string>();
+    if (name == "subscribe") {
+      for (const json& subscription : op.at("subscriptions")) {
+        const auto id = subscription.at("id").get<std::uint32_t>();
+        const auto channel = subscription.at("channelId").get<std::uint16_t>();
+        client.subscriptions[id] = channel;
+        // The channel's latest message first: the map is published once, at start.
+        if (const auto it = latest.find(channel); it != latest.end())
+          queue_message(client, id, it->second.first, it->second.second);
+      }
+    } else if (name == "unsubscribe") {
+      for (const json& id : op.at("subscriptionIds")) client.subscriptions.erase(id.get<std::uint32_t>());
+    } else if (name == "clientAdvertise") {
+      for (const json& channel : op.at("channels")) {
+        const std::string topic = channel.at("topic").get<std::string>();
+        const std::string encoding = channel.value("encoding", "");
+        bool allowed = false;
+        for (const std::string& accepted : options.client_topics) allowed = allowed || accepted == topic;
+        if (!allowed || encoding != "json") {
+          push(client, make_frame(status_op(2, "cannot publish on " + topic + " (" + encoding +
+                                                   "): only json on /strata/command is taken"),
+                                  false, false));
+          continue;
+        }
+        client.client_channels[channel.at("id").get<std::uint32_t>()] = topic;
+      }
+    } else if (name == "clientUnadvertise") {
+      for (const json& id : op.at("channelIds")) client.client_channels.erase(id.get<std::uint32_t>());
+    } else {
+      push(client, make_frame(status_op(1, "unsupported op '" + name + "'"), false, false));
+    }
+  } catch (const json::exception& error) {
+    push(client, make_frame(status_op(2, std::string("bad message: ") + error.what()), false, false));
+  }
+  lws_callback_on_writable(wsi);
+}
+
+void FoxgloveServer::Impl::on_binary(Client& client, const std::string& bytes) {
+  if (bytes.size() < 5 || static_cast<std::uint8_t>(bytes[0]) != kClientMessageOpcode) {
+    push(client, make_frame(status_op(2, "bad binary message (expected op 1, channel id, data)"), false, false));
+    return;
+  }
+  std::uint32_t channel = 0;
+  for (int i = 0; i < 4; ++i) channel |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(bytes[1 + i])) << (8 * i);
+  const auto it = client.client_channels.find(channel);
+  if (it == client.client_channels.end()) {
+    push(client, make_frame(status_op(2, "message on client channel " + std::to_string(channel) +
+                                             ", which was not advertised"), false, false));
+    return;
+  }
+  if (on_message) on_message(ClientMessage{client.name, it->second, bytes.substr(5)});
+}
+
+int FoxgloveServer::Impl::write_one(lws* wsi) {
+  Frame frame;
+  bool more = false;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = clients.find(wsi);
+    if (it == clients.end() || it->second->queue.empty()) return 0;
+    Client& client = *it->second;
+    frame = std::move(client.queue.front());
+    client.queue.pop_front();
+    if (frame.data) --client.data_frames;
+    ++client.sent;
+    ++counters.frames_sent;
+    more = !client.queue.empty();
+  }
+  const std::size_t length = frame.bytes.size() - LWS_PRE;
+  auto* start = reinterpret_cast<unsigned char*>(frame.bytes.data()) + LWS_PRE;
+  if (lws_write(wsi, start, length, frame.binary ? LWS_WRITE_BINARY : LWS_WRITE_TEXT) <
+      static_cast<int>(length))
+    return -1;  // the connection broke: close it
+  if (more) lws_callback_on_writable(wsi);
+  return 0;
+}
+
+int FoxgloveServer::Impl::callback(lws* wsi, lws_callback_reasons reason, void* user, void* in,
+                                   size_t length) {
+  auto* self = static_cast<Impl*>(lws_context_user(lws_get_context(wsi)));
+  switch (reason) {
+    case LWS_CALLBACK_ESTABLISHED: {
+      auto client = std::make_unique<Client>();
+      char peer[128] = {0};
+      lws_get_peer_simple(wsi, peer, sizeof(peer));
+      client->name = std::string("ws:") + peer;
+      const json info = {{"op", "serverInfo"},
+                         {"name", self->options.name},
+                         {"capabilities", json::array({"clientPublish"})},
+                         {"supportedEncodings", json::array({"json"})},
+                         {"metadata", json::object()},
+                         {"sessionId", std::to_string(reinterpret_cast<std::uintptr_t>(wsi))}};
+      {
+        const std::lock_guard<std::mutex> lock(self->mutex);
+        self->push(*client, make_frame(info.dump(), false, false));
+        self->push(*client, make_frame(self->advertise_op(), false, false));
+        ++self->counters.clients_connected;
+        self->say(client->name + " connected");
+        self->clients[wsi] = std::move(client);
+      }
+      lws_callback_on_writable(wsi);
+      return 0;
+    }
+    case LWS_CALLBACK_CLOSED: {
+      const std::lock_guard<std::mutex> lock(self->mutex);
+      if (const auto it = self->clients.find(wsi); it != self->clients.end()) {
+        self->say(it->second->name + " disconnected: " + std::to_string(it->second->sent) +
+                  " frames sent, " + std::to_string(it->second->dropped) + " dropped");
+        self->clients.erase(it);
+      }
+      return 0;
+    }
+    case LWS_CALLBACK_RECEIVE: {
+      const std::lock_guard<std::mutex> lock(self->mutex);
+      const auto it = self->clients.find(wsi);
+      if (it == self->clients.end()) return 0;
+      Client& client = *it->second;
+      client.incoming.append(static_cast<const char*>(in), length);
+      if (client.incoming.size() > (1u << 20)) return -1;  // no client op is this big
+      if (!lws_is_final_fragment(wsi) || lws_remaining_packet_payload(wsi) != 0) return 0;
+      const std::string message = std::move(client.incoming);
+      client.incoming.clear();
+      if (lws_frame_is_binary(wsi)) {
+        self->on_binary(client, message);
+        lws_callback_on_writable(wsi);
+      } else {
+        self->on_text(wsi, client, message);
+      }
+      return 0;
+    }
+    case LWS_CALLBACK_SERVER_WRITEABLE:
+      return self->write_one(wsi);
+    case LWS_CALLBACK_EVENT_WAIT_CANCELLED: {
+      // A publisher queued frames: ask to write wherever something waits.
+      const std::lock_guard<std::mutex> lock(self->mutex);
+      for (const auto& [connection, client] : self->clients) {
+        if (!client->queue.empty()) lws_callback_on_writable(connection);
+      }
+      return 0;
+    }
+    default:
+      return lws_callback_http_dummy(wsi, reason, user, in, length);
+  }
+}
+
+FoxgloveServer::FoxgloveServer(FoxgloveServerOptions options,
+                               std::function<void(const ClientMessage&)> on_message,
+                               std::function<void(const std::string&)> log)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->options = std::move(options);
+  impl_->on_message = std::move(on_message);
+  impl_->log = std::move(log);
+  impl_->protocols.push_back({kSubprotocol, &Impl::callback, 0, 64 * 1024, 0, nullptr, 0});
+  impl_->protocols.push_back({nullptr, nullptr, 0, 0, 0, nullptr, 0});
+  lws_set_log_level(LLL_ERR, nullptr);
+  lws_context_creation_info info{};
+  info.port = impl_->options.port;
+  info.iface = impl_->options.host.c_str();
+  info.protocols = impl_->protocols.data();
+  info.user = impl_.get();
+  info.gid = -1;
+  info.uid = -1;
+  info.options = LWS_SERVER_OPTION_DISABLE_IPV6;
+  impl_->context = lws_create_context(&info);
+  if (impl_->context == nullptr) {
+    throw std::runtime_error("foxglove: cannot listen on " + impl_->options.host + ":" +
+                             std::to_string(impl_->options.port) +
+                             " (in use, or not an address of this machine)");
+  }
+  impl_->service = std::thread([impl = impl_.get()] {
+    while (!impl->stopping.load()) lws_service(impl->context, 0);
+  });
+}
+
+FoxgloveServer::~FoxgloveServer() {
+  impl_->stopping = true;
+  lws_cancel_service(impl_->context);
+  impl_->service.join();
+  lws_context_destroy(impl_->context);
+}
+
+void FoxgloveServer::advertise(const std::vector<MessageChannel>& channels) {
+  {
+    const std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->channels = channels;
+    impl_->latest.clear();
+    for (auto& [connection, client] : impl_->clients) {
+      client->subscriptions.clear();
+      impl_->push(*client, make_frame(impl_->advertise_op(), false, false));
+    }
+  }
+  lws_cancel_service(impl_->context);
+}
+
+void FoxgloveServer::publish(std::uint16_t channel_id, std::uint64_t time_ns,
+                             const std::string& payload) {
+  bool queued = false;
+  {
+    const std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->latest[channel_id] = {time_ns, payload};
+    for (auto& [connection, client] : impl_->clients) {
+      for (const auto& [subscription, channel] : client->subscriptions) {
+        if (channel != channel_id) continue;
+        impl_->queue_message(*client, subscription, time_ns, payload);
+        queued = true;
+      }
+    }
+  }
+  if (queued) lws_cancel_service(impl_->context);
+}
+
+FoxgloveServerCounters FoxgloveServer::counters() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->counters;
+}
+
+}  // namespace strata::foxglove
