@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -103,6 +104,23 @@ std::unique_ptr<Session> open_session(const std::string& world) {
   return Session::open(world, options);
 }
 
+double cpu_seconds(clockid_t clock) {
+  timespec now{};
+  clock_gettime(clock, &now);
+  return static_cast<double>(now.tv_sec) + now.tv_nsec / 1e9;
+}
+
+struct PassTimes {
+  double wall_s = 1e300;
+  double robot_cpu_s = 1e300;    ///< the thread running the goals
+  double process_cpu_s = 1e300;  ///< every thread: the robot, the server, the bench's client
+  void keep_best(const PassTimes& other) {
+    wall_s = std::min(wall_s, other.wall_s);
+    robot_cpu_s = std::min(robot_cpu_s, other.robot_cpu_s);
+    process_cpu_s = std::min(process_cpu_s, other.process_cpu_s);
+  }
+};
+
 /// Wall seconds of the goals, each from the world's start; `scene` (may be null) shows them.
 double run_goals(Session& session, std::size_t goals, SceneStream* scene, double* sim_s) {
   const auto start = Clock::now();
@@ -120,8 +138,18 @@ double run_goals(Session& session, std::size_t goals, SceneStream* scene, double
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+PassTimes time_goals(Session& session, std::size_t goals, SceneStream* scene) {
+  const double robot_start = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+  const double process_start = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
+  PassTimes times;
+  times.wall_s = run_goals(session, goals, scene, nullptr);
+  times.robot_cpu_s = cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - robot_start;
+  times.process_cpu_s = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - process_start;
+  return times;
+}
+
 struct LiveViewFigures {
-  double plain_s = 1e300, live_s = 1e300;
+  PassTimes plain, live;
   std::vector<double> latencies_ms;
   std::uint64_t frames = 0;
 };
@@ -131,7 +159,7 @@ LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, l
   for (long long repeat = 0; repeat < repeats; ++repeat) {
     {
       const std::unique_ptr<Session> session = open_session(world);
-      figures.plain_s = std::min(figures.plain_s, run_goals(*session, goals, nullptr, nullptr));
+      figures.plain.keep_best(time_goals(*session, goals, nullptr));
     }
     const std::unique_ptr<Session> session = open_session(world);
     const int port = free_loopback_port();
@@ -143,7 +171,7 @@ LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, l
     LoopbackWsClient client(port, [&timing](std::uint16_t channel, std::uint64_t time_ns, std::size_t) {
       if (channel == static_cast<std::uint16_t>(SceneChannel::kPose)) timing.received_pose(time_ns);
     });
-    figures.live_s = std::min(figures.live_s, run_goals(*session, goals, &scene, nullptr));
+    figures.live.keep_best(time_goals(*session, goals, &scene));
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last frames arrive
     const std::vector<double> latencies = timing.latencies_ms();
     figures.latencies_ms.insert(figures.latencies_ms.end(), latencies.begin(), latencies.end());
@@ -185,15 +213,19 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
     throw UsageError{"--goals and --repeats must be at least 1, --record-minutes above 0"};
   const LiveViewFigures live = measure_live_view(world, static_cast<std::size_t>(goals), repeats);
   const auto [bytes, recorded_minutes] = measure_recording(world, minutes);
-  const double overhead = live.live_s / live.plain_s - 1.0;
+  const double overhead = live.live.wall_s / live.plain.wall_s - 1.0;
+  const double robot_overhead = live.live.robot_cpu_s / live.plain.robot_cpu_s - 1.0;
+  const double process_overhead = live.live.process_cpu_s / live.plain.process_cpu_s - 1.0;
   const double p50 = live.latencies_ms.empty() ? 0.0 : percentile(live.latencies_ms, 50);
   const double p99 = live.latencies_ms.empty() ? 0.0 : percentile(live.latencies_ms, 99);
   const double mb_per_10_minutes = bytes / 1e6 / recorded_minutes * 10.0;
   const bool floors = overhead <= 0.05 && !live.latencies_ms.empty() && p99 <= 5.0 &&
                       mb_per_10_minutes <= 20.0;
   if (arguments.has("--json")) {
-    std::cout << nlohmann::json{{"world", world}, {"goals", goals}, {"plain_wall_s", live.plain_s},
-                                {"live_view_wall_s", live.live_s}, {"overhead", overhead},
+    std::cout << nlohmann::json{{"world", world}, {"goals", goals}, {"plain_wall_s", live.plain.wall_s},
+                                {"live_view_wall_s", live.live.wall_s}, {"overhead", overhead},
+                                {"robot_cpu_overhead", robot_overhead},
+                                {"process_cpu_overhead", process_overhead},
                                 {"poses_timed", live.latencies_ms.size()}, {"frames", live.frames},
                                 {"pose_latency_p50_ms", p50}, {"pose_latency_p99_ms", p99},
                                 {"recording_bytes", bytes}, {"recorded_sim_minutes", recorded_minutes},
@@ -202,7 +234,10 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
               << "\n";
   } else {
     std::printf("live view   %lld goals: %.3f s without, %.3f s with one client: %+.1f %% (floor <= 5 %%)\n",
-                goals, live.plain_s, live.live_s, 100.0 * overhead);
+                goals, live.plain.wall_s, live.live.wall_s, 100.0 * overhead);
+    std::printf("            CPU: robot thread %.3f -> %.3f s (%+.1f %%), whole process with the client %.3f -> %.3f s (%+.1f %%)\n",
+                live.plain.robot_cpu_s, live.live.robot_cpu_s, 100.0 * robot_overhead,
+                live.plain.process_cpu_s, live.live.process_cpu_s, 100.0 * process_overhead);
     std::printf("pose        %zu poses timed (%llu frames): latency p50 %.3f ms, p99 %.3f ms (floor <= 5 ms)\n",
                 live.latencies_ms.size(), static_cast<unsigned long long>(live.frames), p50, p99);
     std::printf("recording   %.1f simulated minutes: %.2f MB, %.2f MB per 10 minutes (floor <= 20 MB)\n",

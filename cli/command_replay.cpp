@@ -55,7 +55,11 @@ void render_png(const McapReader& reader, const std::string& file) {
   for (const McapMessage& message : reader.messages()) {
     if (message.channel_id == static_cast<std::uint16_t>(SceneChannel::kWorld)) {
       parse_world_message(message.data, &map, &last);
-      if (!have_world) first = last;
+      if (!have_world) {  // the path starts where the robot stood
+        first = last;
+        trajectory.push_back(BodyPose{(first.agent.x + 0.5) * map.cell_size_m,
+                                      (first.agent.y + 0.5) * map.cell_size_m, 0.0});
+      }
       have_world = true;
     } else if (message.channel_id == static_cast<std::uint16_t>(SceneChannel::kPose)) {
       const auto pose = nlohmann::json::parse(message.data).at("pose");

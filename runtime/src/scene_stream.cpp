@@ -3,6 +3,7 @@
 #include "strata/runtime/scene_stream.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -109,6 +110,14 @@ MessageChannel channel(SceneChannel id, std::string topic, std::string schema_na
 /// Rounded to 0.1 mm / 0.1 mrad: JSON digits are most of a recording's size.
 double rounded(double value) {
   return std::round(value * 1e4) / 1e4;
+}
+
+/// A JSON number rounded like rounded() ("null" when not finite, as JSON has no NaN).
+std::string number_text(double value) {
+  if (!std::isfinite(value)) return "null";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.10g", rounded(value));
+  return text;
 }
 
 json stamp(std::uint64_t time_ns) {
@@ -352,22 +361,21 @@ void SceneStream::sample(const BodySample& sample) {
   const auto time_ns =
       static_cast<std::uint64_t>(std::llround((clock_offset_s_ + sample.sim_time_s) * 1e9));
   now_ns_ = std::max(now_ns_, time_ns);
+  // The body's rate makes these the bulk of the messages: formatted directly, not via a DOM.
   const BodyPose& pose = sample.pose;
-  publish(SceneChannel::kPose,
-          json{{"timestamp", stamp(now_ns_)},
-               {"frame_id", "map"},
-               {"pose", pose_at(pose.x_m, pose.y_m, 0.0, pose.yaw_rad)}}
-              .dump());
-  publish(SceneChannel::kTransform, json{{"timestamp", stamp(now_ns_)},
-                                         {"parent_frame_id", "map"},
-                                         {"child_frame_id", "base_link"},
-                                         {"translation", point(pose.x_m, pose.y_m, 0.0)},
-                                         {"rotation", yaw_quaternion(pose.yaw_rad)}}
-                                        .dump());
-  publish(SceneChannel::kVelocity, json{{"timestamp", stamp(now_ns_)},
-                                        {"linear_mps", rounded(sample.linear_velocity_mps)},
-                                        {"angular_radps", rounded(sample.angular_velocity_radps)}}
-                                       .dump());
+  const std::string time = "{\"timestamp\":{\"sec\":" + std::to_string(now_ns_ / 1000000000ull) +
+                           ",\"nsec\":" + std::to_string(now_ns_ % 1000000000ull) + "},";
+  const std::string x = number_text(pose.x_m), y = number_text(pose.y_m);
+  const std::string rotation = "{\"x\":0,\"y\":0,\"z\":" + number_text(std::sin(pose.yaw_rad / 2)) +
+                               ",\"w\":" + number_text(std::cos(pose.yaw_rad / 2)) + "}";
+  publish(SceneChannel::kPose, time + "\"frame_id\":\"map\",\"pose\":{\"position\":{\"x\":" + x +
+                                   ",\"y\":" + y + ",\"z\":0},\"orientation\":" + rotation + "}}");
+  publish(SceneChannel::kTransform,
+          time + "\"parent_frame_id\":\"map\",\"child_frame_id\":\"base_link\",\"translation\":{\"x\":" +
+              x + ",\"y\":" + y + ",\"z\":0},\"rotation\":" + rotation + "}");
+  publish(SceneChannel::kVelocity, time + "\"linear_mps\":" + number_text(sample.linear_velocity_mps) +
+                                       ",\"angular_radps\":" +
+                                       number_text(sample.angular_velocity_radps) + "}");
 }
 
 void SceneStream::plan(const std::string& command_id, const WorldState& start,

@@ -22,6 +22,7 @@ using nlohmann::json;
 constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 constexpr std::uint8_t kMessageDataOpcode = 0x01;  // server -> client binary
 constexpr std::uint8_t kClientMessageOpcode = 0x01;  // client -> server binary
+constexpr int kFramesPerWritable = 64;
 
 struct Frame {
   std::string bytes;  ///< LWS_PRE bytes of room, then the payload
@@ -68,7 +69,13 @@ struct FoxgloveServer::Impl {
   std::vector<lws_protocols> protocols;
   lws_context* context = nullptr;
   std::atomic<bool> stopping{false};
+  /// A wakeup of the service thread is on its way: publishers need not send another.
+  std::atomic<bool> wake_pending{false};
   std::thread service;
+
+  void wake() {
+    if (!wake_pending.exchange(true)) lws_cancel_service(context);
+  }
 
   void say(const std::string& line) const {
     if (log) log(line);
@@ -140,7 +147,7 @@ void FoxgloveServer::Impl::on_text(lws* wsi, Client& client, const std::string& 
       }
     } else if (name == "unsubscribe") {
       for (const json& id : op.at("subscriptionIds")) client.subscriptions.erase(id.get<std::uint32_t>());
-    } else if (name == "clientAdvertise") {
+    } else if (name == "advertise" || name == "clientAdvertise") {  // the older name too
       for (const json& channel : op.at("channels")) {
         const std::string topic = channel.at("topic").get<std::string>();
         const std::string encoding = channel.value("encoding", "");
@@ -154,7 +161,7 @@ void FoxgloveServer::Impl::on_text(lws* wsi, Client& client, const std::string& 
         }
         client.client_channels[channel.at("id").get<std::uint32_t>()] = topic;
       }
-    } else if (name == "clientUnadvertise") {
+    } else if (name == "unadvertise" || name == "clientUnadvertise") {
       for (const json& id : op.at("channelIds")) client.client_channels.erase(id.get<std::uint32_t>());
     } else {
       push(client, make_frame(status_op(1, "unsupported op '" + name + "'"), false, false));
@@ -182,26 +189,32 @@ void FoxgloveServer::Impl::on_binary(Client& client, const std::string& bytes) {
 }
 
 int FoxgloveServer::Impl::write_one(lws* wsi) {
-  Frame frame;
-  bool more = false;
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    const auto it = clients.find(wsi);
-    if (it == clients.end() || it->second->queue.empty()) return 0;
-    Client& client = *it->second;
-    frame = std::move(client.queue.front());
-    client.queue.pop_front();
-    if (frame.data) --client.data_frames;
-    ++client.sent;
-    ++counters.frames_sent;
-    more = !client.queue.empty();
+  // Several frames per writable event while the socket takes them: one poll round trip per
+  // frame would cost more than the frames.
+  for (int written = 0; written < kFramesPerWritable; ++written) {
+    Frame frame;
+    bool more = false;
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      const auto it = clients.find(wsi);
+      if (it == clients.end() || it->second->queue.empty()) return 0;
+      Client& client = *it->second;
+      frame = std::move(client.queue.front());
+      client.queue.pop_front();
+      if (frame.data) --client.data_frames;
+      ++client.sent;
+      ++counters.frames_sent;
+      more = !client.queue.empty();
+    }
+    const std::size_t length = frame.bytes.size() - LWS_PRE;
+    auto* start = reinterpret_cast<unsigned char*>(frame.bytes.data()) + LWS_PRE;
+    if (lws_write(wsi, start, length, frame.binary ? LWS_WRITE_BINARY : LWS_WRITE_TEXT) <
+        static_cast<int>(length))
+      return -1;  // the connection broke: close it
+    if (!more) return 0;
+    if (lws_send_pipe_choked(wsi)) break;
   }
-  const std::size_t length = frame.bytes.size() - LWS_PRE;
-  auto* start = reinterpret_cast<unsigned char*>(frame.bytes.data()) + LWS_PRE;
-  if (lws_write(wsi, start, length, frame.binary ? LWS_WRITE_BINARY : LWS_WRITE_TEXT) <
-      static_cast<int>(length))
-    return -1;  // the connection broke: close it
-  if (more) lws_callback_on_writable(wsi);
+  lws_callback_on_writable(wsi);
   return 0;
 }
 
@@ -262,6 +275,7 @@ int FoxgloveServer::Impl::callback(lws* wsi, lws_callback_reasons reason, void* 
       return self->write_one(wsi);
     case LWS_CALLBACK_EVENT_WAIT_CANCELLED: {
       // A publisher queued frames: ask to write wherever something waits.
+      self->wake_pending = false;
       const std::lock_guard<std::mutex> lock(self->mutex);
       for (const auto& [connection, client] : self->clients) {
         if (!client->queue.empty()) lws_callback_on_writable(connection);
@@ -319,7 +333,7 @@ void FoxgloveServer::advertise(const std::vector<MessageChannel>& channels) {
       impl_->push(*client, make_frame(impl_->advertise_op(), false, false));
     }
   }
-  lws_cancel_service(impl_->context);
+  impl_->wake();
 }
 
 void FoxgloveServer::publish(std::uint16_t channel_id, std::uint64_t time_ns,
@@ -336,7 +350,7 @@ void FoxgloveServer::publish(std::uint16_t channel_id, std::uint64_t time_ns,
       }
     }
   }
-  if (queued) lws_cancel_service(impl_->context);
+  if (queued) impl_->wake();
 }
 
 FoxgloveServerCounters FoxgloveServer::counters() const {

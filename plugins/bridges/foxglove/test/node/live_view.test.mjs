@@ -19,8 +19,10 @@ function publishCommand(viewer, command) {
   viewer.client.sendMessage(viewer.commandChannel, new TextEncoder().encode(JSON.stringify(command)));
 }
 
+// The final result: the server also answers a command's grounding with a result ("grounded").
 function resultOf(viewer, id) {
-  return viewer.received("/strata/command_log").map((m) => m.message).find((entry) => entry.kind === "result" && entry.id === id);
+  return viewer.received("/strata/command_log").map((m) => m.message)
+    .find((entry) => entry.kind === "result" && entry.id === id && entry.status !== "grounded");
 }
 
 async function runGoal(viewer, id, goal) {

@@ -101,3 +101,28 @@ test("strata replay plays a recording into a Foxglove live view", async () => {
     await exited(child);
   }
 });
+
+test("a TurtleBot recording holds its odometry and commanded velocity at the body's rate", async () => {
+  const folder = mkdtempSync(join(tmpdir(), "strata-mcap-turtlebot-"));
+  const file = join(folder, "turtlebot.mcap");
+  const turtlebot = join(sourceDir, "plugins/bridges/foxglove/test/worlds/foxglove_turtlebot.yaml");
+  const run = spawnSync(strata, ["run", turtlebot, "--goal", "L1 agentInRegion agent0 room1", "--record", file, "--json"],
+    { encoding: "utf8", timeout: 600000 });
+  assert.equal(run.status, 0, `strata run failed:\n${run.stdout}\n${run.stderr}`);
+  const simSeconds = JSON.parse(run.stdout.trim().split("\n").at(-1)).sim_s;
+  const readable = await fileReadable(file);
+  const reader = await McapIndexedReader.Initialize({ readable });
+  const byTopic = new Map();
+  for await (const message of reader.readMessages({ topics: ["/strata/pose", "/strata/velocity"] })) {
+    const topic = reader.channelsById.get(message.channelId).topic;
+    if (!byTopic.has(topic)) byTopic.set(topic, []);
+    byTopic.get(topic).push({ logTime: message.logTime, message: JSON.parse(new TextDecoder().decode(message.data)) });
+  }
+  const poses = byTopic.get("/strata/pose");
+  // The body samples at 30 Hz of simulated time; the recording keeps every sample.
+  assert.ok(Math.abs(poses.length - simSeconds * 30) <= simSeconds * 3 + 2, `${poses.length} poses in ${simSeconds} s`);
+  const seconds = Number(poses.at(-1).logTime - poses[0].logTime) / 1e9;
+  assert.ok(Math.abs(seconds - simSeconds) < 1.0, `timestamps are simulated time: ${seconds} s vs ${simSeconds} s`);
+  assert.ok(byTopic.get("/strata/velocity").some((v) => Math.abs(v.message.linear_mps) > 0.01), "the base was driven");
+  await readable.handle.close();
+});

@@ -2,8 +2,10 @@
 // a Foxglove client (the Foxglove project's own) and waiting with a deadline.
 import { spawn } from "node:child_process";
 import net from "node:net";
-import { FoxgloveClient } from "@foxglove/ws-protocol";
+import wsProtocol from "@foxglove/ws-protocol";
 import WebSocket from "ws";
+
+const { FoxgloveClient } = wsProtocol;
 
 export const strata = process.env.STRATA_CLI;
 export const sourceDir = process.env.STRATA_SOURCE_DIR;
