@@ -7,13 +7,13 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <thread>
 #include <nlohmann/json.hpp>
+#include <thread>
 #include <unordered_map>
 
 #include "cli_command.hpp"
@@ -37,17 +37,26 @@ const char* kUsage =
     "10 simulated minutes <= 20 MB.";
 
 const std::vector<std::string> kGoals = {
-    "L0 goNorth", "L0 goSouth", "L0 goEast", "L0 goWest",
-    "L0 agentInRoom agent0 roomIsRed", "L0 agentInRoom agent0 roomIsGreen",
-    "L0 blockInRoom block0 roomIsBlue", "L0 blockInRoom block0 roomIsGreen",
+    "L0 goNorth",
+    "L0 goSouth",
+    "L0 goEast",
+    "L0 goWest",
+    "L0 agentInRoom agent0 roomIsRed",
+    "L0 agentInRoom agent0 roomIsGreen",
+    "L0 blockInRoom block0 roomIsBlue",
+    "L0 blockInRoom block0 roomIsGreen",
     "L0 agentInRoom agent0 roomIsGreen blockInRoom block0 roomIsBlue",
     "L0 agentInRoom agent0 roomIsBlue blockInRoom block0 roomIsGreen",
-    "L1 agentInRegion agent0 roomIsRed", "L1 agentInRegion agent0 roomIsGreen",
-    "L1 blockInRegion block0 roomIsBlue", "L1 blockInRegion block0 roomIsGreen",
+    "L1 agentInRegion agent0 roomIsRed",
+    "L1 agentInRegion agent0 roomIsGreen",
+    "L1 blockInRegion block0 roomIsBlue",
+    "L1 blockInRegion block0 roomIsGreen",
     "L1 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
     "L1 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen",
-    "L2 agentInRegion agent0 roomIsRed", "L2 agentInRegion agent0 roomIsGreen",
-    "L2 blockInRegion block0 roomIsBlue", "L2 blockInRegion block0 roomIsGreen",
+    "L2 agentInRegion agent0 roomIsRed",
+    "L2 agentInRegion agent0 roomIsGreen",
+    "L2 blockInRegion block0 roomIsBlue",
+    "L2 blockInRegion block0 roomIsGreen",
     "L2 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
     "L2 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen"};
 
@@ -58,7 +67,8 @@ class TimingSink : public PublishesChannels {
   void advertise_channels(const std::vector<MessageChannel>& channels) override {
     next_.advertise_channels(channels);
   }
-  void publish_message(std::uint16_t channel, std::uint64_t time_ns, const std::string& payload) override {
+  void publish_message(std::uint16_t channel, std::uint64_t time_ns,
+                       const std::string& payload) override {
     if (channel == static_cast<std::uint16_t>(SceneChannel::kPose)) {
       const std::lock_guard<std::mutex> lock(mutex_);
       produced_[time_ns] = Clock::now();
@@ -168,9 +178,11 @@ LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, l
     TimingSink timing(channels_of(*live_view));
     SceneStream scene(session->config().map, {&timing});
     scene.start(session->body().observe());
-    LoopbackWsClient client(port, [&timing](std::uint16_t channel, std::uint64_t time_ns, std::size_t) {
-      if (channel == static_cast<std::uint16_t>(SceneChannel::kPose)) timing.received_pose(time_ns);
-    });
+    LoopbackWsClient client(port,
+                            [&timing](std::uint16_t channel, std::uint64_t time_ns, std::size_t) {
+                              if (channel == static_cast<std::uint16_t>(SceneChannel::kPose))
+                                timing.received_pose(time_ns);
+                            });
     figures.live.keep_best(time_goals(*session, goals, &scene));
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last frames arrive
     const std::vector<double> latencies = timing.latencies_ms();
@@ -182,7 +194,8 @@ LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, l
 
 /// Bytes of a recording of at least `minutes` simulated minutes, and the minutes recorded.
 std::pair<std::uintmax_t, double> measure_recording(const std::string& world, double minutes) {
-  const fs::path file = fs::temp_directory_path() / ("strata-bench-" + std::to_string(::getpid()) + ".mcap");
+  const fs::path file =
+      fs::temp_directory_path() / ("strata-bench-" + std::to_string(::getpid()) + ".mcap");
   const std::unique_ptr<Session> session = open_session(world);
   double sim_s = 0.0;
   {
@@ -204,8 +217,8 @@ std::pair<std::uintmax_t, double> measure_recording(const std::string& world, do
 int run_bench_foxglove(const std::vector<std::string>& args) {
   const Arguments arguments(args, {"--goals", "--repeats", "--record-minutes"}, {"--json"});
   if (arguments.positionals().size() > 1) throw UsageError{"at most one world file"};
-  const std::string world =
-      arguments.positionals().empty() ? "worlds/cleanup_turtlebot.yaml" : arguments.positionals()[0];
+  const std::string world = arguments.positionals().empty() ? "worlds/cleanup_turtlebot.yaml"
+                                                            : arguments.positionals()[0];
   const long long goals = arguments.integer("--goals", static_cast<long long>(kGoals.size()));
   const long long repeats = arguments.integer("--repeats", 2);
   const double minutes = arguments.number("--record-minutes", 10.0);
@@ -219,36 +232,51 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
   const double p50 = live.latencies_ms.empty() ? 0.0 : percentile(live.latencies_ms, 50);
   const double p99 = live.latencies_ms.empty() ? 0.0 : percentile(live.latencies_ms, 99);
   const double mb_per_10_minutes = bytes / 1e6 / recorded_minutes * 10.0;
-  const bool floors = overhead <= 0.05 && !live.latencies_ms.empty() && p99 <= 5.0 &&
-                      mb_per_10_minutes <= 20.0;
+  const bool floors =
+      overhead <= 0.05 && !live.latencies_ms.empty() && p99 <= 5.0 && mb_per_10_minutes <= 20.0;
   if (arguments.has("--json")) {
-    std::cout << nlohmann::json{{"world", world}, {"goals", goals}, {"plain_wall_s", live.plain.wall_s},
-                                {"live_view_wall_s", live.live.wall_s}, {"overhead", overhead},
+    std::cout << nlohmann::json{{"world", world},
+                                {"goals", goals},
+                                {"plain_wall_s", live.plain.wall_s},
+                                {"live_view_wall_s", live.live.wall_s},
+                                {"overhead", overhead},
                                 {"robot_cpu_overhead", robot_overhead},
                                 {"process_cpu_overhead", process_overhead},
-                                {"poses_timed", live.latencies_ms.size()}, {"frames", live.frames},
-                                {"pose_latency_p50_ms", p50}, {"pose_latency_p99_ms", p99},
-                                {"recording_bytes", bytes}, {"recorded_sim_minutes", recorded_minutes},
-                                {"mb_per_10_sim_minutes", mb_per_10_minutes}, {"floors_met", floors}}
+                                {"poses_timed", live.latencies_ms.size()},
+                                {"frames", live.frames},
+                                {"pose_latency_p50_ms", p50},
+                                {"pose_latency_p99_ms", p99},
+                                {"recording_bytes", bytes},
+                                {"recorded_sim_minutes", recorded_minutes},
+                                {"mb_per_10_sim_minutes", mb_per_10_minutes},
+                                {"floors_met", floors}}
                      .dump(2)
               << "\n";
   } else {
-    std::printf("live view   %lld goals: %.3f s without, %.3f s with one client: %+.1f %% (floor <= 5 %%)\n",
-                goals, live.plain.wall_s, live.live.wall_s, 100.0 * overhead);
-    std::printf("            CPU: robot thread %.3f -> %.3f s (%+.1f %%), whole process with the client %.3f -> %.3f s (%+.1f %%)\n",
-                live.plain.robot_cpu_s, live.live.robot_cpu_s, 100.0 * robot_overhead,
-                live.plain.process_cpu_s, live.live.process_cpu_s, 100.0 * process_overhead);
-    std::printf("pose        %zu poses timed (%llu frames): latency p50 %.3f ms, p99 %.3f ms (floor <= 5 ms)\n",
-                live.latencies_ms.size(), static_cast<unsigned long long>(live.frames), p50, p99);
-    std::printf("recording   %.1f simulated minutes: %.2f MB, %.2f MB per 10 minutes (floor <= 20 MB)\n",
-                recorded_minutes, bytes / 1e6, mb_per_10_minutes);
+    std::printf(
+        "live view   %lld goals: %.3f s without, %.3f s with one client: %+.1f %% (floor <= 5 "
+        "%%)\n",
+        goals, live.plain.wall_s, live.live.wall_s, 100.0 * overhead);
+    std::printf(
+        "            CPU: robot thread %.3f -> %.3f s (%+.1f %%), whole process with the client "
+        "%.3f -> %.3f s (%+.1f %%)\n",
+        live.plain.robot_cpu_s, live.live.robot_cpu_s, 100.0 * robot_overhead,
+        live.plain.process_cpu_s, live.live.process_cpu_s, 100.0 * process_overhead);
+    std::printf(
+        "pose        %zu poses timed (%llu frames): latency p50 %.3f ms, p99 %.3f ms (floor <= 5 "
+        "ms)\n",
+        live.latencies_ms.size(), static_cast<unsigned long long>(live.frames), p50, p99);
+    std::printf(
+        "recording   %.1f simulated minutes: %.2f MB, %.2f MB per 10 minutes (floor <= 20 MB)\n",
+        recorded_minutes, bytes / 1e6, mb_per_10_minutes);
     std::printf("floors      %s\n", floors ? "met" : "NOT met");
   }
   return floors ? 0 : 1;
 }
 
-const BenchRegistration registration("foxglove", Command{"live view overhead, pose latency, recording size",
-                                                         kUsage, run_bench_foxglove});
+const BenchRegistration registration("foxglove",
+                                     Command{"live view overhead, pose latency, recording size",
+                                             kUsage, run_bench_foxglove});
 
 }  // namespace
 }  // namespace strata::cli

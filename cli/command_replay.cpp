@@ -96,7 +96,8 @@ void play(const McapReader& reader, const std::string& address, double speed, bo
       live_view->poll(&ignored, std::chrono::milliseconds(0));
       refused += ignored.size();
       const double wait_s =
-          due_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+          due_s -
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
       if (wait_s <= 0) break;
       std::this_thread::sleep_for(std::chrono::duration<double>(std::min(wait_s, 0.05)));
     }

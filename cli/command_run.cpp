@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_command.hpp"
+#include "scene_outputs.hpp"
 #include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/map_renderer.hpp"
 #include "strata/runtime/progress_bar.hpp"
 #include "strata/runtime/session.hpp"
-#include "scene_outputs.hpp"
 
 namespace strata::cli {
 namespace {

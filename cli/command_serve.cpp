@@ -68,10 +68,11 @@ void override_parameter(const PluginInfo& info, std::map<std::string, ParameterV
 }
 
 int run_serve(const std::vector<std::string>& args) {
-  const Arguments arguments(args,
-                            {"--bridge", "--body", "--grounder", "--domain", "--interfaces",
-                             "--peers", "--queue-depth", "--set", "--corpus", "--foxglove", "--record"},
-                            {"--ground-only", "--quiet"});
+  const Arguments arguments(
+      args,
+      {"--bridge", "--body", "--grounder", "--domain", "--interfaces", "--peers", "--queue-depth",
+       "--set", "--corpus", "--foxglove", "--record"},
+      {"--ground-only", "--quiet"});
   if (arguments.positionals().size() != 1) throw UsageError{"expected one WORLD file"};
   const bool quiet = arguments.has("--quiet");
 

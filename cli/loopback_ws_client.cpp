@@ -44,9 +44,10 @@ LoopbackWsClient::LoopbackWsClient(int port, OnMessage on_message)
     throw std::runtime_error("bench client: cannot connect to 127.0.0.1:" + std::to_string(port));
   const int one = 1;
   ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
-  send_all(fd_, "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-                "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
-                "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n");
+  send_all(fd_,
+           "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+           "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+           "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n");
   // The handshake answer ends with an empty line; frames follow.
   while (buffer_.find("\r\n\r\n") == std::string::npos) {
     char chunk[4096];
@@ -91,7 +92,8 @@ void LoopbackWsClient::send_text(const std::string& text) {
   }
   const char mask[4] = {1, 2, 3, 4};
   frame.append(mask, 4);
-  for (std::size_t i = 0; i < text.size(); ++i) frame.push_back(static_cast<char>(text[i] ^ mask[i % 4]));
+  for (std::size_t i = 0; i < text.size(); ++i)
+    frame.push_back(static_cast<char>(text[i] ^ mask[i % 4]));
   send_all(fd_, frame);
 }
 

@@ -47,7 +47,8 @@ PublishesChannels& channels_of(Bridge& bridge) {
 
 fs::path recording_file_in(const fs::path& folder) {
   if (!fs::is_directory(folder))
-    throw UsageError{"--record: '" + folder.string() + "' is not a folder (serve records into one)"};
+    throw UsageError{"--record: '" + folder.string() +
+                     "' is not a folder (serve records into one)"};
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
   gmtime_r(&now, &utc);

@@ -91,8 +91,7 @@ CommandServer::~CommandServer() {
   for (QueuedCommand& command : dropped) {
     command.answer.status = CommandStatus::kPreempted;
     command.answer.message = "the server stopped before this command ran";
-    impl_->publish_status(command.request.id, CommandStatus::kPreempted,
-                                 command.answer.message);
+    impl_->publish_status(command.request.id, CommandStatus::kPreempted, command.answer.message);
     impl_->publish_result(command.answer);
   }
 }

@@ -42,7 +42,8 @@ std::uint32_t crc32(const char* data, std::size_t size, std::uint32_t crc = 0) {
     std::array<std::uint32_t, 256> entries{};
     for (std::uint32_t i = 0; i < 256; ++i) {
       std::uint32_t value = i;
-      for (int bit = 0; bit < 8; ++bit) value = (value & 1) ? 0xEDB88320u ^ (value >> 1) : value >> 1;
+      for (int bit = 0; bit < 8; ++bit)
+        value = (value & 1) ? 0xEDB88320u ^ (value >> 1) : value >> 1;
       entries[i] = value;
     }
     return entries;
@@ -58,7 +59,8 @@ void put_u8(std::string& out, std::uint8_t value) {
 }
 template <typename T>
 void put_le(std::string& out, T value) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
 }
 void put_string(std::string& out, const std::string& text) {
   put_le<std::uint32_t>(out, static_cast<std::uint32_t>(text.size()));
@@ -197,8 +199,8 @@ void McapWriter::advertise_channels(const std::vector<MessageChannel>& channels)
   std::string records;
   for (const MessageChannel& channel : channels) {
     if (channel.id == 0 || impl_->schema_of_channel.count(channel.id) != 0)
-      throw McapError(impl_->file.string() + ": channel id " + std::to_string(channel.id) +
-                      " of " + channel.topic + " is 0 or used twice");
+      throw McapError(impl_->file.string() + ": channel id " + std::to_string(channel.id) + " of " +
+                      channel.topic + " is 0 or used twice");
     auto [it, added] = schema_ids.emplace(std::make_pair(channel.schema_name, channel.schema),
                                           static_cast<std::uint16_t>(impl_->schema_count + 1));
     if (added) {
@@ -431,8 +433,8 @@ McapReader::McapReader(fs::path file) : impl_(std::make_unique<Impl>()) {
   if (summary_start == 0 || summary_start > footer_at)
     throw McapError(impl_->file.string() + ": no summary section (the footer points to " +
                     std::to_string(summary_start) + ")");
-  const std::string covered = impl_->read_at(summary_start, footer_at + 1 + 8 + 16 - summary_start,
-                                             "the summary section");
+  const std::string covered =
+      impl_->read_at(summary_start, footer_at + 1 + 8 + 16 - summary_start, "the summary section");
   if (summary_crc != 0 && crc32(covered.data(), covered.size()) != summary_crc)
     throw McapError(impl_->file.string() + ": the summary section's CRC does not match");
   impl_->read_summary(covered.substr(0, footer_at - summary_start), summary_start);

@@ -72,9 +72,9 @@ json scene_update_schema() {
         {"arrows", array_of({{"type", "object"}})},
         {"cubes", array_of(primitive_schema({{"size", vector3_schema()}}))},
         {"spheres", array_of(primitive_schema({{"size", vector3_schema()}}))},
-        {"cylinders", array_of(primitive_schema({{"size", vector3_schema()},
-                                                 {"bottom_scale", number()},
-                                                 {"top_scale", number()}}))},
+        {"cylinders",
+         array_of(primitive_schema(
+             {{"size", vector3_schema()}, {"bottom_scale", number()}, {"top_scale", number()}}))},
         {"lines", array_of(primitive_schema({{"type", integer()},
                                              {"thickness", number()},
                                              {"scale_invariant", {{"type", "boolean"}}},
@@ -91,9 +91,10 @@ json scene_update_schema() {
         {"models", array_of({{"type", "object"}})}}}};
   return object_schema(
       "foxglove.SceneUpdate",
-      {{"deletions", array_of({{"type", "object"},
-                               {"properties",
-                                {{"timestamp", time_schema()}, {"type", integer()}, {"id", text()}}}})},
+      {{"deletions",
+        array_of(
+            {{"type", "object"},
+             {"properties", {{"timestamp", time_schema()}, {"type", integer()}, {"id", text()}}}})},
        {"entities", array_of(entity)}});
 }
 
@@ -127,7 +128,8 @@ json point(double x, double y, double z) {
   return {{"x", rounded(x)}, {"y", rounded(y)}, {"z", rounded(z)}};
 }
 json yaw_quaternion(double yaw) {
-  return {{"x", 0.0}, {"y", 0.0}, {"z", rounded(std::sin(yaw / 2))}, {"w", rounded(std::cos(yaw / 2))}};
+  return {
+      {"x", 0.0}, {"y", 0.0}, {"z", rounded(std::sin(yaw / 2))}, {"w", rounded(std::cos(yaw / 2))}};
 }
 json pose_at(double x, double y, double z, double yaw = 0.0) {
   return {{"position", point(x, y, z)}, {"orientation", yaw_quaternion(yaw)}};
@@ -141,19 +143,24 @@ json rgba(double r, double g, double b, double a) {
   return {{"r", r}, {"g", g}, {"b", b}, {"a", a}};
 }
 json label(const std::string& words, double x, double y, double z) {
-  return {{"pose", pose_at(x, y, z)}, {"billboard", true}, {"font_size", 14.0},
-          {"scale_invariant", true},  {"color", rgba(0.1, 0.1, 0.1, 1.0)}, {"text", words}};
+  return {{"pose", pose_at(x, y, z)},
+          {"billboard", true},
+          {"font_size", 14.0},
+          {"scale_invariant", true},
+          {"color", rgba(0.1, 0.1, 0.1, 1.0)},
+          {"text", words}};
 }
 /// A cell rectangle as a flat box (metres), `height` tall, standing on z = 0.
 json box(const Rect& rect, double cell, double height, json color) {
   const double width = (rect.right - rect.left + 1) * cell;
   const double depth = (rect.top - rect.bottom + 1) * cell;
-  return {{"pose", pose_at(rect.left * cell + width / 2, rect.bottom * cell + depth / 2, height / 2)},
-          {"size", point(width, depth, height)},
-          {"color", std::move(color)}};
+  return {
+      {"pose", pose_at(rect.left * cell + width / 2, rect.bottom * cell + depth / 2, height / 2)},
+      {"size", point(width, depth, height)},
+      {"color", std::move(color)}};
 }
 json entity(const std::string& id, const std::string& frame, std::uint64_t time_ns) {
-  return {{"timestamp", stamp(time_ns)}, {"frame_id", frame}, {"id", id},
+  return {{"timestamp", stamp(time_ns)}, {"frame_id", frame},     {"id", id},
           {"lifetime", stamp(0)},        {"frame_locked", false}, {"metadata", json::array()}};
 }
 
@@ -222,14 +229,22 @@ json world_json(const WorldMap& map, const WorldState& state) {
   for (const DoorSpec& door : map.doors)
     doors.push_back({{"name", door.name}, {"bounds", rect(door.bounds)}, {"locked", door.locked}});
   for (const BlockSpec& block : map.blocks)
-    blocks.push_back({{"name", block.name}, {"shape", block.shape}, {"colour", block.colour},
-                      {"x", block.x}, {"y", block.y}});
+    blocks.push_back({{"name", block.name},
+                      {"shape", block.shape},
+                      {"colour", block.colour},
+                      {"x", block.x},
+                      {"y", block.y}});
   for (const BlockState& block : state.blocks) cells.push_back({block.x, block.y});
   return {{"map",
-           {{"name", map.name}, {"width", map.width}, {"height", map.height},
-            {"cell_size_m", map.cell_size_m}, {"rooms", rooms}, {"doors", doors},
+           {{"name", map.name},
+            {"width", map.width},
+            {"height", map.height},
+            {"cell_size_m", map.cell_size_m},
+            {"rooms", rooms},
+            {"doors", doors},
             {"blocks", blocks},
-            {"agent", {{"x", map.agent.x}, {"y", map.agent.y}, {"facing", to_string(map.agent.facing)}}}}},
+            {"agent",
+             {{"x", map.agent.x}, {"y", map.agent.y}, {"facing", to_string(map.agent.facing)}}}}},
           {"state",
            {{"agent", {state.agent.x, state.agent.y, to_string(state.agent.facing)}},
             {"blocks", cells}}}};
@@ -238,15 +253,15 @@ json world_json(const WorldMap& map, const WorldState& state) {
 }  // namespace
 
 std::vector<MessageChannel> scene_channels() {
-  const json pose_in_frame = object_schema(
-      "foxglove.PoseInFrame",
-      {{"timestamp", time_schema()}, {"frame_id", text()}, {"pose", pose_schema()}});
-  const json frame_transform = object_schema("foxglove.FrameTransform",
-                                             {{"timestamp", time_schema()},
-                                              {"parent_frame_id", text()},
-                                              {"child_frame_id", text()},
-                                              {"translation", vector3_schema()},
-                                              {"rotation", quaternion_schema()}});
+  const json pose_in_frame =
+      object_schema("foxglove.PoseInFrame",
+                    {{"timestamp", time_schema()}, {"frame_id", text()}, {"pose", pose_schema()}});
+  const json frame_transform =
+      object_schema("foxglove.FrameTransform", {{"timestamp", time_schema()},
+                                                {"parent_frame_id", text()},
+                                                {"child_frame_id", text()},
+                                                {"translation", vector3_schema()},
+                                                {"rotation", quaternion_schema()}});
   const json velocity = object_schema(
       "strata.Velocity",
       {{"timestamp", time_schema()}, {"linear_mps", number()}, {"angular_radps", number()}});
@@ -276,16 +291,17 @@ std::vector<MessageChannel> scene_channels() {
                                                                {"hypotheses", array_of(hypothesis)},
                                                                {"goals", array_of(goal)},
                                                                {"failure_kind", text()}});
-  const json world = object_schema("strata.World", {{"map", {{"type", "object"}}},
-                                                    {"state", {{"type", "object"}}}});
-  return {channel(SceneChannel::kMap, "/strata/map", "foxglove.SceneUpdate", scene_update_schema()),
-          channel(SceneChannel::kPose, "/strata/pose", "foxglove.PoseInFrame", pose_in_frame),
-          channel(SceneChannel::kTransform, "/tf", "foxglove.FrameTransform", frame_transform),
-          channel(SceneChannel::kVelocity, "/strata/velocity", "strata.Velocity", velocity),
-          channel(SceneChannel::kPlan, "/strata/plan", "foxglove.SceneUpdate", scene_update_schema()),
-          channel(SceneChannel::kPrimitive, "/strata/primitive", "strata.Primitive", primitive),
-          channel(SceneChannel::kCommandLog, "/strata/command_log", "strata.CommandLog", command_log),
-          channel(SceneChannel::kWorld, "/strata/world", "strata.World", world)};
+  const json world = object_schema(
+      "strata.World", {{"map", {{"type", "object"}}}, {"state", {{"type", "object"}}}});
+  return {
+      channel(SceneChannel::kMap, "/strata/map", "foxglove.SceneUpdate", scene_update_schema()),
+      channel(SceneChannel::kPose, "/strata/pose", "foxglove.PoseInFrame", pose_in_frame),
+      channel(SceneChannel::kTransform, "/tf", "foxglove.FrameTransform", frame_transform),
+      channel(SceneChannel::kVelocity, "/strata/velocity", "strata.Velocity", velocity),
+      channel(SceneChannel::kPlan, "/strata/plan", "foxglove.SceneUpdate", scene_update_schema()),
+      channel(SceneChannel::kPrimitive, "/strata/primitive", "strata.Primitive", primitive),
+      channel(SceneChannel::kCommandLog, "/strata/command_log", "strata.CommandLog", command_log),
+      channel(SceneChannel::kWorld, "/strata/world", "strata.World", world)};
 }
 
 void parse_world_message(const std::string& payload, WorldMap* map, WorldState* state) {
@@ -370,21 +386,25 @@ void SceneStream::sample(const BodySample& sample) {
                                ",\"w\":" + number_text(std::cos(pose.yaw_rad / 2)) + "}";
   publish(SceneChannel::kPose, time + "\"frame_id\":\"map\",\"pose\":{\"position\":{\"x\":" + x +
                                    ",\"y\":" + y + ",\"z\":0},\"orientation\":" + rotation + "}}");
-  publish(SceneChannel::kTransform,
-          time + "\"parent_frame_id\":\"map\",\"child_frame_id\":\"base_link\",\"translation\":{\"x\":" +
-              x + ",\"y\":" + y + ",\"z\":0},\"rotation\":" + rotation + "}");
-  publish(SceneChannel::kVelocity, time + "\"linear_mps\":" + number_text(sample.linear_velocity_mps) +
-                                       ",\"angular_radps\":" +
-                                       number_text(sample.angular_velocity_radps) + "}");
+  publish(
+      SceneChannel::kTransform,
+      time +
+          "\"parent_frame_id\":\"map\",\"child_frame_id\":\"base_link\",\"translation\":{\"x\":" +
+          x + ",\"y\":" + y + ",\"z\":0},\"rotation\":" + rotation + "}");
+  publish(SceneChannel::kVelocity,
+          time + "\"linear_mps\":" + number_text(sample.linear_velocity_mps) +
+              ",\"angular_radps\":" + number_text(sample.angular_velocity_radps) + "}");
 }
 
 void SceneStream::plan(const std::string& command_id, const WorldState& start,
                        const std::vector<PlanStep>& steps) {
   const std::lock_guard<std::mutex> lock(mutex_);
   const double cell = map_.cell_size_m;
-  json points = json::array({point((start.agent.x + 0.5) * cell, (start.agent.y + 0.5) * cell, 0.1)});
+  json points =
+      json::array({point((start.agent.x + 0.5) * cell, (start.agent.y + 0.5) * cell, 0.1)});
   for (const PlanStep& step : steps)
-    points.push_back(point((step.expected.agent.x + 0.5) * cell, (step.expected.agent.y + 0.5) * cell, 0.1));
+    points.push_back(
+        point((step.expected.agent.x + 0.5) * cell, (step.expected.agent.y + 0.5) * cell, 0.1));
   json line = {{"type", 0},  // LINE_STRIP
                {"pose", pose_at(0, 0, 0)},
                {"thickness", 0.06 * cell},
@@ -394,10 +414,12 @@ void SceneStream::plan(const std::string& command_id, const WorldState& start,
                {"colors", json::array()},
                {"indices", json::array()}};
   json plan_entity = entity("plan", "map", now_ns_);
-  plan_entity["metadata"] = json::array({{{"key", "command_id"}, {"value", command_id}},
-                                         {{"key", "steps"}, {"value", std::to_string(steps.size())}}});
+  plan_entity["metadata"] =
+      json::array({{{"key", "command_id"}, {"value", command_id}},
+                   {{"key", "steps"}, {"value", std::to_string(steps.size())}}});
   plan_entity["lines"] = json::array({line});
-  for (const char* empty : {"arrows", "cubes", "spheres", "cylinders", "triangles", "texts", "models"})
+  for (const char* empty :
+       {"arrows", "cubes", "spheres", "cylinders", "triangles", "texts", "models"})
     plan_entity[empty] = json::array();
   publish(SceneChannel::kPlan,
           json{{"deletions", json::array()}, {"entities", json::array({plan_entity})}}.dump());
@@ -434,7 +456,8 @@ void SceneStream::result(const CommandResult& result) {
   const std::lock_guard<std::mutex> lock(mutex_);
   json hypotheses = json::array();
   if (!result.lifted.empty())
-    hypotheses.push_back({{"level", result.level}, {"lifted", result.lifted}, {"probability", result.probability}});
+    hypotheses.push_back(
+        {{"level", result.level}, {"lifted", result.lifted}, {"probability", result.probability}});
   for (const CommandAlternative& alternative : result.alternatives)
     hypotheses.push_back({{"level", alternative.level},
                           {"lifted", alternative.lifted},
@@ -442,9 +465,13 @@ void SceneStream::result(const CommandResult& result) {
   json goals = json::array();
   std::string failure_kind = "none";
   for (const CommandGoalResult& goal : result.goals) {
-    goals.push_back({{"level", goal.level}, {"lifted", goal.lifted}, {"grounded", goal.grounded},
-                     {"reached", goal.reached}, {"failure_kind", goal.failure_kind},
-                     {"failure_detail", goal.failure_detail}, {"steps", goal.steps}});
+    goals.push_back({{"level", goal.level},
+                     {"lifted", goal.lifted},
+                     {"grounded", goal.grounded},
+                     {"reached", goal.reached},
+                     {"failure_kind", goal.failure_kind},
+                     {"failure_detail", goal.failure_detail},
+                     {"steps", goal.steps}});
     if (!goal.reached && failure_kind == "none") failure_kind = goal.failure_kind;
   }
   if (result.status == CommandStatus::kRejected) failure_kind = to_string(FailureKind::kRejected);

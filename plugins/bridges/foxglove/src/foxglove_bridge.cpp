@@ -15,13 +15,14 @@ ParameterSchema FoxgloveBridge::parameter_schema() {
   using Spec = ParameterSpec;
   return {
       Spec::text("host", "address the live view listens on (loopback by default)", "127.0.0.1"),
-      Spec::integer("port", "TCP port of the live view (Foxglove's default is 8765)", 8765, 1, 65535),
+      Spec::integer("port", "TCP port of the live view (Foxglove's default is 8765)", 8765, 1,
+                    65535),
       Spec::integer("client_queue_frames",
-                    "message frames queued per client; a client that lags loses its oldest", 256,
-                    1, 1 << 20),
+                    "message frames queued per client; a client that lags loses its oldest", 256, 1,
+                    1 << 20),
       Spec::integer("max_command_bytes", "longest command a client may publish", 4096, 1, 1 << 20),
-      Spec::integer("pending_commands", "commands received but not yet taken by the server", 64,
-                    1, 100000),
+      Spec::integer("pending_commands", "commands received but not yet taken by the server", 64, 1,
+                    100000),
       Spec::boolean("quiet", "no connection log lines on stderr", false),
   };
 }
@@ -40,7 +41,8 @@ void FoxgloveBridge::configure(const PluginContext&, const ParameterValues& para
   options.client_queue_frames = params_.client_queue_frames;
   options.client_topics = {"/strata/command"};
   std::function<void(const std::string&)> log;
-  if (!params_.quiet) log = [](const std::string& line) { std::cerr << "[foxglove] " << line << "\n"; };
+  if (!params_.quiet)
+    log = [](const std::string& line) { std::cerr << "[foxglove] " << line << "\n"; };
   server_ = std::make_unique<FoxgloveServer>(
       options, [this](const ClientMessage& message) { take_command(message); }, log);
 }
@@ -64,7 +66,8 @@ void FoxgloveBridge::take_command(const ClientMessage& message) {
                         " bytes; the limit is max_command_bytes " +
                         std::to_string(params_.max_command_bytes);
   } catch (const nlohmann::json::exception& error) {
-    request.refusal = std::string("expected {\"text\": \"...\"} on /strata/command: ") + error.what();
+    request.refusal =
+        std::string("expected {\"text\": \"...\"} on /strata/command: ") + error.what();
   }
   const std::lock_guard<std::mutex> lock(mutex_);
   if (request.id.empty()) request.id = "foxglove-" + std::to_string(next_id_++);
@@ -75,7 +78,8 @@ void FoxgloveBridge::take_command(const ClientMessage& message) {
   arrived_.notify_one();
 }
 
-void FoxgloveBridge::poll(std::vector<CommandRequest>* incoming, std::chrono::milliseconds timeout) {
+void FoxgloveBridge::poll(std::vector<CommandRequest>* incoming,
+                          std::chrono::milliseconds timeout) {
   std::unique_lock<std::mutex> lock(mutex_);
   arrived_.wait_for(lock, timeout, [this] { return !pending_.empty(); });
   while (!pending_.empty()) {

@@ -20,7 +20,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kSubprotocol = "foxglove.websocket.v1";
-constexpr std::uint8_t kMessageDataOpcode = 0x01;  // server -> client binary
+constexpr std::uint8_t kMessageDataOpcode = 0x01;    // server -> client binary
 constexpr std::uint8_t kClientMessageOpcode = 0x01;  // client -> server binary
 constexpr int kFramesPerWritable = 64;
 
@@ -38,7 +38,8 @@ Frame make_frame(const std::string& payload, bool binary, bool data) {
 
 template <typename T>
 void put_le(std::string& out, T value) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
 }
 
 std::string status_op(int level, const std::string& message) {
@@ -49,8 +50,8 @@ std::string status_op(int level, const std::string& message) {
 
 struct Client {
   std::string name;
-  std::map<std::uint32_t, std::uint16_t> subscriptions;   ///< subscription id -> channel
-  std::map<std::uint32_t, std::string> client_channels;   ///< client channel id -> topic
+  std::map<std::uint32_t, std::uint16_t> subscriptions;  ///< subscription id -> channel
+  std::map<std::uint32_t, std::string> client_channels;  ///< client channel id -> topic
   std::deque<Frame> queue;
   std::size_t data_frames = 0;
   std::string incoming;  ///< a message arriving in fragments
@@ -146,13 +147,15 @@ void FoxgloveServer::Impl::on_text(lws* wsi, Client& client, const std::string& 
           queue_message(client, id, it->second.first, it->second.second);
       }
     } else if (name == "unsubscribe") {
-      for (const json& id : op.at("subscriptionIds")) client.subscriptions.erase(id.get<std::uint32_t>());
+      for (const json& id : op.at("subscriptionIds"))
+        client.subscriptions.erase(id.get<std::uint32_t>());
     } else if (name == "advertise" || name == "clientAdvertise") {  // the older name too
       for (const json& channel : op.at("channels")) {
         const std::string topic = channel.at("topic").get<std::string>();
         const std::string encoding = channel.value("encoding", "");
         bool allowed = false;
-        for (const std::string& accepted : options.client_topics) allowed = allowed || accepted == topic;
+        for (const std::string& accepted : options.client_topics)
+          allowed = allowed || accepted == topic;
         if (!allowed || encoding != "json") {
           push(client, make_frame(status_op(2, "cannot publish on " + topic + " (" + encoding +
                                                    "): only json on /strata/command is taken"),
@@ -162,27 +165,32 @@ void FoxgloveServer::Impl::on_text(lws* wsi, Client& client, const std::string& 
         client.client_channels[channel.at("id").get<std::uint32_t>()] = topic;
       }
     } else if (name == "unadvertise" || name == "clientUnadvertise") {
-      for (const json& id : op.at("channelIds")) client.client_channels.erase(id.get<std::uint32_t>());
+      for (const json& id : op.at("channelIds"))
+        client.client_channels.erase(id.get<std::uint32_t>());
     } else {
       push(client, make_frame(status_op(1, "unsupported op '" + name + "'"), false, false));
     }
   } catch (const json::exception& error) {
-    push(client, make_frame(status_op(2, std::string("bad message: ") + error.what()), false, false));
+    push(client,
+         make_frame(status_op(2, std::string("bad message: ") + error.what()), false, false));
   }
   lws_callback_on_writable(wsi);
 }
 
 void FoxgloveServer::Impl::on_binary(Client& client, const std::string& bytes) {
   if (bytes.size() < 5 || static_cast<std::uint8_t>(bytes[0]) != kClientMessageOpcode) {
-    push(client, make_frame(status_op(2, "bad binary message (expected op 1, channel id, data)"), false, false));
+    push(client, make_frame(status_op(2, "bad binary message (expected op 1, channel id, data)"),
+                            false, false));
     return;
   }
   std::uint32_t channel = 0;
-  for (int i = 0; i < 4; ++i) channel |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(bytes[1 + i])) << (8 * i);
+  for (int i = 0; i < 4; ++i)
+    channel |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(bytes[1 + i])) << (8 * i);
   const auto it = client.client_channels.find(channel);
   if (it == client.client_channels.end()) {
     push(client, make_frame(status_op(2, "message on client channel " + std::to_string(channel) +
-                                             ", which was not advertised"), false, false));
+                                             ", which was not advertised"),
+                            false, false));
     return;
   }
   if (on_message) on_message(ClientMessage{client.name, it->second, bytes.substr(5)});
@@ -271,8 +279,7 @@ int FoxgloveServer::Impl::callback(lws* wsi, lws_callback_reasons reason, void* 
       }
       return 0;
     }
-    case LWS_CALLBACK_SERVER_WRITEABLE:
-      return self->write_one(wsi);
+    case LWS_CALLBACK_SERVER_WRITEABLE: return self->write_one(wsi);
     case LWS_CALLBACK_EVENT_WAIT_CANCELLED: {
       // A publisher queued frames: ask to write wherever something waits.
       self->wake_pending = false;
@@ -282,8 +289,7 @@ int FoxgloveServer::Impl::callback(lws* wsi, lws_callback_reasons reason, void* 
       }
       return 0;
     }
-    default:
-      return lws_callback_http_dummy(wsi, reason, user, in, length);
+    default: return lws_callback_http_dummy(wsi, reason, user, in, length);
   }
 }
 

@@ -8,10 +8,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "strata/runtime/mcap_file.hpp"
 #include "strata/runtime/scene_stream.hpp"
@@ -49,7 +49,8 @@ TEST(McapFile, RoundTripsChannelsMessagesAndSeeksByTime) {
     writer.advertise_channels(scene_channels());
     for (int i = 0; i < 500; ++i) {
       writer.publish_message(static_cast<std::uint16_t>(SceneChannel::kPose),
-                             static_cast<std::uint64_t>(i) * 1000000, "{\"i\":" + std::to_string(i) + "}");
+                             static_cast<std::uint64_t>(i) * 1000000,
+                             "{\"i\":" + std::to_string(i) + "}");
     }
     EXPECT_FALSE(fs::exists(file)) << "the file appears only once it is complete";
     writer.close();
@@ -111,8 +112,11 @@ TEST(McapFile, AWriterForAMissingFolderSaysWhich) {
 
 class CollectingSink : public PublishesChannels {
  public:
-  void advertise_channels(const std::vector<MessageChannel>& channels) override { channels_ = channels; }
-  void publish_message(std::uint16_t channel, std::uint64_t time_ns, const std::string& payload) override {
+  void advertise_channels(const std::vector<MessageChannel>& channels) override {
+    channels_ = channels;
+  }
+  void publish_message(std::uint16_t channel, std::uint64_t time_ns,
+                       const std::string& payload) override {
     messages.push_back({channel, 0, time_ns, payload});
   }
   std::vector<MessageChannel> channels_;
@@ -189,7 +193,8 @@ TEST(FoxgloveServer, AClientThatNeverReadsLosesFramesAndNeverBlocksThePublisher)
   const std::string payload(16 * 1024, 'x');
   std::uint64_t published = 0;
   // Publish until the queue overflowed (the subscription has to arrive first).
-  while (server->counters().frames_dropped == 0 && std::chrono::steady_clock::now() < subscribed_by) {
+  while (server->counters().frames_dropped == 0 &&
+         std::chrono::steady_clock::now() < subscribed_by) {
     server->publish(2, published++, payload);
     if (published % 64 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
