@@ -62,14 +62,17 @@ void Ibm2Model::index_vocabularies() {
 std::vector<int> Ibm2Model::source_sentence(
     const std::pair<Level, std::string>& tagged_class) const {
   std::vector<int> source = {kNullId};
-  if (settings_.level_tag) source.push_back(source_ids_.at(to_string(tagged_class.first)));
-  for (const std::string& token : split_label(tagged_class.second)) {
+  // A model file may name a level or token its vocabulary lacks: a clear error, not at()'s.
+  const auto source_id = [&](const std::string& token) {
     const auto it = source_ids_.find(token);
     if (it == source_ids_.end())
       throw std::invalid_argument("ibm2: candidate token '" + token +
                                   "' is not in the source vocabulary");
-    source.push_back(it->second);
-  }
+    return it->second;
+  };
+  if (settings_.level_tag) source.push_back(source_id(to_string(tagged_class.first)));
+  for (const std::string& token : split_label(tagged_class.second))
+    source.push_back(source_id(token));
   return source;
 }
 

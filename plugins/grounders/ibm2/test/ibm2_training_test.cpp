@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -228,6 +229,25 @@ TEST(Ibm2Model, RejectsLabelsOutsideTheInventory) {
   EXPECT_THROW(Ibm2Model::train(data, ModelSettings{}, nullptr), std::invalid_argument);
   data.inventory.classes.clear();
   EXPECT_THROW(Ibm2Model::train(data, ModelSettings{}, nullptr), std::invalid_argument);
+}
+
+// Found by fuzz_model_ibm2: a model file whose source vocabulary lacks a level tag ended in
+// an escaped std::out_of_range; it must be an invalid_argument (a ModelFileError to the user).
+TEST(Ibm2Model, RebuildingFromPartsWithoutALevelTagIsAnError) {
+  ModelSettings settings;
+  settings.level_tag = true;
+  const Ibm2Model model = Ibm2Model::train(toy_training_data(), settings, nullptr);
+  std::vector<std::string> source = model.source_words();
+  const auto tag = std::find(source.begin(), source.end(), "L2");
+  ASSERT_NE(tag, source.end());
+  *tag = "not_a_level";
+  try {
+    Ibm2Model::from_parts(settings, toy_training_data().inventory, model.english_words(), source,
+                          model.tables());
+    FAIL() << "a model without its level tag was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("'L2'"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace
