@@ -9,6 +9,7 @@
 #include "strata/evaluation/eval_chart.hpp"
 #include "strata/evaluation/paper_figures.hpp"
 #include "strata/runtime/progress_bar.hpp"
+#include "strata/runtime/report_json.hpp"
 
 namespace strata::cli {
 
@@ -43,78 +44,6 @@ const char* const kEvalUsage =
 
 double percent(double fraction) {
   return fraction * 100.0;
-}
-
-nlohmann::json to_json(const EvaluationResult& result,
-                       const std::map<std::string, ParameterValue>& parameters,
-                       const std::filesystem::path& corpus_dir, const std::string& folds_from) {
-  nlohmann::json json;
-  json["grounder"] = result.grounder;
-  json["protocol"] = result.protocol;
-  json["corpus"] = corpus_dir.string();
-  json["folds_from"] = folds_from;
-  nlohmann::json params = nlohmann::json::object();
-  for (const auto& [key, value] : parameters) params[key] = to_string(value);
-  json["parameters"] = params;
-  json["unit"] = "percent";
-  json["level_accuracy"] = percent(result.level_accuracy);
-  json["reward_accuracy"] = percent(result.reward_accuracy);
-  json["wall_s"] = result.wall_s;
-  nlohmann::json trials = nlohmann::json::array();
-  for (const TrialResult& trial : result.trials) {
-    nlohmann::json folds = nlohmann::json::array();
-    for (const FoldResult& fold : trial.folds) {
-      nlohmann::json entry = {{"fold", fold.fold},
-                              {"items", fold.items},
-                              {"level_accuracy", percent(fold.level_accuracy)},
-                              {"reward_accuracy", percent(fold.reward_accuracy)},
-                              {"train_s", fold.train_s},
-                              {"ground_s", fold.ground_s}};
-      if (!fold.goal.empty()) entry["goal"] = fold.goal;
-      if (fold.train_level >= 0) {
-        entry["train_level"] = "L" + std::to_string(fold.train_level);
-        entry["eval_level"] = "L" + std::to_string(fold.eval_level);
-      }
-      folds.push_back(entry);
-    }
-    trials.push_back({{"trial", trial.trial},
-                      {"level_accuracy", percent(trial.level_accuracy)},
-                      {"reward_accuracy", percent(trial.reward_accuracy)},
-                      {"folds", folds}});
-  }
-  json["trials"] = trials;
-  const Calibration& calibration = result.calibration;
-  nlohmann::json curve = nlohmann::json::array();
-  for (const CalibrationPoint& point : calibration.curve) {
-    curve.push_back({{"threshold", point.threshold},
-                     {"refused", percent(point.refused)},
-                     {"correct_refused", percent(point.correct_refused)},
-                     {"accepted_accuracy", percent(point.accepted_accuracy)}});
-  }
-  json["calibration"] = {
-      {"expected_calibration_error", percent(calibration.expected_calibration_error)},
-      {"refused_by_grounder", percent(calibration.refused_by_grounder)},
-      {"suggested_min_confidence", calibration.suggested_min_confidence},
-      {"curve", curve}};
-  if (result.protocol == "unseen-goal") {
-    json["unseen_goal_accuracy"] = {{"L0", percent(result.unseen_goal_accuracy[0])},
-                                    {"L1", percent(result.unseen_goal_accuracy[1])},
-                                    {"L2", percent(result.unseen_goal_accuracy[2])}};
-  }
-  if (result.protocol == "cross-level") {
-    json["arrangement"] = result.arrangement;
-    nlohmann::json matrix = nlohmann::json::array();
-    for (const std::vector<double>& row : result.cross_level) {
-      nlohmann::json values = nlohmann::json::array();
-      for (const double value : row) values.push_back(percent(value));
-      matrix.push_back(values);
-    }
-    json["cross_level"] = matrix;
-    if (const auto paper = paper_fig4(result.grounder)) json["paper_cross_level"] = *paper;
-  } else if (const auto paper = paper_fig5(result.grounder); paper && result.protocol == "paper") {
-    json["paper"] = {{"level_accuracy", paper->level}, {"reward_accuracy", paper->reward}};
-  }
-  return json;
 }
 
 void print_paper_result(const EvaluationResult& result) {
@@ -278,7 +207,7 @@ int run_eval(const std::vector<std::string>& args) {
             : evaluate_cross_level(corpus, *order, name, factory, run_options);
     bar.finish();
     if (json_output) {
-      json_results.push_back(to_json(result, parameters, corpus_dir, folds_from));
+      json_results.push_back(evaluation_json(result, parameters, corpus_dir, folds_from));
     } else if (paper_folds) {
       print_paper_result(result);
       print_calibration(result);

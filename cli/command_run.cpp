@@ -10,6 +10,7 @@
 #include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/map_renderer.hpp"
 #include "strata/runtime/progress_bar.hpp"
+#include "strata/runtime/report_json.hpp"
 #include "strata/runtime/session.hpp"
 
 namespace strata::cli {
@@ -53,88 +54,6 @@ double confidence_flag(const Arguments& arguments) {
                      arguments.value("--min-confidence") + "'"};
   }
   return value;
-}
-
-nlohmann::json goal_json(const Goal& lifted, const Goal& grounded) {
-  return {{"level", to_string(lifted.level)},
-          {"lifted", label_of(lifted)},
-          {"grounded", label_of(grounded)}};
-}
-
-nlohmann::json goal_run_json(const GoalRun& goal) {
-  nlohmann::json json = goal_json(goal.lifted, goal.grounded);
-  const Failure failure = failure_of(goal);
-  json["reached"] = goal.execution.reached;
-  json["failure"] =
-      failure ? nlohmann::json{{"kind", to_string(failure.kind)}, {"detail", failure.detail}}
-              : nlohmann::json();
-  json["steps"] = goal.execution.steps;
-  json["replans"] = goal.execution.replans;
-  json["plan_ms"] = goal.execution.plan_ms;
-  json["execute_ms"] = goal.execution.execute_ms;
-  return json;
-}
-
-nlohmann::json grounding_json(const GroundingReport& grounding) {
-  nlohmann::json alternatives = nlohmann::json::array();
-  for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
-    alternatives.push_back({{"level", to_string(hypothesis.level)},
-                            {"lifted", hypothesis.label},
-                            {"probability", hypothesis.probability}});
-  }
-  nlohmann::json json = {{"level", to_string(grounding.lifted.level)},
-                         {"lifted", label_of(grounding.lifted)},
-                         {"grounded", label_of(grounding.grounded)},
-                         {"probability", grounding.probability},
-                         {"accepted", grounding.accepted},
-                         {"alternatives", alternatives}};
-  if (!grounding.message.empty()) json["message"] = grounding.message;
-  return json;
-}
-
-nlohmann::json report_json(const RunReport& report, const std::string& text, double wall_s) {
-  nlohmann::json json;
-  json["input"] = text;
-  json["goal"] = report.goals.empty()
-                     ? nlohmann::json()
-                     : goal_json(report.goals.front().lifted, report.goals.front().grounded);
-  nlohmann::json goals = nlohmann::json::array();
-  for (const GoalRun& goal : report.goals) goals.push_back(goal_run_json(goal));
-  json["goals"] = goals;
-  json["rejected"] = report.rejected;
-  if (report.rejected) json["reason"] = report.reason;
-  json["planner"] = report.planner_id;
-  json["body"] = report.body_id;
-  json["plan_ms"] = report.plan_ms();
-  json["execute_ms"] = report.execute_ms();
-  json["steps"] = report.steps();
-  json["replans"] = report.replans();
-  json["reached"] = report.reached();
-  json["preempted"] = report.preempted();
-  json["wall_s"] = wall_s;
-  if (const Failure failure = failure_of(report)) {
-    json["failure"] = {{"kind", to_string(failure.kind)}, {"detail", failure.detail}};
-  }
-  nlohmann::json actions = nlohmann::json::array();
-  for (const PlanStep& step : report.executed()) actions.push_back(to_string(step.action));
-  json["actions"] = actions;
-  nlohmann::json trace = nlohmann::json::array();
-  for (const GoalRun& goal : report.goals) {
-    for (const std::string& line : goal.execution.trace) trace.push_back(line);
-  }
-  json["plan_trace"] = trace;
-  for (const auto& [key, value] : report.telemetry) {
-    if (!json.contains(key)) json[key] = value;  // the run's own figures win over the body's
-  }
-  json["final_pose"] = {{"x_m", report.final_pose.x_m},
-                        {"y_m", report.final_pose.y_m},
-                        {"yaw_rad", report.final_pose.yaw_rad}};
-  json["final_state"] = to_string(report.states().back());
-  if (report.grounding) {
-    json["grounding"] = grounding_json(*report.grounding);
-    json["ground_ms"] = report.grounding->ground_ms;
-  }
-  return json;
 }
 
 void print_grounding(const GroundingReport& grounding) {
@@ -231,7 +150,7 @@ int run_world(const std::vector<std::string>& args) {
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (json) {
-      std::cout << json_line(report_json(report, text, wall_s)) << std::endl;
+      std::cout << json_line(run_report_json(report, text, wall_s)) << std::endl;
     } else {
       print_human(report, text, wall_s);
     }

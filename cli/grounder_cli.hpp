@@ -10,6 +10,7 @@
 #include "strata/evaluation/corpus.hpp"
 #include "strata/evaluation/evaluation.hpp"
 #include "strata/parameters.hpp"
+#include "strata/runtime/grounder_factory.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 
 namespace strata::cli {
@@ -28,15 +29,6 @@ std::map<std::string, ParameterValue> parse_parameter_list(const PluginInfo& inf
 
 /// `name` or, for "all", every paper grounder that is installed (UsageError if none).
 std::vector<std::string> resolve_grounder_names(PluginLoader* loader, const std::string& name);
-
-/// The parameters the paper's protocol implies for this plugin, if it declares them:
-/// whitespace tokens; ibm2: additive scorer (Fig. 5) or sampled scorer without level tag (Fig. 4).
-std::map<std::string, ParameterValue> protocol_parameters(const PluginInfo& info,
-                                                          const std::string& protocol);
-
-/// A thread-safe factory of configured grounders.
-GrounderFactory make_grounder_factory(PluginLoader* loader, const std::string& name,
-                                      const std::map<std::string, ParameterValue>& parameters);
 
 /// "key=value, ..." for printing.
 std::string describe_parameters(const std::map<std::string, ParameterValue>& parameters);

@@ -2,7 +2,7 @@
 # Fails (exit code 1, one "file:line: ..." message per offending include) if a layer includes a
 # layer above it or a plugin's headers. The layers, lowest first, each one folder:
 #   interfaces (SDK, strata/*.hpp) < domain (strata/domain/) < evaluation (strata/evaluation/)
-#   < runtime (strata/runtime/) < cli (the `strata` program)
+#   < runtime (strata/runtime/) < cli (the `strata` program), python (the `strata` module)
 # Plugins (plugins/<kind>/<name>/) may include the SDK, the domain and evaluation headers, their
 # own headers and a kind's shared folder (plugins/<kind>/common/, e.g. strata/nn/); only their
 # tests may include the runtime. examples/ are out-of-tree plugins: the SDK only. tests/ sit on top.
@@ -11,7 +11,7 @@ if(NOT SOURCE_DIR)
   message(FATAL_ERROR "usage: cmake -DSOURCE_DIR=<source tree> -P CheckLayering.cmake")
 endif()
 
-set(layer_names interfaces domain evaluation runtime cli)
+set(layer_names interfaces domain evaluation runtime cli python)
 # Include prefix of each layer's public headers (the SDK's are strata/<file>, see below).
 set(layer_prefix_domain "strata/domain/")
 set(layer_prefix_evaluation "strata/evaluation/")

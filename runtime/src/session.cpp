@@ -178,6 +178,12 @@ void Session::reset() {
   impl_->set_snapshot(impl_->body->observe());
 }
 
+BodyStepResult Session::step(PrimitiveAction action) {
+  BodyStepResult result = impl_->body->execute(action);
+  impl_->set_snapshot(impl_->body->observe());
+  return result;
+}
+
 Goal Session::bind(const std::string& goal_text) const {
   return bind(parse_goal(goal_text));
 }

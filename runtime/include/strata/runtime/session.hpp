@@ -144,6 +144,9 @@ class STRATA_EXPORT Session {
   RunReport run(const RunRequest& request);
   /// Puts the body back at the world's start state.
   void reset();
+  /// Executes one primitive on the body, for callers that drive the loop themselves, and keeps
+  /// the state it observed for binding. A primitive the body lacks is a kBadInput failure.
+  BodyStepResult step(PrimitiveAction action);
 
  private:
   Session();
