@@ -60,7 +60,7 @@ if(STRATA_WITH_TESTS)
   endif()
   foreach(test_file module grounder_plugin benchmark)
     add_test(NAME python_${test_file}
-             COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+             COMMAND "${Python_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
                      "${CMAKE_CURRENT_SOURCE_DIR}/test/test_${test_file}.py")
     set_tests_properties(python_${test_file} PROPERTIES
       ENVIRONMENT "${strata_python_test_env}" TIMEOUT 900 LABELS python)

@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev
   libopencv-dev cyclonedds-dev cyclonedds-tools libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev openssl iproute2 python3 util-linux
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 missing=()
 for package in "${packages[@]}"; do

@@ -171,3 +171,12 @@ def test_installed_module_imports_and_finds_its_plugins(tmp_path):
     module_file, grid_plugin, reached = out.stdout.split("\n")[:3]
     assert module_file.startswith(str(prefix)) and grid_plugin.startswith(str(prefix))
     assert reached == "True"
+
+
+def test_the_readme_script_plots_the_trajectory_to_a_png(tmp_path, bow_world):
+    pytest.importorskip("matplotlib", reason="python3-matplotlib is not installed")
+    png = tmp_path / "trajectory.png"
+    out = subprocess.run([sys.executable, str(EXAMPLE_DIR / "plot_run.py"), str(bow_world),
+                          str(png)], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    assert "reached in" in out.stdout and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
