@@ -1,7 +1,8 @@
 """Benchmark (printed, not asserted on time): what grounding through the Python module costs
 above the C++ call. p50 over many calls of the wall time of `World.ground` (Python call, GIL
 release, conversion of the hypotheses), minus the p50 of the C++ Session::ground time the
-runtime measures itself (`ground_ms`). Run: ctest -R python_benchmark -V."""
+runtime measures itself (`ground_ms`). The constant grounder isolates the overhead; with the
+numpy grounder the call's own spread (tens of us) hides it. Run: ctest -R python_benchmark -V."""
 
 import statistics
 import time
@@ -16,12 +17,12 @@ CALLS = 2000
 def overhead_us(world, text):
     for _ in range(100):  # warm up
         world.ground(text, k=5)
-    wall = []
-    for _ in range(CALLS):
+    wall, inner = [], []
+    for _ in range(CALLS):  # interleaved, so both see the same load
         start = time.perf_counter_ns()
         world.ground(text, k=5)
         wall.append((time.perf_counter_ns() - start) / 1000.0)
-    inner = [world.grounding(text, k=5)["ground_ms"] * 1000.0 for _ in range(CALLS)]
+        inner.append(world.grounding(text, k=5)["ground_ms"] * 1000.0)
     return statistics.median(wall), statistics.median(inner)
 
 
