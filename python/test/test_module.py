@@ -166,7 +166,8 @@ def test_installed_module_imports_and_finds_its_plugins(tmp_path):
               "print(w.run(goal='L0 goNorth')['reached'])")
     out = subprocess.run([sys.executable, "-c", script,
                           str(prefix / "share" / "strata" / "worlds" / "cleanup.yaml")],
-                         env=environment, capture_output=True, text=True, timeout=600)
+                         env=environment, cwd=tmp_path, capture_output=True, text=True,
+                         timeout=600)
     assert out.returncode == 0, out.stderr
     module_file, grid_plugin, reached = out.stdout.split("\n")[:3]
     assert module_file.startswith(str(prefix)) and grid_plugin.startswith(str(prefix))
