@@ -75,9 +75,11 @@ def test_strata_eval_paper_protocol_reaches_85_percent_level_accuracy():
 def test_strata_bench_grounding_runs_the_python_grounder():
     if corpus_dir() is None:
         pytest.skip("the paper corpus is absent (set STRATA_CORPUS)")
-    out = run_cli("bench", "grounding", "--grounder", "python", "--params", EXAMPLE_PARAMS,
-                  "--queries", "50", "--no-cv", "--quiet", "--json").stdout
-    assert "python" in out
+    out = json.loads(run_cli("bench", "grounding", "--grounder", "python", "--params",
+                             EXAMPLE_PARAMS, "--queries", "50", "--no-cv", "--quiet",
+                             "--json").stdout)
+    assert out["grounder"] == "python" and out["queries"] == 50
+    assert 0.0 < out["ground_p50_ms"] <= out["ground_max_ms"] and out["train_s"] > 0.0
 
 
 def test_an_exception_in_ground_names_the_file_and_line(tmp_path):
