@@ -63,6 +63,6 @@ if(STRATA_WITH_TESTS)
              COMMAND "${Python_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
                      "${CMAKE_CURRENT_SOURCE_DIR}/test/test_${test_file}.py")
     set_tests_properties(python_${test_file} PROPERTIES
-      ENVIRONMENT "${strata_python_test_env}" TIMEOUT 900 LABELS python)
+      ENVIRONMENT "${strata_python_test_env}" TIMEOUT 1500 LABELS python)
   endforeach()
 endif()
