@@ -35,7 +35,6 @@ set_target_properties(strata_python PROPERTIES
 configure_file(strata.pyi "${STRATA_PYTHON_BUILD_DIR}/strata.pyi" COPYONLY)
 install(TARGETS strata_python LIBRARY DESTINATION "${STRATA_PYTHON_INSTALL_DIR}")
 install(FILES strata.pyi DESTINATION "${STRATA_PYTHON_INSTALL_DIR}")
-add_dependencies(strata_python strata_cli)
 
 if(STRATA_WITH_TESTS)
   # pytest from ctest: the module from the build tree, the build's plugins and CLI, the corpus.
