@@ -39,7 +39,8 @@ install(FILES strata.pyi DESTINATION "${STRATA_PYTHON_INSTALL_DIR}")
 if(STRATA_WITH_TESTS)
   # pytest from ctest: the module from the build tree, the build's plugins and CLI, the corpus.
   # In a sanitizer build python3 itself is not instrumented, so the ASan runtime is preloaded,
-  # and leaks are not reported (the interpreter keeps its objects on purpose).
+  # with libstdc++ (python3 does not link it, and ASan must find the real __cxa_throw when it
+  # starts), and leaks are not reported (the interpreter keeps its objects on purpose).
   set(strata_python_test_env
     "PYTHONPATH=${STRATA_PYTHON_BUILD_DIR}"
     "STRATA_PLUGIN_PATH=${STRATA_BUILD_PLUGIN_DIR}"
@@ -54,7 +55,9 @@ if(STRATA_WITH_TESTS)
   if(STRATA_SANITIZE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                     OUTPUT_VARIABLE strata_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND strata_python_test_env "LD_PRELOAD=${strata_libasan}"
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
+                    OUTPUT_VARIABLE strata_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND strata_python_test_env "LD_PRELOAD=${strata_libasan}:${strata_libstdcxx}"
          "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1" "STRATA_SANITIZED=1")
   endif()
   foreach(test_file module grounder_plugin benchmark)
