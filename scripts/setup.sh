@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev
   libopencv-dev cyclonedds-dev cyclonedds-tools libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev openssl iproute2 python3 util-linux
-  libwebsockets-dev
+  libwebsockets-dev python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 # The Foxglove tests run Node clients; Debian's nodejs/npm only where node or npm is missing
 # (Debian's npm may not install beside a node that came another way).
