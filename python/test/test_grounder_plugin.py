@@ -2,6 +2,7 @@
 and through the module: user exceptions name file:line, malformed hypotheses are refused."""
 
 import json
+import os
 import textwrap
 
 import pytest
@@ -63,6 +64,9 @@ def test_strata_eval_paper_protocol_reaches_85_percent_level_accuracy():
     corpus = corpus_dir()
     if corpus is None:
         pytest.skip("the paper corpus is absent (set STRATA_CORPUS): no paper protocol")
+    if os.environ.get("STRATA_SANITIZED") == "1":
+        pytest.skip("accuracy floors run in the release build: ten folds take minutes under the "
+                    "sanitizers, as the other paper-protocol floors do")
     [result] = [json.loads(run_cli("eval", "--grounder", "python", "--params", EXAMPLE_PARAMS,
                                    "--protocol", "paper", "--trials", "1", "--corpus", corpus,
                                    "--quiet", "--json").stdout)]
