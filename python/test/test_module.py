@@ -94,7 +94,7 @@ def test_run_command_grounds_plans_and_executes(world):
 def test_run_refuses_a_bad_goal_with_a_typed_failure(world):
     report = world.run(goal="L2 flyTo agent0 moon")
     assert report["rejected"] and not report["reached"]
-    assert report["failure"]["kind"] == "rejected" and "flyTo" in report["failure"]["detail"]
+    assert report["failure"]["kind"] == "bad_input" and "flyTo" in report["failure"]["detail"]
     with pytest.raises(ValueError, match="exactly one"):
         world.run(goal=GOAL, command="go north")
 

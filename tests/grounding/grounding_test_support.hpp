@@ -41,10 +41,15 @@ inline TrainingData training_data(const Corpus& corpus) {
 }
 
 /// Names of every grounder plugin on the search path.
+/// The grounder plugins that can be made with their defaults. A host plugin with required
+/// settings (python: which module and class to host) has its own tests.
 inline std::vector<std::string> installed_grounders(PluginLoader* loader) {
   std::vector<std::string> names;
   for (const PluginInfo& info : loader->discover()) {
-    if (info.kind == PluginKind::kGrounder) names.push_back(info.name);
+    const bool needs_settings =
+        std::any_of(info.schema.begin(), info.schema.end(),
+                    [](const ParameterSpec& spec) { return !spec.default_value.has_value(); });
+    if (info.kind == PluginKind::kGrounder && !needs_settings) names.push_back(info.name);
   }
   return names;
 }

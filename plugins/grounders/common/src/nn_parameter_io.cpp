@@ -63,10 +63,14 @@ void read_parameters(BinaryReader* reader, const ParameterList<float>& parameter
       throw ModelFileError("model parameter '" + name + "' has " + std::to_string(values.size()) +
                            " values, expected " + std::to_string(rows * cols));
     }
+    // Trained weights are small; huge finite ones overflow the logits to inf and the
+    // probabilities to NaN (found by fuzz_model_single_rnn), so they are refused here.
+    constexpr float kLargestPlausibleWeight = 1e4F;
     for (std::size_t i = 0; i < values.size(); ++i) {
-      if (!std::isfinite(values[i])) {
+      if (!std::isfinite(values[i]) || std::abs(values[i]) > kLargestPlausibleWeight) {
         throw ModelFileError("model parameter '" + name + "' holds " + std::to_string(values[i]) +
-                             " at index " + std::to_string(i) + " (expected finite weights)");
+                             " at index " + std::to_string(i) +
+                             " (expected finite weights of magnitude at most 1e4)");
       }
     }
     std::copy(values.begin(), values.end(), parameter->value.data());

@@ -128,6 +128,26 @@ TEST(ParameterIo, RoundTripsAndNamesAMismatchedShape) {
   }
 }
 
+// Found by fuzz_model_single_rnn: huge finite weights overflowed the logits and made the
+// probabilities NaN. NaN, inf and implausibly large weights are refused at load, naming where.
+TEST(ParameterIo, RefusesNonFiniteAndImplausiblyLargeWeights) {
+  for (const float bad : {std::nanf(""), INFINITY, 3e30F, -2e4F}) {
+    Parameter<float> a("a", 1, 2);
+    a.value << 0.5F, bad;
+    BinaryWriter writer;
+    write_parameters(&writer, {&a});
+    Parameter<float> loaded("a", 1, 2);
+    BinaryReader reader(writer.bytes());
+    try {
+      read_parameters(&reader, {&loaded});
+      FAIL() << "weight " << bad << " was accepted";
+    } catch (const ModelFileError& error) {
+      EXPECT_NE(std::string(error.what()).find("'a' holds"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("at index 1"), std::string::npos) << error.what();
+    }
+  }
+}
+
 TEST(Random, IsDeterministicForASeed) {
   Random first(123), second(123), other(124);
   for (int i = 0; i < 5; ++i) {

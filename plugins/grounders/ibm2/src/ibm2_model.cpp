@@ -167,6 +167,19 @@ Ibm2Model Ibm2Model::from_parts(ModelSettings settings, LabelInventory inventory
   }
   if (model.source_words_.empty() || model.inventory_.classes.empty())
     throw std::invalid_argument("no candidates");
+  // Every table holds probabilities: anything else makes scores NaN or negative.
+  const auto check_probabilities = [](const std::vector<double>& values, const char* table) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!(values[i] >= 0.0 && values[i] <= 1.0)) {
+        throw std::invalid_argument(std::string(table) + " table holds " +
+                                    std::to_string(values[i]) + " at index " + std::to_string(i) +
+                                    " (expected a probability in [0, 1])");
+      }
+    }
+  };
+  check_probabilities(tau.values, "translation");
+  check_probabilities(delta.values, "distortion");
+  check_probabilities(eta.values, "length");
   model.index_vocabularies();
   return model;
 }

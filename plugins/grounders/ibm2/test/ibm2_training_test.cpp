@@ -250,5 +250,23 @@ TEST(Ibm2Model, RebuildingFromPartsWithoutALevelTagIsAnError) {
   }
 }
 
+// Found by fuzz_model_ibm2: a table value outside [0, 1] (or NaN) gave probabilities outside
+// [0, 1]; the tables hold probabilities, so such a model is inconsistent.
+TEST(Ibm2Model, RebuildingFromPartsWithANonProbabilityIsAnError) {
+  const Ibm2Model model = Ibm2Model::train(toy_training_data(), ModelSettings{}, nullptr);
+  for (const double bad : {-0.5, 1.5, std::nan("")}) {
+    Ibm2Tables tables = model.tables();
+    tables.length.values.back() = bad;
+    try {
+      Ibm2Model::from_parts(model.settings(), toy_training_data().inventory, model.english_words(),
+                            model.source_words(), tables);
+      FAIL() << "a length table holding " << bad << " was accepted";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find("length table holds"), std::string::npos)
+          << error.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace strata::ibm2
