@@ -26,7 +26,8 @@ if(STRATA_WITH_TESTS)
     LABELS grounding)
   target_include_directories(lifted_grounder_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_compile_definitions(lifted_grounder_test PRIVATE
-    STRATA_LIFTED_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    STRATA_LIFTED_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STRATA_LIFTED_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
 if(STRATA_WITH_TESTS)

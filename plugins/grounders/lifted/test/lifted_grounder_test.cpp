@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -24,23 +25,49 @@ fs::path source_dir() {
   return dir != nullptr ? fs::path(dir) : fs::path(STRATA_LIFTED_TEST_SOURCE_DIR);
 }
 
+// Where the trained model is kept between this binary's test processes (ctest runs each test
+// in its own; training takes minutes under the sanitizers). Named by the corpus and by this
+// binary's build time, so a rebuilt test never reads a model of older code.
+fs::path cached_model_file(const bool with_paper_corpus) {
+  std::error_code error;
+  const auto built = fs::last_write_time(fs::read_symlink("/proc/self/exe", error), error);
+  const long long stamp = error ? 0 : static_cast<long long>(built.time_since_epoch().count());
+  return fs::path(STRATA_LIFTED_TEST_BINARY_DIR) /
+         ("lifted_test_" + std::string(with_paper_corpus ? "paper" : "project") + "_" +
+          std::to_string(stamp) + ".model");
+}
+
 // Trained once: on the paper's corpus and the project's when STRATA_CORPUS is set, else on the
-// project's corpus alone.
+// project's corpus alone; later test processes load the saved model.
 const LiftedGrounder& grounder() {
   static const std::unique_ptr<LiftedGrounder> trained = [] {
     TrainingData data;
     std::vector<fs::path> corpora = {source_dir() / "corpus"};
     const char* paper = std::getenv("STRATA_CORPUS");
-    if (paper != nullptr && *paper != '\0') corpora.push_back(paper);
+    const bool with_paper = paper != nullptr && *paper != '\0';
+    if (with_paper) corpora.push_back(paper);
+    auto made = std::make_unique<LiftedGrounder>();
+    made->configure(PluginContext{},
+                    ParameterValues::validate(LiftedGrounder::parameter_schema(), {}));
+    const fs::path cache = cached_model_file(with_paper);
+    if (fs::exists(cache)) {
+      try {
+        made->load(cache);
+        return made;
+      } catch (const std::exception&) {
+        // unreadable: train again below
+      }
+    }
     for (const fs::path& dir : corpora) {
       const Corpus corpus = read_corpus(dir);
       for (const TrainingExample& example : corpus.all_examples()) data.examples.push_back(example);
       data.inventory = corpus.inventory();
     }
-    auto made = std::make_unique<LiftedGrounder>();
-    made->configure(PluginContext{},
-                    ParameterValues::validate(LiftedGrounder::parameter_schema(), {}));
     made->train(data, TrainOptions{});
+    // Written whole, then renamed: a process reading it never sees half a model.
+    const fs::path partial = cache.string() + "." + std::to_string(::getpid()) + ".partial";
+    made->save(partial);
+    fs::rename(partial, cache);
     return made;
   }();
   return *trained;
