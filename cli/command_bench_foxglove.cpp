@@ -16,6 +16,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "attested_goals.hpp"
 #include "cli_command.hpp"
 #include "loopback_ws_client.hpp"
 #include "scene_outputs.hpp"
@@ -36,29 +37,7 @@ const char* kUsage =
     "Floors: live view with one client <= 5 % wall overhead, pose latency p99 <= 5 ms,\n"
     "10 simulated minutes <= 20 MB.";
 
-const std::vector<std::string> kGoals = {
-    "L0 goNorth",
-    "L0 goSouth",
-    "L0 goEast",
-    "L0 goWest",
-    "L0 agentInRoom agent0 roomIsRed",
-    "L0 agentInRoom agent0 roomIsGreen",
-    "L0 blockInRoom block0 roomIsBlue",
-    "L0 blockInRoom block0 roomIsGreen",
-    "L0 agentInRoom agent0 roomIsGreen blockInRoom block0 roomIsBlue",
-    "L0 agentInRoom agent0 roomIsBlue blockInRoom block0 roomIsGreen",
-    "L1 agentInRegion agent0 roomIsRed",
-    "L1 agentInRegion agent0 roomIsGreen",
-    "L1 blockInRegion block0 roomIsBlue",
-    "L1 blockInRegion block0 roomIsGreen",
-    "L1 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
-    "L1 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen",
-    "L2 agentInRegion agent0 roomIsRed",
-    "L2 agentInRegion agent0 roomIsGreen",
-    "L2 blockInRegion block0 roomIsBlue",
-    "L2 blockInRegion block0 roomIsGreen",
-    "L2 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
-    "L2 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen"};
+const std::vector<std::string>& kGoals = attested_goals();
 
 /// Forwards to the live view and notes when each pose left the robot's thread.
 class TimingSink : public PublishesChannels {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "attested_goals.hpp"
 #include "cli_command.hpp"
 #include "strata/evaluation/statistics.hpp"
 #include "strata/runtime/session.hpp"
@@ -15,31 +16,7 @@
 namespace strata::cli {
 namespace {
 
-// The 22 (level, goal) pairs attested in the paper's corpus (grounders-and-data.md §1.2), in the
-// domain's vocabulary; agent-only goals are navigation, the rest move the block.
-const std::vector<std::string> kAttestedGoals = {
-    "L0 goNorth",
-    "L0 goSouth",
-    "L0 goEast",
-    "L0 goWest",
-    "L0 agentInRoom agent0 roomIsRed",
-    "L0 agentInRoom agent0 roomIsGreen",
-    "L0 blockInRoom block0 roomIsBlue",
-    "L0 blockInRoom block0 roomIsGreen",
-    "L0 agentInRoom agent0 roomIsGreen blockInRoom block0 roomIsBlue",
-    "L0 agentInRoom agent0 roomIsBlue blockInRoom block0 roomIsGreen",
-    "L1 agentInRegion agent0 roomIsRed",
-    "L1 agentInRegion agent0 roomIsGreen",
-    "L1 blockInRegion block0 roomIsBlue",
-    "L1 blockInRegion block0 roomIsGreen",
-    "L1 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
-    "L1 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen",
-    "L2 agentInRegion agent0 roomIsRed",
-    "L2 agentInRegion agent0 roomIsGreen",
-    "L2 blockInRegion block0 roomIsBlue",
-    "L2 blockInRegion block0 roomIsGreen",
-    "L2 agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue",
-    "L2 agentInRegion agent0 roomIsBlue blockInRegion block0 roomIsGreen"};
+const std::vector<std::string>& kAttestedGoals = attested_goals();
 const std::string kHeadlineGoal = "L2 blockInRegion block0 roomIsBlue";
 
 const char* kUsage =
