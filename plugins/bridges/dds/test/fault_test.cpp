@@ -219,9 +219,13 @@ TEST_F(FaultTest, TenClientsTimesAThousandCommandsAreEachAnsweredOnce) {
     EXPECT_EQ(answered[c], kCommandsPerClient) << "client " << c;
   }
   ASSERT_GT(warm_rss_kb.load(), 0);
+#if !STRATA_FAULTS_SANITIZED
+  // Not under ASan: its quarantine holds freed memory (up to 256 MB) on purpose, so the resident
+  // set grows there without a leak; LeakSanitizer checks the server's exit instead.
   EXPECT_LE(static_cast<double>(end_rss_kb), 1.10 * static_cast<double>(warm_rss_kb.load()))
       << "server RSS " << warm_rss_kb.load() << " kB after a tenth, " << end_rss_kb
       << " kB at the end";
+#endif
   std::cerr << "load: " << kLoadClients * kCommandsPerClient << " commands, server RSS "
             << warm_rss_kb.load() << " kB after a tenth, " << end_rss_kb << " kB at the end\n";
   // Every command executed exactly once: the server counted each as received and succeeded.

@@ -129,8 +129,9 @@ TEST(ReachableGoals, AmdpReachesEveryReachableGoalFrom200SeededStatesOfTheDouble
     start.blocks[0] = BlockState{block.first, block.second};
     check_start(world, *amdp, nullptr, goals, start, &counts);
   }
-  report("doubled map, 200 seeded starts", counts);
-  EXPECT_GT(counts.reachable, 5000);
+  report("doubled map, " + std::to_string(samples) + " seeded starts", counts);
+  // Nearly every region goal is reachable from a random start (48 of 48 in the release run).
+  EXPECT_GT(counts.reachable, 40 * samples);
 }
 
 }  // namespace
