@@ -214,6 +214,8 @@ std::vector<int> parse_room_counts(const std::string& text) {
   return sides;
 }
 
+}  // namespace
+
 // The 1-minute load average, or -1 where /proc/loadavg is missing.
 double load_average() {
   std::ifstream file("/proc/loadavg");
@@ -221,8 +223,6 @@ double load_average() {
   file >> load;
   return file ? load : -1.0;
 }
-
-}  // namespace
 
 int run_bench_planning_scale(const Arguments& arguments) {
   for (const char* flag : {"--base-trials", "--corpus", "--only"}) {

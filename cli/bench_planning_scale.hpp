@@ -10,6 +10,9 @@ namespace strata::cli {
 
 int run_bench_planning_scale(const Arguments& arguments);
 
+/// The 1-minute load average, or -1 where /proc/loadavg is missing (printed beside timings).
+double load_average();
+
 /// One planned goal of the scale benchmark.
 struct ScaleResult {
   int rooms = 0;

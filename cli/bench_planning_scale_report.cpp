@@ -26,7 +26,7 @@ struct SizeFigures {
   double block_ratio() const { return block_ratios > 0 ? block_ratio_sum / block_ratios : NAN; }
 };
 
-struct Floor {
+struct ScaleFloor {
   std::string name;
   double value = NAN;
   std::string limit;  // e.g. "<= 20 ms"
@@ -38,7 +38,7 @@ struct Summary {
   std::map<int, SizeFigures> sizes;
   double amdp_slope = NAN;
   double base_slope = NAN;
-  std::vector<Floor> floors;
+  std::vector<ScaleFloor> floors;
 };
 
 // Least-squares slope of log(time) on log(rooms).
@@ -69,7 +69,7 @@ void add_floors(const ScaleReport& report, Summary* summary) {
   const auto floor = [&](std::string name, bool measured, double value, std::string limit,
                          bool pass) {
     summary->floors.push_back(
-        Floor{std::move(name), value, std::move(limit), measured && pass, measured});
+        ScaleFloor{std::move(name), value, std::move(limit), measured && pass, measured});
   };
   const auto size = summary->sizes.find(100);
   const bool have_100 = size != summary->sizes.end();
@@ -167,7 +167,7 @@ void print_scale_report(const ScaleReport& report) {
       summary.amdp_slope, summary.base_slope);
   std::printf("\nfloors (issue 14), %s clock, load average %.2f before, %.2f after:\n",
               report.cpu_clock ? "CPU" : "wall", report.load_before, report.load_after);
-  for (const Floor& f : summary.floors) {
+  for (const ScaleFloor& f : summary.floors) {
     const char* verdict = !f.measured ? "not run" : f.limit == "-" ? "" : f.pass ? "PASS" : "FAIL";
     std::printf("  %-72s %10.3f  %-8s %s\n", f.name.c_str(), f.value, f.limit.c_str(), verdict);
   }
@@ -204,7 +204,7 @@ void print_scale_report_json(const ScaleReport& report) {
   }
   out["amdp_log_log_slope"] = number(summary.amdp_slope);
   out["base_log_log_slope"] = number(summary.base_slope);
-  for (const Floor& f : summary.floors) {
+  for (const ScaleFloor& f : summary.floors) {
     out["floors"].push_back({{"name", f.name},
                              {"value", number(f.value)},
                              {"limit", f.limit},

@@ -60,7 +60,7 @@ int run_bench(const std::vector<std::string>& args) {
   }
 }
 
-const Registration registration(
+const Registration bench_registration(
     "bench", Command{"timings: planning, grounding, sim, bridge, memory",
                      "usage: strata bench <benchmark> [options]  (`strata bench` alone lists them)",
                      run_bench});

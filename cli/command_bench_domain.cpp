@@ -15,7 +15,7 @@
 namespace strata::cli {
 namespace {
 
-const char* kUsage =
+const char* kBenchDomainUsage =
     "usage: strata bench domain [WORLD...] [--goal GOAL] [--repeats N] [--json]\n"
     "  WORLD        world files (default worlds/cleanup.yaml worlds/cleanup_large.yaml)\n"
     "  --goal GOAL  grounded goal of the L0 MDP (default 'L2 blockInRegion block0 room2')\n"
@@ -102,9 +102,8 @@ int run(const std::vector<std::string>& args) {
   return 0;
 }
 
-const BenchRegistration registration("domain",
-                                     Command{"Cleanup World model speed (states, ns per call)",
-                                             kUsage, run});
+const BenchRegistration bench_domain_registration(
+    "domain", Command{"Cleanup World model speed (states, ns per call)", kBenchDomainUsage, run});
 
 }  // namespace
 }  // namespace strata::cli

@@ -28,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-const char* kUsage =
+const char* kBenchFoxgloveUsage =
     "usage: strata bench foxglove [WORLD] [--goals N] [--repeats R] [--record-minutes M] [--json]\n"
     "  WORLD              world file (default worlds/cleanup_turtlebot.yaml)\n"
     "  --goals N          the first N of the attested goals per pass (default 22: all)\n"
@@ -253,9 +253,9 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
   return floors ? 0 : 1;
 }
 
-const BenchRegistration registration("foxglove",
-                                     Command{"live view overhead, pose latency, recording size",
-                                             kUsage, run_bench_foxglove});
+const BenchRegistration bench_foxglove_registration(
+    "foxglove", Command{"live view overhead, pose latency, recording size", kBenchFoxgloveUsage,
+                        run_bench_foxglove});
 
 }  // namespace
 }  // namespace strata::cli

@@ -151,9 +151,9 @@ int run_bench_grounding(const std::vector<std::string>& args) {
   return 0;
 }
 
-const BenchRegistration registration("grounding",
-                                     Command{"grounding latency, training and CV time; --study",
-                                             kBenchGroundingUsage, run_bench_grounding});
+const BenchRegistration bench_grounding_registration(
+    "grounding", Command{"grounding latency, training and CV time; --study", kBenchGroundingUsage,
+                         run_bench_grounding});
 
 }  // namespace
 

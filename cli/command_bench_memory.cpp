@@ -15,7 +15,7 @@
 namespace strata::cli {
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kBenchMemoryUsage =
     "usage: strata bench memory [WORLD] [--first N] [--last M] [--corpus DIR] [--floor PCT]\n"
     "  Runs `strata run WORLD --json` (default worlds/cleanup.yaml) on M commands from the corpus\n"
     "  (DIR, else the paper's, else corpus/; repeated) on standard input and reads its resident "
@@ -140,9 +140,9 @@ int run_bench_memory(const std::vector<std::string>& args) {
   return growth <= floor_percent ? 0 : 1;
 }
 
-const BenchRegistration registration(
-    "memory", Command{"resident memory of `strata run` on 10k vs 300k stdin commands", kUsage,
-                      run_bench_memory});
+const BenchRegistration bench_memory_registration(
+    "memory", Command{"resident memory of `strata run` on 10k vs 300k stdin commands",
+                      kBenchMemoryUsage, run_bench_memory});
 
 }  // namespace
 }  // namespace strata::cli

@@ -28,7 +28,7 @@
 namespace strata::cli {
 namespace {
 
-const char* kUsage =
+const char* kBenchPlanningUsage =
     "usage: strata bench planning WORLD [--trials N] [--base-trials N] [--corpus DIR] [--json]\n"
     "                             [--png FILE]\n"
     "  WORLD            world file; its planner IDs amdp, nh and base are timed\n"
@@ -98,14 +98,6 @@ std::vector<std::pair<Level, std::string>> corpus_goals(const Corpus& corpus) {
     }
   }
   return goals;
-}
-
-// The 1-minute load average, or -1 where /proc/loadavg is missing.
-double load_average() {
-  std::ifstream file("/proc/loadavg");
-  double load = -1.0;
-  file >> load;
-  return file ? load : -1.0;
 }
 
 struct Measurement {
@@ -550,10 +542,9 @@ int run_bench_planning(const std::vector<std::string>& args) {
   return summary.failures == 0 ? 0 : 1;
 }
 
-const BenchRegistration registration("planning",
-                                     Command{
-                                         "plan times of AMDP, NH and BASE on the attested goals",
-                                         kUsage, run_bench_planning});
+const BenchRegistration bench_planning_registration(
+    "planning", Command{"plan times of AMDP, NH and BASE on the attested goals",
+                        kBenchPlanningUsage, run_bench_planning});
 
 }  // namespace
 }  // namespace strata::cli

@@ -19,7 +19,7 @@ namespace {
 const std::vector<std::string>& kAttestedGoals = attested_goals();
 const std::string kHeadlineGoal = "L2 blockInRegion block0 roomIsBlue";
 
-const char* kUsage =
+const char* kBenchSimUsage =
     "usage: strata bench sim [WORLD] [--trials N] [--noise X] [--planner ID] [--body ID] [--json]\n"
     "  WORLD         world file (default worlds/cleanup_turtlebot.yaml)\n"
     "  --trials N    runs of every goal (default 1; trial t uses body seed t)\n"
@@ -276,10 +276,10 @@ int run_bench_sim(const std::vector<std::string>& args) {
   return summary.floors_met ? 0 : 1;
 }
 
-const BenchRegistration registration(
+const BenchRegistration bench_sim_registration(
     "sim", Command{"physics body: real-time factor, task wall time, primitive "
                    "success, end-pose error, goals reached",
-                   kUsage, run_bench_sim});
+                   kBenchSimUsage, run_bench_sim});
 
 }  // namespace
 }  // namespace strata::cli

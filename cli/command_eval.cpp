@@ -227,10 +227,9 @@ int run_eval(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration("eval",
-                                Command{
-                                    "the paper's grounding evaluations (Fig. 5 CV, Fig. 4 levels)",
-                                    kEvalUsage, run_eval});
+const Registration eval_registration(
+    "eval",
+    Command{"the paper's grounding evaluations (Fig. 5 CV, Fig. 4 levels)", kEvalUsage, run_eval});
 
 }  // namespace
 

@@ -9,7 +9,7 @@
 namespace strata::cli {
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kGoalsUsage =
     "usage: strata goals WORLD [--level L0|L1|L2] [--json]\n"
     "Lists the lifted goals the world's grammar expresses at each level (or one level): the moves\n"
     "(L0), and every conjunction of at most one agent goal and one goal per block over the\n"
@@ -47,8 +47,9 @@ int run_goals(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration("goals", Command{"list every goal a world can express, per level",
-                                                 kUsage, run_goals});
+const Registration goals_registration("goals",
+                                      Command{"list every goal a world can express, per level",
+                                              kGoalsUsage, run_goals});
 
 }  // namespace
 }  // namespace strata::cli

@@ -95,9 +95,9 @@ int run_heldout(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration("heldout",
-                                Command{"run the held-out grounding set end to end, per grounder",
-                                        kHeldoutUsage, run_heldout});
+const Registration heldout_registration(
+    "heldout",
+    Command{"run the held-out grounding set end to end, per grounder", kHeldoutUsage, run_heldout});
 
 }  // namespace
 

@@ -147,7 +147,7 @@ int run_plugins(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration(
+const Registration plugins_registration(
     "plugins",
     Command{"list every plugin found: kind, name, version, ABI, path; or one plugin's "
             "parameters (name, type, default, range, description)",

@@ -17,7 +17,7 @@
 namespace strata::cli {
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kReplayUsage =
     "usage: strata replay FILE.mcap [--foxglove [HOST:]PORT] [--speed X] [--png FILE]\n"
     "  Reads a recording of `strata run --record` or `strata serve --record`: prints its channels\n"
     "  and message counts, draws its scene (the map, the last state and the robot's path) with\n"
@@ -125,8 +125,9 @@ int run_replay(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration("replay", Command{"read a recording, draw it or play it live",
-                                                  kUsage, run_replay});
+const Registration replay_registration("replay",
+                                       Command{"read a recording, draw it or play it live",
+                                               kReplayUsage, run_replay});
 
 }  // namespace
 }  // namespace strata::cli

@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
+constexpr const char* kRunUsage =
     "usage: strata run WORLD [--goal GOAL | --command TEXT] [options]\n"
     "  Interprets a goal or a command in the world and executes it on the world's body.\n"
     "  With neither --goal nor --command, reads commands from standard input, one per line.\n"
@@ -227,9 +227,9 @@ int run_world(const std::vector<std::string>& args) {
   return all_reached ? 0 : 1;
 }
 
-const Registration registration("run",
-                                Command{"interpret and execute a goal or commands in a world",
-                                        kUsage, run_world});
+const Registration run_registration("run",
+                                    Command{"interpret and execute a goal or commands in a world",
+                                            kRunUsage, run_world});
 
 }  // namespace
 }  // namespace strata::cli

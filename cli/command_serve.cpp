@@ -16,7 +16,7 @@
 namespace strata::cli {
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kServeUsage =
     "usage: strata serve WORLD [options]\n"
     "  Runs the world with its bridge until stopped (Ctrl-C / SIGTERM). Commands arrive as\n"
     "  ROS 2 std_msgs/String on /strata/command (DDS rt/strata/command) or as\n"
@@ -174,8 +174,9 @@ int run_serve(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration("serve", Command{"run a world behind its DDS bridge until stopped",
-                                                 kUsage, run_serve});
+const Registration serve_registration("serve",
+                                      Command{"run a world behind its DDS bridge until stopped",
+                                              kServeUsage, run_serve});
 
 }  // namespace
 }  // namespace strata::cli

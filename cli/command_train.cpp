@@ -67,8 +67,9 @@ int run_train(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration("train", Command{"train a grounder on a corpus and save its model",
-                                                 kTrainUsage, run_train});
+const Registration train_registration("train",
+                                      Command{"train a grounder on a corpus and save its model",
+                                              kTrainUsage, run_train});
 
 }  // namespace
 

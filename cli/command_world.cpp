@@ -81,8 +81,8 @@ int run_world(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Registration registration("world",
-                                Command{"generate world files (building)", kWorldUsage, run_world});
+const Registration world_registration("world", Command{"generate world files (building)",
+                                                       kWorldUsage, run_world});
 
 }  // namespace
 }  // namespace strata::cli

@@ -35,7 +35,7 @@ void check_series(const std::filesystem::path& file, const std::vector<LineChart
 
 #ifdef STRATA_HAVE_OPENCV
 
-std::string format_tick(double value) {
+std::string format_log_tick(double value) {
   char text[32];
   if (value >= 1e4 || value < 1e-3) {
     std::snprintf(text, sizeof text, "%.0e", value);
@@ -127,12 +127,12 @@ cv::Mat draw_chart(const std::vector<LineChartSeries>& series, const LineChartOp
     const double value = options.log_y ? std::pow(10.0, position) : position;
     const int y = to_point(xs.front(), value).y;
     cv::line(image, {left, y}, {left + plot_width, y}, grey, 1);
-    cv::putText(image, format_tick(value), {8, y + 5}, font, 0.45, black, 1, cv::LINE_AA);
+    cv::putText(image, format_log_tick(value), {8, y + 5}, font, 0.45, black, 1, cv::LINE_AA);
   }
   for (const double x_value : std::set<double>(xs.begin(), xs.end())) {
     const int x = to_point(x_value, ys.front()).x;
     cv::line(image, {x, top}, {x, top + plot_height}, grey, 1);
-    const std::string label = format_tick(x_value);
+    const std::string label = format_log_tick(x_value);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(label, font, 0.45, 1, &baseline);
     cv::putText(image, label, {x - size.width / 2, top + plot_height + 20}, font, 0.45, black, 1,

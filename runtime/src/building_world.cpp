@@ -19,7 +19,7 @@ void check_range(const std::string& what, int value, int minimum, int maximum) {
 }
 
 // Distinct colour words: the palette, then the palette again with a number.
-std::string colour_of(int room) {
+std::string palette_colour(int room) {
   static const std::vector<std::string> palette = {
       "red",  "green", "blue",  "yellow", "orange", "purple", "pink",   "brown",
       "grey", "white", "black", "cyan",   "violet", "gold",   "silver", "olive"};
@@ -62,7 +62,7 @@ std::string building_world_yaml(const BuildingOptions& options) {
   for (int row = 0; row < options.rows; ++row) {
     for (int col = 0; col < options.cols; ++col) {
       const int room = row * options.cols + col;
-      out << "  - {name: room" << room << ", colour: " << colour_of(room) << ", "
+      out << "  - {name: room" << room << ", colour: " << palette_colour(room) << ", "
           << rect((row + 1) * kStride, col * kStride, row * kStride, (col + 1) * kStride) << "}\n";
     }
   }
@@ -92,7 +92,7 @@ std::string building_world_yaml(const BuildingOptions& options) {
     const int room = building_block_room(options, b);
     const int x = (room % options.cols) * kStride + middle + (room == 0 ? b : 0);
     const int y = (room / options.cols) * kStride + middle + 1;
-    out << "  - {name: block" << b << ", shape: " << shapes[b] << ", colour: " << colour_of(b)
+    out << "  - {name: block" << b << ", shape: " << shapes[b] << ", colour: " << palette_colour(b)
         << ", x: " << x << ", y: " << y << "}\n";
   }
   out << "agent: {name: agent0, x: 1, y: 1, facing: north}\n"

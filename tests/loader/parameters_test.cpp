@@ -17,7 +17,7 @@ ParameterSchema schema() {
   return {slip, seed, mode, model};
 }
 
-std::string error_of(const std::map<std::string, ParameterValue>& given) {
+std::string validation_error_of(const std::map<std::string, ParameterValue>& given) {
   try {
     (void)ParameterValues::validate(schema(), given);
   } catch (const ParameterError& error) {
@@ -36,19 +36,20 @@ TEST(Parameters, FillsDefaultsAndWidensIntsToDoubles) {
 }
 
 TEST(Parameters, ErrorsNameTheKeyTheValueAndWhatWasExpected) {
-  EXPECT_NE(
-      error_of({{"model", std::string("x")}, {"slipp", 0.1}}).find("unknown parameter 'slipp'"),
-      std::string::npos);
-  const std::string range = error_of({{"model", std::string("x")}, {"slip", 1.5}});
+  EXPECT_NE(validation_error_of({{"model", std::string("x")}, {"slipp", 0.1}})
+                .find("unknown parameter 'slipp'"),
+            std::string::npos);
+  const std::string range = validation_error_of({{"model", std::string("x")}, {"slip", 1.5}});
   EXPECT_NE(range.find("'slip'"), std::string::npos) << range;
   EXPECT_NE(range.find("1.5"), std::string::npos) << range;
   EXPECT_NE(range.find("double in [0"), std::string::npos) << range;
   const std::string choice =
-      error_of({{"model", std::string("x")}, {"mode", std::string("greedy")}});
+      validation_error_of({{"model", std::string("x")}, {"mode", std::string("greedy")}});
   EXPECT_NE(choice.find("one of sample weighted_margin"), std::string::npos) << choice;
-  const std::string type = error_of({{"model", std::string("x")}, {"seed", std::string("abc")}});
+  const std::string type =
+      validation_error_of({{"model", std::string("x")}, {"seed", std::string("abc")}});
   EXPECT_NE(type.find("'abc' is not a int"), std::string::npos) << type;
-  EXPECT_NE(error_of({}).find("missing required parameter 'model'"), std::string::npos);
+  EXPECT_NE(validation_error_of({}).find("missing required parameter 'model'"), std::string::npos);
 }
 
 TEST(Parameters, ParsesTextAsTheDeclaredType) {

@@ -13,17 +13,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
+struct TimedCliResult {
   int status = -1;
   std::string out;  ///< stdout, and stderr too when asked
   double elapsed_s = 0.0;
 };
 
-Result run(const std::string& arguments, bool with_stderr = false) {
+TimedCliResult run_strata(const std::string& arguments, bool with_stderr = false) {
   const std::string command = std::string(std::getenv("STRATA_CLI")) + " " + arguments +
                               (with_stderr ? " 2>&1" : " 2>/dev/null");
   const auto start = std::chrono::steady_clock::now();
-  Result result;
+  TimedCliResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   char buffer[4096];
   std::size_t n = 0;
@@ -92,8 +92,8 @@ std::vector<nlohmann::json> json_lines(const std::string& out) {
 // Item 5: invalid UTF-8 in a goal must not abort the JSON output.
 TEST(CliRobustness, Item5InvalidUtf8InAGoalGivesAJsonAnswerNotAnAbort) {
   const fs::path goal = bytes_file("goal", "L2 \xff\xfe");
-  const Result result =
-      run("run " + cleanup_world() + " --json --goal \"$(cat " + goal.string() + ")\"");
+  const TimedCliResult result =
+      run_strata("run " + cleanup_world() + " --json --goal \"$(cat " + goal.string() + ")\"");
   fs::remove(goal);
   EXPECT_EQ(result.status, 3) << result.out;  // refused: nothing executed
   const std::vector<nlohmann::json> lines = json_lines(result.out);
@@ -106,12 +106,12 @@ TEST(CliRobustness, Item5InvalidUtf8InAGoalGivesAJsonAnswerNotAnAbort) {
 // Item 5: on stdin, a bad line is answered and every later line is still run.
 TEST(CliRobustness, Item5EveryStdinLineIsAnsweredAfterAnInvalidUtf8One) {
   const fs::path world = ibm2_world("stdin", 2);
-  const Result result = run("run " + world.string() + " --json --corpus " +
-                            (source_dir() / "corpus").string() + " < " +
-                            bytes_file("stdin",
-                                       "go to the red room\n\xff\xfe\x80 to the blue room\n"
-                                       "go to the green room\n")
-                                .string());
+  const TimedCliResult result = run_strata(
+      "run " + world.string() + " --json --corpus " + (source_dir() / "corpus").string() + " < " +
+      bytes_file("stdin",
+                 "go to the red room\n\xff\xfe\x80 to the blue room\n"
+                 "go to the green room\n")
+          .string());
   const std::vector<nlohmann::json> lines = json_lines(result.out);
   ASSERT_EQ(lines.size(), 3u) << result.out;
   EXPECT_EQ(lines[0]["input"], "go to the red room");
@@ -123,23 +123,24 @@ TEST(CliRobustness, Item5EveryStdinLineIsAnsweredAfterAnInvalidUtf8One) {
 // Item 6: the flag is checked like the world's min_confidence key.
 TEST(CliRobustness, Item6MinConfidenceOutsideZeroOneIsAUsageError) {
   for (const char* bad : {"nan", "-1", "1.5", "inf"}) {
-    const Result result = run("run " + cleanup_world() +
-                                  " --goal 'L1 agentInRegion agent0 room1' --min-confidence " + bad,
-                              true);
+    const TimedCliResult result =
+        run_strata("run " + cleanup_world() +
+                       " --goal 'L1 agentInRegion agent0 room1' --min-confidence " + bad,
+                   true);
     EXPECT_EQ(result.status, 2) << bad << ": " << result.out;
     EXPECT_NE(result.out.find("--min-confidence: expected a probability in [0, 1]"),
               std::string::npos)
         << bad << ": " << result.out;
   }
-  const Result fine = run("run " + cleanup_world() +
-                          " --goal 'L1 agentInRegion agent0 room1' --min-confidence 0.5");
+  const TimedCliResult fine = run_strata(
+      "run " + cleanup_world() + " --goal 'L1 agentInRegion agent0 room1' --min-confidence 0.5");
   EXPECT_EQ(fine.status, 0) << fine.out;
 }
 
 // Item 6: an empty command is bad usage (exit 2), said as such.
 TEST(CliRobustness, Item6EmptyCommandIsAUsageError) {
   for (const char* flag : {"--command", "--goal"}) {
-    const Result result = run("run " + cleanup_world() + " " + flag + " ''", true);
+    const TimedCliResult result = run_strata("run " + cleanup_world() + " " + flag + " ''", true);
     EXPECT_EQ(result.status, 2) << flag << ": " << result.out;
     EXPECT_NE(result.out.find(std::string(flag) + " is empty"), std::string::npos)
         << flag << ": " << result.out;
@@ -148,13 +149,13 @@ TEST(CliRobustness, Item6EmptyCommandIsAUsageError) {
 
 // Item 19: `strata bench` lists the benchmarks it says it lists.
 TEST(CliRobustness, Item19BenchAloneListsTheBenchmarks) {
-  const Result result = run("bench");
+  const TimedCliResult result = run_strata("bench");
   EXPECT_EQ(result.status, 0) << result.out;
   for (const char* bench : {"planning", "grounding", "sim"}) {
     EXPECT_NE(result.out.find("  " + std::string(bench) + " "), std::string::npos) << bench << "\n"
                                                                                    << result.out;
   }
-  const Result unknown = run("bench nosuch", true);
+  const TimedCliResult unknown = run_strata("bench nosuch", true);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.out.find("unknown benchmark 'nosuch'"), std::string::npos) << unknown.out;
   EXPECT_NE(unknown.out.find("planning"), std::string::npos) << unknown.out;
@@ -167,9 +168,9 @@ TEST(CliRobustness, Item19WallTimeExcludesTrainingTheGrounder) {
   const std::string arguments = "run " + world.string() + " --json --corpus " +
                                 (source_dir() / "corpus").string() +
                                 " --command 'go to the red room'";
-  const Result trained = run(arguments);
+  const TimedCliResult trained = run_strata(arguments);
   ASSERT_TRUE(fs::exists(world.parent_path() / "ibm2.model")) << "the run trained nothing";
-  const Result cached = run(arguments);
+  const TimedCliResult cached = run_strata(arguments);
   const std::vector<nlohmann::json> trained_lines = json_lines(trained.out);
   const std::vector<nlohmann::json> cached_lines = json_lines(cached.out);
   ASSERT_EQ(trained_lines.size(), 1u) << trained.out;

@@ -10,6 +10,7 @@
 #include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/runtime/session.hpp"
+#include "strata_testing/plugin_built.hpp"
 
 namespace strata {
 namespace {
@@ -20,19 +21,11 @@ fs::path four_rooms() {
   return fs::path(std::getenv("STRATA_SOURCE_DIR")) / "worlds" / "four_rooms.yaml";
 }
 
-bool lifted_is_built() {
-  try {
-    PluginLoader().find(PluginKind::kGrounder, "lifted");
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 class FourRooms : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
+    if (!testing::plugin_is_built(PluginKind::kGrounder, "lifted"))
+      GTEST_SKIP() << "the `lifted` grounder plugin is not built";
     SessionOptions options;
     options.grounder_id = "lifted";
     session_ = Session::open(four_rooms(), options);

@@ -12,6 +12,7 @@
 #include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/runtime/session.hpp"
+#include "strata_testing/plugin_built.hpp"
 
 namespace strata {
 namespace {
@@ -86,15 +87,6 @@ TEST(HeldoutSet, InOrderCheckFollowsTheRun) {
                                   {parse_goal("L2 agentInRegion agent0 roomIsRed")}));
 }
 
-bool lifted_is_built() {
-  try {
-    PluginLoader().find(PluginKind::kGrounder, "lifted");
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 // Run once for both floors (158 commands planned and executed; slow under the sanitizers).
 const HeldoutScore& lifted_score() {
   static const HeldoutScore score = [] {
@@ -108,7 +100,8 @@ const HeldoutScore& lifted_score() {
 
 // Issue 10's floor for refusals: >= 95 % of the commands naming an absent room or object.
 TEST(HeldoutSet, LiftedRefusesAbsentReferentsAndNothingElse) {
-  if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
+  if (!testing::plugin_is_built(PluginKind::kGrounder, "lifted"))
+    GTEST_SKIP() << "the `lifted` grounder plugin is not built";
   const HeldoutScore& score = lifted_score();
   EXPECT_EQ(score.absent + score.executable, static_cast<int>(score.outcomes.size()));
   EXPECT_GE(score.refused_percent(), 95.0);
@@ -118,7 +111,8 @@ TEST(HeldoutSet, LiftedRefusesAbsentReferentsAndNothingElse) {
 // Issue 10's floor for execution: >= 85 % of the executable commands end satisfying their gold
 // goals (measured 85.7 %, 108/126, in the Release build: `strata heldout --grounder lifted`).
 TEST(HeldoutSet, LiftedMeetsTheExecutionFloor) {
-  if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
+  if (!testing::plugin_is_built(PluginKind::kGrounder, "lifted"))
+    GTEST_SKIP() << "the `lifted` grounder plugin is not built";
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "sanitizer build: a model it trains itself (differently optimised floating "
                   "point) can land a command or two from the measured 85.7 %; the normal build "

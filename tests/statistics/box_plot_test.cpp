@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "strata_testing/scratch_file.hpp"
+
 #ifdef STRATA_HAVE_OPENCV
 #include <opencv2/imgcodecs.hpp>
 #endif
@@ -13,17 +15,9 @@
 namespace strata {
 namespace {
 
-std::filesystem::path scratch(const std::string& name) {
-  const char* binary = std::getenv("STRATA_BINARY_DIR");
-  const std::filesystem::path folder =
-      std::filesystem::path(binary != nullptr ? binary : ".") / "test_output" / "box_plot";
-  std::filesystem::create_directories(folder);
-  return folder / name;
-}
-
 TEST(BoxPlot, WritesAPngOfTheRequestedSizeWithTheBoxesDrawn) {
   if (!box_plot_available()) GTEST_SKIP() << "built without OpenCV";
-  const std::filesystem::path file = scratch("ratios.png");
+  const std::filesystem::path file = testing::scratch_file("box_plot", "ratios.png");
   std::filesystem::remove(file);
   BoxPlotOptions options;
   options.title = "test";
@@ -57,12 +51,14 @@ TEST(BoxPlot, WritesAPngOfTheRequestedSizeWithTheBoxesDrawn) {
 
 TEST(BoxPlot, RejectsEmptySeriesAndNonPositiveValuesOnALogAxisNamingTheSeries) {
   try {
-    write_box_plot_png(scratch("bad.png"), {{"zero", {1.0, 0.0}}}, BoxPlotOptions{});
+    write_box_plot_png(testing::scratch_file("box_plot", "bad.png"), {{"zero", {1.0, 0.0}}},
+                       BoxPlotOptions{});
     FAIL() << "accepted a zero on a log axis";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("'zero'"), std::string::npos) << error.what();
   }
-  EXPECT_THROW(write_box_plot_png(scratch("bad.png"), {{"empty", {}}}, BoxPlotOptions{}),
+  EXPECT_THROW(write_box_plot_png(testing::scratch_file("box_plot", "bad.png"), {{"empty", {}}},
+                                  BoxPlotOptions{}),
                std::runtime_error);
 }
 

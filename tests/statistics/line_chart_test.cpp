@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "strata/evaluation/box_plot.hpp"
+#include "strata_testing/scratch_file.hpp"
 
 #ifdef STRATA_HAVE_OPENCV
 #include <opencv2/imgcodecs.hpp>
@@ -15,17 +16,9 @@
 namespace strata {
 namespace {
 
-std::filesystem::path scratch(const std::string& name) {
-  const char* binary = std::getenv("STRATA_BINARY_DIR");
-  const std::filesystem::path folder =
-      std::filesystem::path(binary != nullptr ? binary : ".") / "test_output" / "line_chart";
-  std::filesystem::create_directories(folder);
-  return folder / name;
-}
-
 TEST(LineChart, DrawsOneColouredLineAndMarkersPerSeriesOnLogAxes) {
   if (!box_plot_available()) GTEST_SKIP() << "built without OpenCV";
-  const std::filesystem::path file = scratch("time_against_rooms.png");
+  const std::filesystem::path file = testing::scratch_file("line_chart", "time_against_rooms.png");
   std::filesystem::remove(file);
   LineChartOptions options;
   options.title = "test";
@@ -76,17 +69,19 @@ TEST(LineChart, DrawsOneColouredLineAndMarkersPerSeriesOnLogAxes) {
 
 TEST(LineChart, RejectsEmptySeriesAndNonPositiveValuesOnALogAxisNamingTheSeries) {
   try {
-    write_line_chart_png(scratch("bad.png"), {{"zero time", {{4, 1.0}, {16, 0.0}}}},
-                         LineChartOptions{});
+    write_line_chart_png(testing::scratch_file("line_chart", "bad.png"),
+                         {{"zero time", {{4, 1.0}, {16, 0.0}}}}, LineChartOptions{});
     FAIL() << "accepted a zero on a log axis";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("'zero time'"), std::string::npos) << error.what();
   }
-  EXPECT_THROW(write_line_chart_png(scratch("bad.png"), {{"empty", {}}}, LineChartOptions{}),
+  EXPECT_THROW(write_line_chart_png(testing::scratch_file("line_chart", "bad.png"), {{"empty", {}}},
+                                    LineChartOptions{}),
                std::runtime_error);
-  EXPECT_THROW(write_line_chart_png(scratch("bad.png"), {}, LineChartOptions{}),
-               std::runtime_error);
-  EXPECT_FALSE(std::filesystem::exists(scratch("bad.png")));
+  EXPECT_THROW(
+      write_line_chart_png(testing::scratch_file("line_chart", "bad.png"), {}, LineChartOptions{}),
+      std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(testing::scratch_file("line_chart", "bad.png")));
 }
 
 }  // namespace

@@ -23,8 +23,15 @@ if(STRATA_WITH_TESTS)
             src/discourse.cpp
     LINK strata::grounder_nn
     TIMEOUT 600
-    LABELS grounding)
+    LABELS grounding
+    FIXTURES_REQUIRED lifted_trained_model)
   target_include_directories(lifted_grounder_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # One test trains the model and saves it before the others start, which load it (otherwise
+  # two run side by side and both train: minutes each under the sanitizers).
+  add_test(NAME LiftedGrounder.TrainsTheModelTheOtherTestsLoad
+    COMMAND lifted_grounder_test --gtest_filter=LiftedGrounder.ProbabilitiesAreRankedAndBounded)
+  set_tests_properties(LiftedGrounder.TrainsTheModelTheOtherTestsLoad PROPERTIES
+    FIXTURES_SETUP lifted_trained_model TIMEOUT 900 LABELS grounding)
   target_compile_definitions(lifted_grounder_test PRIVATE
     STRATA_LIFTED_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STRATA_LIFTED_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

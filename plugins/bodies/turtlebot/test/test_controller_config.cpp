@@ -8,11 +8,11 @@
 namespace strata::turtlebot {
 namespace {
 
-const std::string kRobotDir = TURTLEBOT_TEST_ROBOT_DIR;
+const std::string kControllerRobotDir = TURTLEBOT_TEST_ROBOT_DIR;
 
 TEST(ControllerConfig, ShippedFileHasTheBurgersLimits) {
   const ControllerConfig config =
-      load_controller_config(kRobotDir + "/turtlebot3_burger_controller.yaml");
+      load_controller_config(kControllerRobotDir + "/turtlebot3_burger_controller.yaml");
   EXPECT_EQ(config.left_wheel_joint, "wheel_left_joint");
   EXPECT_EQ(config.right_wheel_joint, "wheel_right_joint");
   EXPECT_DOUBLE_EQ(config.max_linear_velocity_mps, 0.22);
@@ -23,7 +23,7 @@ TEST(ControllerConfig, ShippedFileHasTheBurgersLimits) {
 }
 
 std::string error_of_edit(const std::string& from, const std::string& to) {
-  std::ifstream in(kRobotDir + "/turtlebot3_burger_controller.yaml");
+  std::ifstream in(kControllerRobotDir + "/turtlebot3_burger_controller.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;

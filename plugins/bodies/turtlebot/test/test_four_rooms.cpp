@@ -8,6 +8,7 @@
 #include "strata/domain/cleanup_domain.hpp"
 #include "strata/runtime/plugin_loader.hpp"
 #include "strata/runtime/session.hpp"
+#include "strata_testing/plugin_built.hpp"
 
 namespace strata::turtlebot {
 namespace {
@@ -24,15 +25,6 @@ std::unique_ptr<Session> open_four_rooms() {
   return Session::open(four_rooms(), options);
 }
 
-bool lifted_is_built() {
-  try {
-    PluginLoader().find(PluginKind::kGrounder, "lifted");
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 RunReport run_command(Session& session, const std::string& command) {
   session.reset();
   RunRequest request;
@@ -41,7 +33,8 @@ RunReport run_command(Session& session, const std::string& command) {
 }
 
 TEST(TurtlebotFourRooms, YellowRoomBasketAndAbsentPurpleRoom) {
-  if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
+  if (!testing::plugin_is_built(PluginKind::kGrounder, "lifted"))
+    GTEST_SKIP() << "the `lifted` grounder plugin is not built";
   const std::unique_ptr<Session> session = open_four_rooms();
   const CleanupHierarchy& hierarchy = session->hierarchy();
 
@@ -65,7 +58,8 @@ TEST(TurtlebotFourRooms, YellowRoomBasketAndAbsentPurpleRoom) {
 
 // The sequence on the TurtleBot: the red room, then two cells north of where it got there.
 TEST(TurtlebotFourRooms, RedRoomThenNorthTwice) {
-  if (!lifted_is_built()) GTEST_SKIP() << "the `lifted` grounder plugin is not built";
+  if (!testing::plugin_is_built(PluginKind::kGrounder, "lifted"))
+    GTEST_SKIP() << "the `lifted` grounder plugin is not built";
   const std::unique_ptr<Session> session = open_four_rooms();
   const CleanupHierarchy& hierarchy = session->hierarchy();
   const RunReport sequence = run_command(*session, "go to the red room and then go north twice");

@@ -9,11 +9,11 @@ namespace {
 // milliseconds; 3 blocks in 36 rooms have 1.7 M, where one object at a time needs 36^2 each.
 constexpr double kDefaultMaxJointStates = 100'000;
 
-std::string level_suffix(int level) {
+}  // namespace
+
+std::string level_suffix(const int level) {
   return "_l" + std::to_string(level);
 }
-
-}  // namespace
 
 ParameterSchema AmdpParams::schema() {
   ParameterSchema schema = {

@@ -12,14 +12,6 @@
 
 namespace strata::amdp {
 
-namespace {
-
-std::string level_suffix(int level) {
-  return "_l" + std::to_string(level);
-}
-
-}  // namespace
-
 ParameterSchema AmdpPlanner::parameter_schema() {
   return AmdpParams::schema();
 }

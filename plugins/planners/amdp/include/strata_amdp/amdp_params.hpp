@@ -11,6 +11,9 @@
 
 namespace strata::amdp {
 
+/// "_l<level>": the suffix of the per-level budget keys (max_depth_l1, max_rollouts_l2, ...).
+std::string level_suffix(int level);
+
 struct AmdpParams {
   Heuristic heuristic = Heuristic::kManhattan;
   /// The planner plugin whose MdpSolver solves the subtasks (created with its defaults).
