@@ -62,15 +62,25 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
   const GroundingWorld world = paper_grounding_world();
   std::vector<double> latencies_ms;
   latencies_ms.reserve(static_cast<std::size_t>(queries));
+  long long refused = 0;
+  std::string first_refusal;
   for (long long query = 0; query < queries; ++query) {
     const std::string& text =
         data.examples[static_cast<std::size_t>(query) % data.examples.size()].text;
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start_ms = thread_cpu_ms();
-    const std::vector<GroundingHypothesis> hypotheses = grounder->ground(text, world, 5).hypotheses;
+    const GroundingResult result = grounder->ground(text, world, 5);
     latencies_ms.push_back(cpu_clock ? thread_cpu_ms() - cpu_start_ms : milliseconds_since(start));
-    if (hypotheses.empty() && !text.empty())
+    // A refusal is an answer (timed like any other); only an empty answer without one is odd.
+    if (result.refused()) {
+      if (refused++ == 0) first_refusal = "'" + text + "': " + result.refusal;
+    } else if (result.hypotheses.empty() && !text.empty()) {
       std::cerr << "warning: " << name << " returned nothing for '" << text << "'\n";
+    }
+  }
+  if (refused > 0) {
+    std::cerr << name << " refused " << refused << " of " << queries << " queries (first "
+              << first_refusal << ")\n";
   }
   nlohmann::json json = {{"grounder", name},
                          {"clock", cpu_clock ? "cpu" : "wall"},
@@ -78,6 +88,7 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
                          {"corpus_commands", corpus.size()},
                          {"train_s", train_ms / 1000.0},
                          {"queries", queries},
+                         {"refused", refused},
                          {"ground_p50_ms", percentile(latencies_ms, 50.0)},
                          {"ground_p99_ms", percentile(latencies_ms, 99.0)},
                          {"ground_max_ms", percentile(latencies_ms, 100.0)}};

@@ -25,10 +25,10 @@ function(strata_add_plugin target)
   endif()
 endfunction()
 
-# strata_add_test(<target> SOURCES ... [LINK ...] [LABELS ...] [TIMEOUT s] [FIXTURES_REQUIRED name])
+# strata_add_test(<target> SOURCES ... [LINK ...] [LABELS ...] [TIMEOUT s] [FIXTURES_REQUIRED name] [COST c])
 # A GoogleTest program (linked with the runtime, domain and evaluation libraries) run by ctest with the build tree's plugins and the corpus (if present).
 function(strata_add_test target)
-  cmake_parse_arguments(ARG "" "TIMEOUT;FIXTURES_REQUIRED" "SOURCES;LINK;LABELS;PLUGINS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;FIXTURES_REQUIRED;COST" "SOURCES;LINK;LABELS;PLUGINS" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE strata::runtime strata::domain strata::evaluation GTest::gtest GTest::gtest_main Threads::Threads ${ARG_LINK})
   # Shared test helpers (strata_testing/...), for the runtime's tests and the plugins' alike.
@@ -51,6 +51,11 @@ function(strata_add_test target)
   set(test_properties TIMEOUT ${ARG_TIMEOUT})
   if(ARG_LABELS)
     list(APPEND test_properties LABELS "${ARG_LABELS}")
+  endif()
+  # ctest -j starts costlier tests first; without it the minutes-long ones may start last and
+  # run alone at the end (a fresh clone has no timing history).
+  if(ARG_COST)
+    list(APPEND test_properties COST "${ARG_COST}")
   endif()
   if(ARG_FIXTURES_REQUIRED)
     list(APPEND test_properties FIXTURES_REQUIRED "${ARG_FIXTURES_REQUIRED}")

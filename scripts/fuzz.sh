@@ -4,7 +4,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-30}
 build_dir="$root/build-fuzz"
+# -O1 with line tables, as libFuzzer's documentation builds its targets.
 CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTRATA_FUZZ=ON \
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
   -DSTRATA_WITH_TESTS=OFF -DSTRATA_WITH_BENCHMARKS=OFF -DSTRATA_WITH_PHYSICS=OFF \
   > "$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
 # Only the fuzz targets: each compiles its own instrumented copy of what it fuzzes.

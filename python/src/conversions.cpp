@@ -13,12 +13,12 @@ py::object to_python(const nlohmann::json& json) {
     case nlohmann::json::value_t::object: {
       py::dict dict;
       for (const auto& [key, value] : json.items()) dict[py::str(key)] = to_python(value);
-      return std::move(dict);
+      return dict;
     }
     case nlohmann::json::value_t::array: {
       py::list list;
       for (const nlohmann::json& value : json) list.append(to_python(value));
-      return std::move(list);
+      return list;
     }
     case nlohmann::json::value_t::string:
       // User text may not be UTF-8: decode with U+FFFD, as `--json` prints it.

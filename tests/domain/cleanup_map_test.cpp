@@ -46,7 +46,7 @@ TEST(CleanupMapTest, RejectsMapsWhoseStatesDoNotFitIn64Bits) {
   map.name = "huge";
   map.width = 1024;
   map.height = 1024;
-  map.rooms.push_back(RoomSpec{"room0", "red", Rect{1023, 0, 0, 1023}});
+  map.rooms.push_back(RoomSpec{"room0", "red", Rect{1023, 0, 0, 1023}, {}});
   map.agent = AgentSpec{"agent0", 1, 1, Facing::kNorth};
   for (int b = 0; b < 3; ++b)
     map.blocks.push_back(BlockSpec{"block" + std::to_string(b), "box", "red", 5 + b, 5});
@@ -60,7 +60,7 @@ TEST(CleanupMapTest, OneRoomWithoutDoorsHasNoAbstractMoves) {
   map.name = "box";
   map.width = 5;
   map.height = 4;
-  map.rooms.push_back(RoomSpec{"room0", "grey", Rect{3, 0, 0, 4}});
+  map.rooms.push_back(RoomSpec{"room0", "grey", Rect{3, 0, 0, 4}, {}});
   map.agent = AgentSpec{"agent0", 1, 1, Facing::kEast};
   const CleanupHierarchy box(map, ActionSet::kCardinal);
   const Goal goal = parse_goal("L1 agentInRegion agent0 room0");
@@ -81,8 +81,8 @@ TEST(CleanupMapTest, WideDoorsJoinTheRoomsOnBothSides) {
   map.name = "wide";
   map.width = 9;
   map.height = 6;
-  map.rooms.push_back(RoomSpec{"room0", "red", Rect{5, 0, 0, 4}});
-  map.rooms.push_back(RoomSpec{"room1", "blue", Rect{5, 4, 0, 8}});
+  map.rooms.push_back(RoomSpec{"room0", "red", Rect{5, 0, 0, 4}, {}});
+  map.rooms.push_back(RoomSpec{"room1", "blue", Rect{5, 4, 0, 8}, {}});
   map.doors.push_back(DoorSpec{"door0", Rect{3, 4, 2, 4}, false});
   map.blocks.push_back(BlockSpec{"block0", "box", "red", 2, 2});
   map.agent = AgentSpec{"agent0", 6, 3, Facing::kWest};

@@ -169,8 +169,9 @@ TEST(WorldConfigTest, ShippedWorldsValidateAgainstThePluginsThatAreBuilt) {
         for (const PluginInfo& info : found)
           built = built || (info.kind == instance.kind && info.name == instance.plugin);
         EXPECT_EQ(instance.validated, built) << name << ": " << id;
-        if (built)
+        if (built) {
           EXPECT_NO_THROW(require_validated(config, instance, loader)) << name << ": " << id;
+        }
       }
     }
     EXPECT_TRUE(config.bodies.at("grid").validated) << "the grid body is built with this test";

@@ -108,13 +108,15 @@ strata_add_model_fuzzer(multi_nn strata_multi_nn/multi_nn_grounder.hpp
                         strata::multi_nn::MultiNnGrounder strata::multi_nn)
 strata_add_model_fuzzer(multi_rnn strata_multi_rnn/multi_rnn_grounder.hpp
                         strata::multi_rnn::MultiRnnGrounder strata::multi_rnn)
+strata_add_model_fuzzer(lifted strata_lifted/lifted_grounder.hpp strata::lifted::LiftedGrounder
+                        strata::lifted)
 strata_add_model_fuzzer(ibm2 strata_ibm2/ibm2_grounder.hpp strata::ibm2::Ibm2Grounder strata::ibm2
                         "STRATA_FUZZ_GROUNDER_HEADER2=\"strata_ibm2/ibm2_model_file.hpp\"")
 
 # Smoke runs: each from seeds it writes itself with the real train() and save() (model files)
 # or from the shipped robot descriptions.
 if(STRATA_WITH_TESTS)
-  foreach(name single_rnn multi_nn multi_rnn ibm2)
+  foreach(name single_rnn multi_nn multi_rnn lifted ibm2)
     set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_model_${name}")
     add_test(NAME fuzz_model_${name}_smoke
              COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && STRATA_FUZZ_SEED_DIR='${work}' exec '$<TARGET_FILE:fuzz_model_${name}>' -runs=5000 '${work}'")

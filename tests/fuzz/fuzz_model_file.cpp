@@ -78,7 +78,8 @@ void write_seeds(const fs::path& directory) {
   for (const strata::ParameterSpec& spec : Grounder::parameter_schema()) {
     if (spec.name == "epochs") small[spec.name] = std::int64_t{2};
     if (spec.name == "embedding_size" || spec.name == "gru_size" || spec.name == "hidden1_size" ||
-        spec.name == "hidden2_size" || spec.name == "level_hidden_size")
+        spec.name == "hidden2_size" || spec.name == "level_hidden_size" ||
+        spec.name == "hidden_size")
       small[spec.name] = std::int64_t{4};
   }
   const std::unique_ptr<Grounder> grounder = configured(small);
@@ -133,7 +134,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A model that loaded must ground without failing.
   static const strata::GroundingWorld world = strata::paper_grounding_world();
   for (const char* text : {"go to the red room", "", "north north north x y z", "the"}) {
-    for (const strata::GroundingHypothesis& hypothesis : grounder->ground(text, world, 5).hypotheses) {
+    for (const strata::GroundingHypothesis& hypothesis :
+         grounder->ground(text, world, 5).hypotheses) {
       if (!(hypothesis.probability >= 0.0 && hypothesis.probability <= 1.0 + 1e-6)) std::abort();
     }
   }

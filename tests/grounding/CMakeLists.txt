@@ -7,4 +7,5 @@ strata_add_test(grounding_test
   PLUGINS ibm2 lifted strata_cli
   LINK nlohmann_json::nlohmann_json
   TIMEOUT 1800
+  COST 100
   LABELS grounding)

@@ -25,8 +25,9 @@ void expect_sane(const std::vector<GroundingHypothesis>& hypotheses, int k,
     const GroundingHypothesis& hypothesis = hypotheses[index];
     EXPECT_GE(hypothesis.probability, 0.0) << what;
     EXPECT_LE(hypothesis.probability, 1.0) << what;
-    if (index >= 2)
+    if (index >= 2) {
       EXPECT_LE(hypothesis.probability, previous + 1e-12) << what << ": not sorted by probability";
+    }
     previous = hypothesis.probability;
     total += hypothesis.probability;
     const auto tagged = std::make_pair(hypothesis.level, hypothesis.label);

@@ -74,7 +74,9 @@ TEST_P(NeuralGrounder, TopKIsSortedWithProbabilitiesThatSumToAtMostOne) {
   for (std::size_t i = 0; i < all.size(); ++i) {
     EXPECT_GE(all[i].probability, 0.0);
     EXPECT_LE(all[i].probability, 1.0);
-    if (i >= 2) EXPECT_GE(all[i - 1].probability, all[i].probability);
+    if (i >= 2) {
+      EXPECT_GE(all[i - 1].probability, all[i].probability);
+    }
     total += all[i].probability;
   }
   EXPECT_NEAR(total, 1.0, 1e-4);

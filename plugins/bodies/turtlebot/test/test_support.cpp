@@ -11,9 +11,9 @@ WorldMap classic_map(double cell_size_m) {
   map.width = 9;
   map.height = 9;
   map.cell_size_m = cell_size_m;
-  map.rooms = {RoomSpec{"room0", "red", Rect{4, 0, 0, 8}},
-               RoomSpec{"room1", "green", Rect{8, 0, 4, 4}},
-               RoomSpec{"room2", "blue", Rect{8, 4, 4, 8}}};
+  map.rooms = {RoomSpec{"room0", "red", Rect{4, 0, 0, 8}, {}},
+               RoomSpec{"room1", "green", Rect{8, 0, 4, 4}, {}},
+               RoomSpec{"room2", "blue", Rect{8, 4, 4, 8}, {}}};
   map.doors = {DoorSpec{"door0", Rect{4, 6, 4, 6}, false},
                DoorSpec{"door1", Rect{4, 2, 4, 2}, false}};
   map.blocks = {BlockSpec{"block0", "chair", "red", 2, 2}};
@@ -27,7 +27,7 @@ WorldMap open_room(int size, double cell_size_m) {
   map.width = size;
   map.height = size;
   map.cell_size_m = cell_size_m;
-  map.rooms = {RoomSpec{"room0", "yellow", Rect{size - 1, 0, 0, size - 1}}};
+  map.rooms = {RoomSpec{"room0", "yellow", Rect{size - 1, 0, 0, size - 1}, {}}};
   map.agent = AgentSpec{"agent0", size / 2, size / 2, Facing::kEast};
   return map;
 }

@@ -10,12 +10,6 @@
 namespace strata::lifted {
 namespace {
 
-const std::set<std::string>& single_connectives() {
-  static const std::set<std::string> words = {"then",    "afterwards", "afterward",
-                                              "finally", "lastly",     "subsequently"};
-  return words;
-}
-
 // Width of the connective of succession starting at tokens[i], 0 when there is none.
 std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i) {
   const auto word = [&](std::size_t at) -> const std::string& {

@@ -17,9 +17,6 @@ namespace strata::lifted {
 
 namespace {
 
-constexpr const char* kPluginName = "lifted";
-constexpr std::uint32_t kModelFormatVersion = 2;  // 2: the training layout
-
 ParameterSpec number_spec(const std::string& name, ParameterType type,
                           const std::string& description, double value, double minimum,
                           double maximum) {

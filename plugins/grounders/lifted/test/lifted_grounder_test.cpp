@@ -132,7 +132,9 @@ TEST(LiftedGrounder, AMoveAfterAGoalIsASequence) {
   const std::vector<GroundedGoal> fetch =
       goals_of(best("go to the red room then push the chair to the blue room", four_rooms));
   ASSERT_LE(fetch.size(), 2u);
-  if (fetch.size() == 2) EXPECT_EQ(fetch[0].label, "agentInRegion agent0 roomIsRed");
+  if (fetch.size() == 2) {
+    EXPECT_EQ(fetch[0].label, "agentInRegion agent0 roomIsRed");
+  }
   EXPECT_EQ(fetch.back().label, "blockInRegion block0 roomIsBlue");
 }
 
@@ -159,7 +161,9 @@ TEST(LiftedGrounder, ProbabilitiesAreRankedAndBounded) {
   double total = 0.0;
   for (std::size_t i = 0; i < result.hypotheses.size(); ++i) {
     EXPECT_GE(result.hypotheses[i].probability, 0.0);
-    if (i > 0) EXPECT_LE(result.hypotheses[i].probability, result.hypotheses[i - 1].probability);
+    if (i > 0) {
+      EXPECT_LE(result.hypotheses[i].probability, result.hypotheses[i - 1].probability);
+    }
     total += result.hypotheses[i].probability;
   }
   EXPECT_LE(total, 1.0 + 1e-6);

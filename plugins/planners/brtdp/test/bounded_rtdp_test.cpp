@@ -286,16 +286,16 @@ TEST(BoundedRtdp, SameSeedSameResultAndLimitsAreHonoured) {
     EXPECT_EQ(a->upper(state), c->upper(state));
   }
 
-  const auto one_rollout = first.solve(mdp, SolveLimits{0, 0, 1});
+  const auto one_rollout = first.solve(mdp, SolveLimits{0, 0, 1, {}, {}, {}});
   EXPECT_EQ(one_rollout->rollouts(), 1);
   EXPECT_EQ(one_rollout->stop_reason(), StopReason::kRolloutLimit);
 
-  const auto small_budget = first.solve(mdp, SolveLimits{50, 0, 0});
+  const auto small_budget = first.solve(mdp, SolveLimits{50, 0, 0, {}, {}, {}});
   EXPECT_EQ(small_budget->stop_reason(), StopReason::kBellmanLimit);
   // The budget is checked between rollouts; one rollout does at most 2 * max_depth backups.
   EXPECT_LE(small_budget->bellman_updates(), 50 + 2 * settings.max_depth);
 
-  const auto shallow = first.solve(mdp, SolveLimits{0, 3, 100});
+  const auto shallow = first.solve(mdp, SolveLimits{0, 3, 100, {}, {}, {}});
   EXPECT_EQ(shallow->lower(mdp.initial_state()), 0.0)
       << "rollouts of depth 3 cannot reach a goal 20 steps away";
 }

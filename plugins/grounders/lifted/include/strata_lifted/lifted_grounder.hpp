@@ -17,6 +17,9 @@
 
 namespace strata::lifted {
 
+inline constexpr const char* kPluginName = "lifted";
+inline constexpr std::uint32_t kModelFormatVersion = 2;  // 2: the training layout
+
 struct LiftedOptions {
   int embedding_size = 30;
   int gru_size = 50;
