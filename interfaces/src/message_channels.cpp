@@ -6,4 +6,6 @@ namespace strata {
 
 PublishesChannels::~PublishesChannels() = default;
 
+void PublishesChannels::flush_streams() {}
+
 }  // namespace strata

@@ -105,6 +105,9 @@ MessageChannel channel(SceneChannel id, std::string topic, std::string schema_na
   out.topic = std::move(topic);
   out.schema_name = std::move(schema_name);
   out.schema = schema.dump();
+  // The body's samples: a live view may thin them; everything else is an event, never thinned.
+  out.stream =
+      id == SceneChannel::kPose || id == SceneChannel::kTransform || id == SceneChannel::kVelocity;
   return out;
 }
 
@@ -354,6 +357,23 @@ void SceneStream::publish(SceneChannel channel, const std::string& payload) {
   }
 }
 
+void SceneStream::flush_sinks() {
+  for (std::size_t i = 0; i < sinks_.size(); ++i) {
+    if (sink_failed_[i]) continue;
+    try {
+      sinks_[i]->flush_streams();
+    } catch (const std::exception& error) {
+      sink_failed_[i] = true;
+      std::cerr << "[scene] a sink failed and gets no more messages: " << error.what() << "\n";
+    }
+  }
+}
+
+void SceneStream::flush() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  flush_sinks();
+}
+
 void SceneStream::publish_map(const WorldState& state) {
   last_state_ = state;
   json update = {{"deletions", json::array()},
@@ -454,6 +474,7 @@ void SceneStream::status(const std::string& command_id, CommandStatus status,
 
 void SceneStream::result(const CommandResult& result) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  flush_sinks();  // the run's last pose reaches the view before its result
   json hypotheses = json::array();
   if (!result.lifted.empty())
     hypotheses.push_back(

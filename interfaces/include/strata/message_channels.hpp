@@ -20,6 +20,10 @@ struct MessageChannel {
   std::string schema_name;                     ///< e.g. "foxglove.SceneUpdate"
   std::string schema_encoding = "jsonschema";  ///< how `schema` is written
   std::string schema;                          ///< the schema text
+  /// A stream of samples of which only the newest matters to a viewer (the robot's pose, its
+  /// velocity): a live view may thin it to a wall-clock rate. Recordings keep every message, and
+  /// channels that are not streams (the command log, the map) are never thinned.
+  bool stream = false;
 };
 
 /// Declared by a bridge or recorder that takes channel messages. Inherit it beside Bridge; the
@@ -33,6 +37,10 @@ class STRATA_EXPORT PublishesChannels {
   /// the robot's thread: it must never block on a reader (a sink that cannot keep up drops).
   virtual void publish_message(std::uint16_t channel_id, std::uint64_t log_time_ns,
                                const std::string& payload) = 0;
+  /// The run reached a point a viewer should see now (a command ended): a sink that holds back
+  /// stream samples sends the newest of each at once. Called from the robot's thread; never
+  /// blocks. By default nothing is held back.
+  virtual void flush_streams();
 };
 
 }  // namespace strata

@@ -57,10 +57,15 @@ class STRATA_EXPORT SceneStream {
   void state(const WorldState& observed);
   void status(const std::string& command_id, CommandStatus status, const std::string& message);
   void result(const CommandResult& result);
+  /// A run ended: sinks that hold back stream samples (a live view thinning poses to a wall
+  /// rate) send the newest now, so the view ends where the robot ended. result() does this too,
+  /// before its message.
+  void flush();
 
  private:
   void publish(SceneChannel channel, const std::string& payload);
   void publish_map(const WorldState& state);
+  void flush_sinks();
   WorldMap map_;
   std::vector<PublishesChannels*> sinks_;
   std::vector<bool> sink_failed_;
