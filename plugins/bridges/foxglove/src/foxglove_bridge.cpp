@@ -23,6 +23,10 @@ ParameterSchema FoxgloveBridge::parameter_schema() {
       Spec::integer("max_command_bytes", "longest command a client may publish", 4096, 1, 1 << 20),
       Spec::integer("pending_commands", "commands received but not yet taken by the server", 64, 1,
                     100000),
+      Spec::real("stream_rate_hz",
+                 "pose, /tf and velocity messages per second of wall time at most (0: every "
+                 "sample); the newest is sent, the last of a run always; recordings keep all",
+                 30.0, 0.0, 1000.0),
       Spec::boolean("quiet", "no connection log lines on stderr", false),
   };
 }
@@ -34,11 +38,13 @@ void FoxgloveBridge::configure(const PluginContext&, const ParameterValues& para
   params_.client_queue_frames = static_cast<std::size_t>(parameters.get_int("client_queue_frames"));
   params_.max_command_bytes = static_cast<std::size_t>(parameters.get_int("max_command_bytes"));
   params_.pending_commands = static_cast<std::size_t>(parameters.get_int("pending_commands"));
+  params_.stream_rate_hz = parameters.get_double("stream_rate_hz");
   params_.quiet = parameters.get_bool("quiet");
   FoxgloveServerOptions options;
   options.host = params_.host;
   options.port = params_.port;
   options.client_queue_frames = params_.client_queue_frames;
+  options.stream_rate_hz = params_.stream_rate_hz;
   options.client_topics = {"/strata/command"};
   std::function<void(const std::string&)> log;
   if (!params_.quiet)
@@ -95,6 +101,10 @@ void FoxgloveBridge::advertise_channels(const std::vector<MessageChannel>& chann
 void FoxgloveBridge::publish_message(std::uint16_t channel_id, std::uint64_t log_time_ns,
                                      const std::string& payload) {
   if (server_) server_->publish(channel_id, log_time_ns, payload);
+}
+
+void FoxgloveBridge::flush_streams() {
+  if (server_) server_->flush_streams();
 }
 
 }  // namespace strata::foxglove

@@ -6,10 +6,12 @@
 #include <libwebsockets.h>
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -23,6 +25,22 @@ constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 constexpr std::uint8_t kMessageDataOpcode = 0x01;    // server -> client binary
 constexpr std::uint8_t kClientMessageOpcode = 0x01;  // client -> server binary
 constexpr int kFramesPerWritable = 64;
+
+using Clock = std::chrono::steady_clock;
+
+/// A published message on its way to the service thread, which encodes and fans it out.
+struct Outgoing {
+  std::uint16_t channel = 0;
+  std::uint64_t time_ns = 0;
+  std::string payload;
+};
+
+/// A stream channel's rate limit: the newest sample not yet sent, and when the next may go.
+struct StreamState {
+  Clock::time_point next_send{};
+  bool held = false;
+  Outgoing newest;
+};
 
 struct Frame {
   std::string bytes;  ///< LWS_PRE bytes of room, then the payload
@@ -59,6 +77,13 @@ struct Client {
 };
 
 struct FoxgloveServer::Impl {
+  /// The service thread's timer that sends held stream samples; lws calls back with `timer`.
+  struct FlushTimer {
+    lws_sorted_usec_list_t timer{};  // first: the callback gets its address
+    Impl* owner = nullptr;
+    bool scheduled = false;  ///< service thread only
+  };
+
   FoxgloveServerOptions options;
   std::function<void(const ClientMessage&)> on_message;
   std::function<void(const std::string&)> log;
@@ -66,6 +91,11 @@ struct FoxgloveServer::Impl {
   std::map<lws*, std::unique_ptr<Client>> clients;
   std::vector<MessageChannel> channels;
   std::map<std::uint16_t, std::pair<std::uint64_t, std::string>> latest;
+  std::vector<Outgoing> outbox;                  ///< published, not yet fanned out
+  std::map<std::uint16_t, StreamState> streams;  ///< the stream channels (when thinned)
+  /// A sample is held: the timer is scheduled, or the service thread was woken to schedule it.
+  bool flush_armed = false;
+  FlushTimer flush_timer;
   FoxgloveServerCounters counters;
   std::vector<lws_protocols> protocols;
   lws_context* context = nullptr;
@@ -85,6 +115,12 @@ struct FoxgloveServer::Impl {
   void push(Client& client, Frame frame);
   void queue_message(Client& client, std::uint32_t subscription, std::uint64_t time_ns,
                      const std::string& payload);
+  void fan_out(const Outgoing& message);
+  Clock::duration stream_period() const;
+  void send_held_streams(Clock::time_point now, bool all);
+  void drain_outbox();
+  void schedule_flush();
+  static void on_flush_timer(lws_sorted_usec_list_t* timer);
   void on_text(lws* wsi, Client& client, const std::string& text);
   void on_binary(Client& client, const std::string& bytes);
   int write_one(lws* wsi);
@@ -130,6 +166,66 @@ void FoxgloveServer::Impl::queue_message(Client& client, std::uint32_t subscript
   put_le<std::uint64_t>(bytes, time_ns);
   bytes += payload;
   push(client, make_frame(bytes, true, true));
+}
+
+void FoxgloveServer::Impl::fan_out(const Outgoing& message) {
+  for (auto& [connection, client] : clients) {
+    for (const auto& [subscription, channel] : client->subscriptions) {
+      if (channel == message.channel)
+        queue_message(*client, subscription, message.time_ns, message.payload);
+    }
+  }
+}
+
+Clock::duration FoxgloveServer::Impl::stream_period() const {
+  return std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / options.stream_rate_hz));
+}
+
+/// Moves held stream samples whose period is over (or all of them) to the outbox. Under mutex.
+void FoxgloveServer::Impl::send_held_streams(Clock::time_point now, bool all) {
+  for (auto& [channel, stream] : streams) {
+    if (!stream.held || (!all && now < stream.next_send)) continue;
+    stream.next_send = now + stream_period();
+    stream.held = false;
+    outbox.push_back(std::move(stream.newest));
+  }
+}
+
+/// Service thread, under mutex: encodes what was published for the clients that subscribed.
+void FoxgloveServer::Impl::drain_outbox() {
+  std::vector<Outgoing> messages;
+  messages.swap(outbox);
+  for (const Outgoing& message : messages) fan_out(message);
+  for (const auto& [connection, client] : clients) {
+    if (!client->queue.empty()) lws_callback_on_writable(connection);
+  }
+}
+
+/// Service thread, under mutex: runs the timer at the earliest end of a held sample's period.
+void FoxgloveServer::Impl::schedule_flush() {
+  if (flush_timer.scheduled) return;
+  std::optional<Clock::time_point> earliest;
+  for (const auto& [channel, stream] : streams) {
+    if (stream.held && (!earliest || stream.next_send < *earliest)) earliest = stream.next_send;
+  }
+  if (!earliest) {
+    flush_armed = false;  // the next held sample wakes the service thread again
+    return;
+  }
+  const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(*earliest - Clock::now());
+  flush_timer.scheduled = true;
+  lws_sul_schedule(context, 0, &flush_timer.timer, &Impl::on_flush_timer,
+                   std::max<lws_usec_t>(1, wait.count()));
+}
+
+void FoxgloveServer::Impl::on_flush_timer(lws_sorted_usec_list_t* timer) {
+  Impl& self = *reinterpret_cast<FlushTimer*>(timer)->owner;
+  const std::lock_guard<std::mutex> lock(self.mutex);
+  self.flush_timer.scheduled = false;
+  self.send_held_streams(Clock::now(), false);
+  self.drain_outbox();
+  self.schedule_flush();  // samples held since, or not yet due
 }
 
 void FoxgloveServer::Impl::on_text(lws* wsi, Client& client, const std::string& text) {
@@ -281,12 +377,11 @@ int FoxgloveServer::Impl::callback(lws* wsi, lws_callback_reasons reason, void* 
     }
     case LWS_CALLBACK_SERVER_WRITEABLE: return self->write_one(wsi);
     case LWS_CALLBACK_EVENT_WAIT_CANCELLED: {
-      // A publisher queued frames: ask to write wherever something waits.
+      // A publisher queued messages or held a sample: fan out, ask to write, run the timer.
       self->wake_pending = false;
       const std::lock_guard<std::mutex> lock(self->mutex);
-      for (const auto& [connection, client] : self->clients) {
-        if (!client->queue.empty()) lws_callback_on_writable(connection);
-      }
+      self->drain_outbox();
+      if (self->flush_armed) self->schedule_flush();
       return 0;
     }
     default: return lws_callback_http_dummy(wsi, reason, user, in, length);
@@ -300,6 +395,9 @@ FoxgloveServer::FoxgloveServer(FoxgloveServerOptions options,
   impl_->options = std::move(options);
   impl_->on_message = std::move(on_message);
   impl_->log = std::move(log);
+  if (!(impl_->options.stream_rate_hz >= 0.0))
+    throw std::invalid_argument("foxglove: stream_rate_hz must be 0 (every sample) or above");
+  impl_->flush_timer.owner = impl_.get();
   impl_->protocols.push_back({kSubprotocol, &Impl::callback, 0, 64 * 1024, 0, nullptr, 0});
   impl_->protocols.push_back({nullptr, nullptr, 0, 0, 0, nullptr, 0});
   lws_set_log_level(LLL_ERR, nullptr);
@@ -326,6 +424,7 @@ FoxgloveServer::~FoxgloveServer() {
   impl_->stopping = true;
   lws_cancel_service(impl_->context);
   impl_->service.join();
+  lws_sul_cancel(&impl_->flush_timer.timer);
   lws_context_destroy(impl_->context);
 }
 
@@ -334,6 +433,12 @@ void FoxgloveServer::advertise(const std::vector<MessageChannel>& channels) {
     const std::lock_guard<std::mutex> lock(impl_->mutex);
     impl_->channels = channels;
     impl_->latest.clear();
+    impl_->outbox.clear();
+    impl_->streams.clear();
+    if (impl_->options.stream_rate_hz > 0.0) {
+      for (const MessageChannel& channel : channels)
+        if (channel.stream) impl_->streams[channel.id];
+    }
     for (auto& [connection, client] : impl_->clients) {
       client->subscriptions.clear();
       impl_->push(*client, make_frame(impl_->advertise_op(), false, false));
@@ -344,19 +449,51 @@ void FoxgloveServer::advertise(const std::vector<MessageChannel>& channels) {
 
 void FoxgloveServer::publish(std::uint16_t channel_id, std::uint64_t time_ns,
                              const std::string& payload) {
-  bool queued = false;
+  // Only queues (no encoding, no fan-out): this runs on the robot's thread.
+  bool wake = false;
   {
     const std::lock_guard<std::mutex> lock(impl_->mutex);
-    impl_->latest[channel_id] = {time_ns, payload};
-    for (auto& [connection, client] : impl_->clients) {
-      for (const auto& [subscription, channel] : client->subscriptions) {
-        if (channel != channel_id) continue;
-        impl_->queue_message(*client, subscription, time_ns, payload);
-        queued = true;
+    auto& latest = impl_->latest[channel_id];
+    latest.first = time_ns;
+    latest.second = payload;
+    if (impl_->clients.empty()) return;  // nobody to send to; a later subscriber gets `latest`
+    const auto stream = impl_->streams.find(channel_id);
+    const Clock::time_point now =
+        stream == impl_->streams.end() ? Clock::time_point{} : Clock::now();
+    if (stream != impl_->streams.end() && now < stream->second.next_send) {
+      // Within the period: the newest sample waits in place of the one before it.
+      StreamState& state = stream->second;
+      if (state.held) ++impl_->counters.stream_messages_thinned;
+      state.held = true;
+      state.newest.channel = channel_id;
+      state.newest.time_ns = time_ns;
+      state.newest.payload = payload;
+      wake = !impl_->flush_armed;  // one wakeup a period, not one a sample
+      impl_->flush_armed = true;
+    } else {
+      if (stream != impl_->streams.end()) {
+        StreamState& state = stream->second;
+        if (state.held) ++impl_->counters.stream_messages_thinned;
+        state.held = false;
+        // One a period at most; a sample arriving early waits (the timer sends the newest at
+        // the period's end), so one arriving at the rate with jitter still goes out.
+        state.next_send = now + impl_->stream_period();
       }
+      impl_->outbox.push_back(Outgoing{channel_id, time_ns, payload});
+      wake = true;
     }
   }
-  if (queued) impl_->wake();
+  if (wake) impl_->wake();
+}
+
+void FoxgloveServer::flush_streams() {
+  {
+    const std::lock_guard<std::mutex> lock(impl_->mutex);
+    const std::size_t before = impl_->outbox.size();
+    impl_->send_held_streams(Clock::now(), true);
+    if (impl_->outbox.size() == before) return;
+  }
+  impl_->wake();
 }
 
 FoxgloveServerCounters FoxgloveServer::counters() const {

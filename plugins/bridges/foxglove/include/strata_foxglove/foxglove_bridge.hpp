@@ -24,6 +24,8 @@ struct FoxgloveBridgeParams {
   std::size_t client_queue_frames = 256;
   std::size_t max_command_bytes = 4096;
   std::size_t pending_commands = 64;  ///< commands received but not yet polled; more are refused
+  /// Pose, transform and velocity messages per second of wall time at most (0: every sample).
+  double stream_rate_hz = 30.0;
   bool quiet = false;
 };
 
@@ -43,6 +45,7 @@ class FoxgloveBridge : public Bridge, public PublishesChannels {
   void advertise_channels(const std::vector<MessageChannel>& channels) override;
   void publish_message(std::uint16_t channel_id, std::uint64_t log_time_ns,
                        const std::string& payload) override;
+  void flush_streams() override;
 
  private:
   void take_command(const ClientMessage& message);
