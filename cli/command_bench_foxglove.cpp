@@ -29,11 +29,14 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 const char* kBenchFoxgloveUsage =
-    "usage: strata bench foxglove [WORLD] [--goals N] [--repeats R] [--record-minutes M] [--json]\n"
+    "usage: strata bench foxglove [WORLD] [--goals N] [--repeats R] [--record-minutes M]\n"
+    "                             [--foxglove-rate HZ] [--json]\n"
     "  WORLD              world file (default worlds/cleanup_turtlebot.yaml)\n"
     "  --goals N          the first N of the attested goals per pass (default 22: all)\n"
     "  --repeats R        passes of each kind, the fastest counts (default 2)\n"
     "  --record-minutes M simulated minutes to record for the size figure (default 10)\n"
+    "  --foxglove-rate HZ the live view's pose rate per wall second (default: the plugin's, 30;\n"
+    "                     0: every sample)\n"
     "Floors: live view with one client <= 5 % wall overhead, pose latency p99 <= 5 ms,\n"
     "10 simulated minutes <= 20 MB.";
 
@@ -51,9 +54,11 @@ class TimingSink : public PublishesChannels {
     if (channel == static_cast<std::uint16_t>(SceneChannel::kPose)) {
       const std::lock_guard<std::mutex> lock(mutex_);
       produced_[time_ns] = Clock::now();
+      ++poses_produced_;
     }
     next_.publish_message(channel, time_ns, payload);
   }
+  void flush_streams() override { next_.flush_streams(); }
   void received_pose(std::uint64_t time_ns) {
     const auto now = Clock::now();
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -66,12 +71,17 @@ class TimingSink : public PublishesChannels {
     const std::lock_guard<std::mutex> lock(mutex_);
     return latencies_ms_;
   }
+  std::uint64_t poses_produced() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return poses_produced_;
+  }
 
  private:
   PublishesChannels& next_;
   std::mutex mutex_;
   std::unordered_map<std::uint64_t, Clock::time_point> produced_;
   std::vector<double> latencies_ms_;
+  std::uint64_t poses_produced_ = 0;
 };
 
 int free_loopback_port() {
@@ -122,6 +132,7 @@ double run_goals(Session& session, std::size_t goals, SceneStream* scene, double
       show_run(&request, scene, "bench-" + std::to_string(i));
     }
     const RunReport report = session.run(request);
+    if (scene) scene->flush();  // as the command server does: the view ends where the run did
     if (sim_s) *sim_s += report.telemetry.count("sim_s") ? report.telemetry.at("sim_s") : 0.0;
   }
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -141,9 +152,12 @@ struct LiveViewFigures {
   PassTimes plain, live;
   std::vector<double> latencies_ms;
   std::uint64_t frames = 0;
+  std::uint64_t poses_produced = 0;
+  double pose_rate_hz = 0.0;  ///< poses the client got per wall second (the highest pass)
 };
 
-LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, long long repeats) {
+LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, long long repeats,
+                                  std::optional<double> rate_hz) {
   LiveViewFigures figures;
   for (long long repeat = 0; repeat < repeats; ++repeat) {
     {
@@ -152,8 +166,8 @@ LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, l
     }
     const std::unique_ptr<Session> session = open_session(world);
     const int port = free_loopback_port();
-    PluginPtr<Bridge> live_view =
-        open_live_view(session->loader(), "127.0.0.1:" + std::to_string(port), nullptr, true);
+    PluginPtr<Bridge> live_view = open_live_view(
+        session->loader(), "127.0.0.1:" + std::to_string(port), nullptr, true, rate_hz);
     TimingSink timing(channels_of(*live_view));
     SceneStream scene(session->config().map, {&timing});
     scene.start(session->body().observe());
@@ -162,9 +176,13 @@ LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, l
                               if (channel == static_cast<std::uint16_t>(SceneChannel::kPose))
                                 timing.received_pose(time_ns);
                             });
-    figures.live.keep_best(time_goals(*session, goals, &scene));
+    const PassTimes pass = time_goals(*session, goals, &scene);
+    figures.live.keep_best(pass);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last frames arrive
     const std::vector<double> latencies = timing.latencies_ms();
+    figures.poses_produced += timing.poses_produced();
+    figures.pose_rate_hz =
+        std::max(figures.pose_rate_hz, static_cast<double>(latencies.size()) / pass.wall_s);
     figures.latencies_ms.insert(figures.latencies_ms.end(), latencies.begin(), latencies.end());
     figures.frames += client.frames();
   }
@@ -194,7 +212,8 @@ std::pair<std::uintmax_t, double> measure_recording(const std::string& world, do
 }
 
 int run_bench_foxglove(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"--goals", "--repeats", "--record-minutes"}, {"--json"});
+  const Arguments arguments(args, {"--goals", "--repeats", "--record-minutes", "--foxglove-rate"},
+                            {"--json"});
   if (arguments.positionals().size() > 1) throw UsageError{"at most one world file"};
   const std::string world = arguments.positionals().empty() ? "worlds/cleanup_turtlebot.yaml"
                                                             : arguments.positionals()[0];
@@ -203,7 +222,10 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
   const double minutes = arguments.number("--record-minutes", 10.0);
   if (goals < 1 || repeats < 1 || !(minutes > 0.0))
     throw UsageError{"--goals and --repeats must be at least 1, --record-minutes above 0"};
-  const LiveViewFigures live = measure_live_view(world, static_cast<std::size_t>(goals), repeats);
+  std::optional<double> rate_hz;
+  if (arguments.has("--foxglove-rate")) rate_hz = arguments.number("--foxglove-rate", 0.0);
+  const LiveViewFigures live =
+      measure_live_view(world, static_cast<std::size_t>(goals), repeats, rate_hz);
   const auto [bytes, recorded_minutes] = measure_recording(world, minutes);
   const double overhead = live.live.wall_s / live.plain.wall_s - 1.0;
   const double robot_overhead = live.live.robot_cpu_s / live.plain.robot_cpu_s - 1.0;
@@ -221,7 +243,9 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
                                 {"overhead", overhead},
                                 {"robot_cpu_overhead", robot_overhead},
                                 {"process_cpu_overhead", process_overhead},
+                                {"poses_produced", live.poses_produced},
                                 {"poses_timed", live.latencies_ms.size()},
+                                {"pose_rate_hz", live.pose_rate_hz},
                                 {"frames", live.frames},
                                 {"pose_latency_p50_ms", p50},
                                 {"pose_latency_p99_ms", p99},
@@ -242,9 +266,10 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
         live.plain.robot_cpu_s, live.live.robot_cpu_s, 100.0 * robot_overhead,
         live.plain.process_cpu_s, live.live.process_cpu_s, 100.0 * process_overhead);
     std::printf(
-        "pose        %zu poses timed (%llu frames): latency p50 %.3f ms, p99 %.3f ms (floor <= 5 "
-        "ms)\n",
-        live.latencies_ms.size(), static_cast<unsigned long long>(live.frames), p50, p99);
+        "pose        %zu of %llu poses sent (%.1f a wall second; %llu frames): latency p50 %.3f "
+        "ms, p99 %.3f ms (floor <= 5 ms)\n",
+        live.latencies_ms.size(), static_cast<unsigned long long>(live.poses_produced),
+        live.pose_rate_hz, static_cast<unsigned long long>(live.frames), p50, p99);
     std::printf(
         "recording   %.1f simulated minutes: %.2f MB, %.2f MB per 10 minutes (floor <= 20 MB)\n",
         recorded_minutes, bytes / 1e6, mb_per_10_minutes);

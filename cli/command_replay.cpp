@@ -18,13 +18,17 @@ namespace strata::cli {
 namespace {
 
 constexpr const char* kReplayUsage =
-    "usage: strata replay FILE.mcap [--foxglove [HOST:]PORT] [--speed X] [--png FILE]\n"
+    "usage: strata replay FILE.mcap [--foxglove [HOST:]PORT [--foxglove-rate HZ]] [--speed X]\n"
+    "                    [--png FILE]\n"
     "  Reads a recording of `strata run --record` or `strata serve --record`: prints its channels\n"
     "  and message counts, draws its scene (the map, the last state and the robot's path) with\n"
     "  --png, and with --foxglove plays it into a Foxglove live view at the recorded pace\n"
     "  (prints \"ready\" on stdout once it listens, \"done\" when the recording has played).\n"
     "\n"
     "  --foxglove [HOST:]PORT  where the live view listens (host default 127.0.0.1)\n"
+    "  --foxglove-rate HZ   pose, /tf and velocity messages per second of wall time at most in\n"
+    "                       the live view (default 30; 0: every sample; the newest is sent,\n"
+    "                       the last of a command always; recordings keep every sample)\n"
     "  --speed X            play X times faster than recorded (default 1; > 0)\n"
     "  --png FILE           draw the recorded scene\n"
     "  --quiet              no log lines on stderr";
@@ -78,11 +82,24 @@ void render_png(const McapReader& reader, const std::string& file) {
   std::cout << "wrote " << file << "\n";
 }
 
-void play(const McapReader& reader, const std::string& address, double speed, bool quiet) {
+/// The recording's channels, the scene's stream channels (the pose) marked as such: a recording
+/// does not store the mark.
+std::vector<MessageChannel> replayed_channels(const McapReader& reader) {
+  std::vector<MessageChannel> channels = reader.channels();
+  const std::vector<MessageChannel> scene = scene_channels();
+  for (MessageChannel& channel : channels) {
+    for (const MessageChannel& known : scene)
+      channel.stream = channel.stream || (known.stream && known.topic == channel.topic);
+  }
+  return channels;
+}
+
+void play(const McapReader& reader, const std::string& address, double speed,
+          std::optional<double> stream_rate_hz, bool quiet) {
   PluginLoader loader;
-  PluginPtr<Bridge> live_view = open_live_view(loader, address, nullptr, quiet);
+  PluginPtr<Bridge> live_view = open_live_view(loader, address, nullptr, quiet, stream_rate_hz);
   PublishesChannels& channels = channels_of(*live_view);
-  channels.advertise_channels(reader.channels());
+  channels.advertise_channels(replayed_channels(reader));
   std::signal(SIGINT, request_replay_stop);
   std::signal(SIGTERM, request_replay_stop);
   std::cout << "ready" << std::endl;
@@ -104,6 +121,7 @@ void play(const McapReader& reader, const std::string& address, double speed, bo
     if (stop_replay.load()) break;
     channels.publish_message(message.channel_id, message.log_time_ns, message.data);
   }
+  channels.flush_streams();  // the view ends where the recording ends
   if (refused > 0 && !quiet)
     std::cerr << "[replay] " << refused << " commands received and not executed (a replay)\n";
   std::cout << "done" << std::endl;
@@ -112,7 +130,8 @@ void play(const McapReader& reader, const std::string& address, double speed, bo
 }
 
 int run_replay(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"--foxglove", "--speed", "--png"}, {"--quiet"});
+  const Arguments arguments(args, {"--foxglove", "--foxglove-rate", "--speed", "--png"},
+                            {"--quiet"});
   if (arguments.positionals().size() != 1) throw UsageError{"expected one FILE.mcap"};
   const double speed = arguments.number("--speed", 1.0);
   if (!(speed > 0.0) || !std::isfinite(speed))
@@ -121,7 +140,8 @@ int run_replay(const std::vector<std::string>& args) {
   print_summary(reader);
   if (arguments.has("--png")) render_png(reader, arguments.value("--png"));
   if (arguments.has("--foxglove"))
-    play(reader, arguments.value("--foxglove"), speed, arguments.has("--quiet"));
+    play(reader, arguments.value("--foxglove"), speed, live_view_rate(arguments),
+         arguments.has("--quiet"));
   return 0;
 }
 

@@ -38,6 +38,9 @@ constexpr const char* kServeUsage =
     "  --foxglove [HOST:]PORT  also serve a Foxglove WebSocket live view (host default\n"
     "                       127.0.0.1; Foxglove's port is 8765): map, pose, plan, command log;\n"
     "                       clients may publish {\"text\": ...} on /strata/command\n"
+    "  --foxglove-rate HZ   pose, /tf and velocity messages per second of wall time at most in\n"
+    "                       the live view (default 30; 0: every sample; the newest is sent,\n"
+    "                       the last of a command always; recordings keep every sample)\n"
     "  --record DIR         record the session as DIR/serve-<UTC time>.mcap (closed on stop)\n"
     "  --quiet              no log lines on stderr\n"
     "  Prints \"ready\" on stdout once it listens; exit status 0 after a clean stop.";
@@ -71,7 +74,7 @@ int run_serve(const std::vector<std::string>& args) {
   const Arguments arguments(
       args,
       {"--bridge", "--body", "--grounder", "--domain", "--interfaces", "--peers", "--queue-depth",
-       "--set", "--corpus", "--foxglove", "--record"},
+       "--set", "--corpus", "--foxglove", "--foxglove-rate", "--record"},
       {"--ground-only", "--quiet"});
   if (arguments.positionals().size() != 1) throw UsageError{"expected one WORLD file"};
   const bool quiet = arguments.has("--quiet");
@@ -140,7 +143,8 @@ int run_serve(const std::vector<std::string>& args) {
     options.log = [](const std::string& line) { std::cerr << "[serve] " << line << "\n"; };
   SceneOutputs scene = open_scene_outputs(
       *session, arguments.value("--foxglove"),
-      arguments.has("--record") ? recording_file_in(arguments.value("--record")) : "", quiet);
+      arguments.has("--record") ? recording_file_in(arguments.value("--record")) : "", quiet,
+      live_view_rate(arguments));
   options.scene = scene.scene.get();
   std::vector<Bridge*> bridges = {bridge.get()};
   if (scene.live_view) bridges.push_back(scene.live_view.get());

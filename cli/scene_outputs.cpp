@@ -20,16 +20,24 @@ void parse_listen_address(const std::string& text, std::string* host, int* port)
   *port = static_cast<int>(value);
 }
 
+std::optional<double> live_view_rate(const Arguments& arguments) {
+  if (!arguments.has("--foxglove-rate")) return std::nullopt;
+  if (!arguments.has("--foxglove")) throw UsageError{"--foxglove-rate needs --foxglove"};
+  return arguments.number("--foxglove-rate", 0.0);
+}
+
 PluginPtr<Bridge> open_live_view(PluginLoader& loader, const std::string& address,
-                                 const WorldMap* map, bool quiet) {
+                                 const WorldMap* map, bool quiet,
+                                 std::optional<double> stream_rate_hz) {
   std::string host;
   int port = 0;
   parse_listen_address(address, &host, &port);
   PluginContext context;
   context.instance_id = "foxglove";
   context.map = map;
-  const std::map<std::string, ParameterValue> parameters = {
+  std::map<std::string, ParameterValue> parameters = {
       {"host", host}, {"port", static_cast<std::int64_t>(port)}, {"quiet", quiet}};
+  if (stream_rate_hz) parameters["stream_rate_hz"] = *stream_rate_hz;
   PluginPtr<Bridge> bridge =
       loader.instantiate_as<Bridge>(PluginKind::kBridge, "foxglove", parameters, context);
   if (!quiet)
@@ -66,12 +74,13 @@ void SceneOutputs::close(bool quiet) {
 }
 
 SceneOutputs open_scene_outputs(Session& session, const std::string& foxglove_address,
-                                const fs::path& record_file, bool quiet) {
+                                const fs::path& record_file, bool quiet,
+                                std::optional<double> stream_rate_hz) {
   SceneOutputs outputs;
   std::vector<PublishesChannels*> sinks;
   if (!foxglove_address.empty()) {
-    outputs.live_view =
-        open_live_view(session.loader(), foxglove_address, &session.config().map, quiet);
+    outputs.live_view = open_live_view(session.loader(), foxglove_address, &session.config().map,
+                                       quiet, stream_rate_hz);
     sinks.push_back(&channels_of(*outputs.live_view));
   }
   if (!record_file.empty()) {
