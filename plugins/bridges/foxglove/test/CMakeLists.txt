@@ -3,6 +3,8 @@
 # against a real `strata serve --foxglove`, `strata run --record` and `strata replay`.
 strata_add_test(foxglove_recording_test SOURCES recording_test.cpp
   LINK strata_foxglove_server nlohmann_json::nlohmann_json TIMEOUT 120 LABELS foxglove)
+strata_add_test(foxglove_live_view_test SOURCES live_view_test.cpp
+  LINK strata_foxglove_server nlohmann_json::nlohmann_json TIMEOUT 180 LABELS foxglove)
 
 find_program(STRATA_NODE node)
 find_program(STRATA_NPM npm)

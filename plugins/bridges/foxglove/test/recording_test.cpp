@@ -181,6 +181,7 @@ TEST(FoxgloveServer, AClientThatNeverReadsLosesFramesAndNeverBlocksThePublisher)
       foxglove::FoxgloveServerOptions options;
       options.port = port;
       options.client_queue_frames = 8;
+      options.stream_rate_hz = 0;  // every pose: the queue, not the rate, is under test
       server = std::make_unique<foxglove::FoxgloveServer>(options, nullptr, nullptr);
     } catch (const std::runtime_error&) {
     }
