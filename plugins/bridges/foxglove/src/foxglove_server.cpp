@@ -117,6 +117,7 @@ struct FoxgloveServer::Impl {
                      const std::string& payload);
   void fan_out(const Outgoing& message);
   Clock::duration stream_period() const;
+  Clock::duration held_grace() const;
   void send_held_streams(Clock::time_point now, bool all);
   void drain_outbox();
   void schedule_flush();
@@ -182,10 +183,18 @@ Clock::duration FoxgloveServer::Impl::stream_period() const {
       std::chrono::duration<double>(1.0 / options.stream_rate_hz));
 }
 
-/// Moves held stream samples whose period is over (or all of them) to the outbox. Under mutex.
-void FoxgloveServer::Impl::send_held_streams(Clock::time_point now, bool all) {
+/// How long after its period a held sample waits for a newer one before the timer sends it: a
+/// fast run's next sample comes sooner and goes at once (fresh, not the held one); a real-time
+/// body's sample that came a little early, or the last before a pause, is sent then.
+Clock::duration FoxgloveServer::Impl::held_grace() const {
+  return std::min<Clock::duration>(stream_period() / 2, std::chrono::milliseconds(5));
+}
+
+/// Moves held stream samples due by `due` (or all of them) to the outbox. Under mutex.
+void FoxgloveServer::Impl::send_held_streams(Clock::time_point due, bool all) {
+  const Clock::time_point now = Clock::now();
   for (auto& [channel, stream] : streams) {
-    if (!stream.held || (!all && now < stream.next_send)) continue;
+    if (!stream.held || (!all && due < stream.next_send)) continue;
     stream.next_send = now + stream_period();
     stream.held = false;
     outbox.push_back(std::move(stream.newest));
@@ -202,7 +211,7 @@ void FoxgloveServer::Impl::drain_outbox() {
   }
 }
 
-/// Service thread, under mutex: runs the timer at the earliest end of a held sample's period.
+/// Service thread, under mutex: runs the timer when the earliest held sample is due.
 void FoxgloveServer::Impl::schedule_flush() {
   if (flush_timer.scheduled) return;
   std::optional<Clock::time_point> earliest;
@@ -213,7 +222,8 @@ void FoxgloveServer::Impl::schedule_flush() {
     flush_armed = false;  // the next held sample wakes the service thread again
     return;
   }
-  const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(*earliest - Clock::now());
+  const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(*earliest + held_grace() -
+                                                                          Clock::now());
   flush_timer.scheduled = true;
   lws_sul_schedule(context, 0, &flush_timer.timer, &Impl::on_flush_timer,
                    std::max<lws_usec_t>(1, wait.count()));
@@ -223,7 +233,7 @@ void FoxgloveServer::Impl::on_flush_timer(lws_sorted_usec_list_t* timer) {
   Impl& self = *reinterpret_cast<FlushTimer*>(timer)->owner;
   const std::lock_guard<std::mutex> lock(self.mutex);
   self.flush_timer.scheduled = false;
-  self.send_held_streams(Clock::now(), false);
+  self.send_held_streams(Clock::now() - self.held_grace(), false);
   self.drain_outbox();
   self.schedule_flush();  // samples held since, or not yet due
 }
