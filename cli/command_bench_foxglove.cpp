@@ -17,6 +17,7 @@
 #include <unordered_map>
 
 #include "attested_goals.hpp"
+#include "bench_planning_scale.hpp"  // load_average
 #include "cli_command.hpp"
 #include "loopback_ws_client.hpp"
 #include "scene_outputs.hpp"
@@ -150,6 +151,7 @@ PassTimes time_goals(Session& session, std::size_t goals, SceneStream* scene) {
 
 struct LiveViewFigures {
   PassTimes plain, live;
+  double plain_slowest_wall_s = 0.0;  ///< the spread of the plain passes: the machine's noise
   std::vector<double> latencies_ms;
   std::uint64_t frames = 0;
   std::uint64_t poses_produced = 0;
@@ -162,7 +164,9 @@ LiveViewFigures measure_live_view(const std::string& world, std::size_t goals, l
   for (long long repeat = 0; repeat < repeats; ++repeat) {
     {
       const std::unique_ptr<Session> session = open_session(world);
-      figures.plain.keep_best(time_goals(*session, goals, nullptr));
+      const PassTimes plain = time_goals(*session, goals, nullptr);
+      figures.plain.keep_best(plain);
+      figures.plain_slowest_wall_s = std::max(figures.plain_slowest_wall_s, plain.wall_s);
     }
     const std::unique_ptr<Session> session = open_session(world);
     const int port = free_loopback_port();
@@ -224,8 +228,11 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
     throw UsageError{"--goals and --repeats must be at least 1, --record-minutes above 0"};
   std::optional<double> rate_hz;
   if (arguments.has("--foxglove-rate")) rate_hz = arguments.number("--foxglove-rate", 0.0);
+  const double load_before = load_average();
   const LiveViewFigures live =
       measure_live_view(world, static_cast<std::size_t>(goals), repeats, rate_hz);
+  const double load_after = load_average();
+  const double plain_spread = live.plain_slowest_wall_s / live.plain.wall_s - 1.0;
   const auto [bytes, recorded_minutes] = measure_recording(world, minutes);
   const double overhead = live.live.wall_s / live.plain.wall_s - 1.0;
   const double robot_overhead = live.live.robot_cpu_s / live.plain.robot_cpu_s - 1.0;
@@ -241,6 +248,8 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
                                 {"plain_wall_s", live.plain.wall_s},
                                 {"live_view_wall_s", live.live.wall_s},
                                 {"overhead", overhead},
+                                {"plain_passes_spread", plain_spread},
+                                {"load_average", {{"before", load_before}, {"after", load_after}}},
                                 {"robot_cpu_overhead", robot_overhead},
                                 {"process_cpu_overhead", process_overhead},
                                 {"poses_produced", live.poses_produced},
@@ -260,6 +269,10 @@ int run_bench_foxglove(const std::vector<std::string>& args) {
         "live view   %lld goals: %.3f s without, %.3f s with one client: %+.1f %% (floor <= 5 "
         "%%)\n",
         goals, live.plain.wall_s, live.live.wall_s, 100.0 * overhead);
+    std::printf(
+        "            plain passes within %.1f %% of each other (the machine's noise); load average "
+        "%.2f before, %.2f after\n",
+        100.0 * plain_spread, load_before, load_after);
     std::printf(
         "            CPU: robot thread %.3f -> %.3f s (%+.1f %%), whole process with the client "
         "%.3f -> %.3f s (%+.1f %%)\n",
