@@ -247,7 +247,9 @@ TEST(FoxgloveLiveView, AFastRunIsThinnedToTheWallRateEndsOnItsLastPoseAndKeepsEv
   EXPECT_LE(poses, static_cast<std::size_t>(rate_hz * seconds) + 3) << seconds << " s";
   EXPECT_LT(poses, static_cast<std::size_t>(samples) / 4);
   EXPECT_GE(poses, 2u);
-  EXPECT_EQ(count_on(client.messages, kTransform), poses);  // each sample's /tf beside its pose
+  // /tf is thinned beside the pose (its own channel: a period may split them at the edges).
+  EXPECT_NEAR(static_cast<double>(count_on(client.messages, kTransform)),
+              static_cast<double>(poses), 2.0);
   std::uint64_t previous = 0;
   for (const auto& message : client.messages) {
     if (message.subscription != kPose) continue;
