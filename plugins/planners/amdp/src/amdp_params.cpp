@@ -62,6 +62,13 @@ ParameterSchema AmdpParams::schema() {
                              "the agent), each with only that object in the abstract state; 0: "
                              "always jointly (exact abstract_solver only)",
                              kDefaultMaxJointStates, 0.0, 1e9),
+      ParameterSpec::text("abstract_ties",
+                          "both: a goal naming a block is planned twice, equally short abstract "
+                          "paths chosen by the lowest and by the highest action index, and the "
+                          "shorter primitive plan kept (a block's turns and its line with the "
+                          "doors cost steps the abstraction does not see); first: once, lowest "
+                          "index (the paper's AMDP); exact abstract_solver only",
+                          "both", {"both", "first"}),
   };
   // The paper's settings: rollout depths L0 100, L1 200, L2 50; at most 2000 rollouts at L1;
   // 80k Bellman backups split 30/65/5 % over L0/L1/L2 (24k/52k/4k). A budget only matters when
@@ -98,6 +105,7 @@ AmdpParams AmdpParams::read(const ParameterValues& values) {
   params.exact_abstract_levels = values.get_string("abstract_solver") == "exact";
   params.max_abstract_states = values.get_int("max_abstract_states");
   params.max_joint_states = values.get_int("max_joint_states");
+  params.both_tie_breaks = values.get_string("abstract_ties") == "both";
   for (int level = 0; level < kNumLevels; ++level) {
     SolveLimits& limits = params.level_limits[level];
     limits.max_depth = static_cast<int>(values.get_int("max_depth" + level_suffix(level)));

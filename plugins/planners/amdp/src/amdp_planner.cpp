@@ -36,8 +36,10 @@ void AmdpPlanner::configure(const PluginContext& context, const ParameterValues&
 // One plan() call: the simulated world state and the plan being built.
 class AmdpPlanner::Run {
  public:
-  Run(const AmdpPlanner& planner, const PlanningProblem& problem)
+  // `last_among_equals`: the exact abstract solves break ties the other way (see ExactPolicy).
+  Run(const AmdpPlanner& planner, const PlanningProblem& problem, bool last_among_equals)
       : planner_(planner),
+        last_among_equals_(last_among_equals),
         problem_(problem),
         hierarchy_(*problem.hierarchy),
         state_(problem.start),
@@ -85,6 +87,8 @@ class AmdpPlanner::Run {
         }
       }
       const int action = policy->action(key);
+      const auto* exact = dynamic_cast<const ExactPolicy*>(policy.get());
+      if (exact != nullptr && exact->last_choice_was_a_tie()) met_a_tie_ = true;
       if (action < 0) {
         return fail(FailureKind::kGoalUnreachable,
                     "no applicable " + to_string(level) + " action in " + mdp->state_name(key));
@@ -166,6 +170,10 @@ class AmdpPlanner::Run {
     return std::move(plan_);
   }
 
+  /// Whether an abstract level chose among equally good actions: breaking the ties the other
+  /// way may then give another plan.
+  bool met_a_tie() const { return met_a_tie_; }
+
   bool fail(FailureKind kind, const std::string& why) {
     if (!plan_.failure) plan_.failure = Failure{kind, "amdp: " + why};
     return false;
@@ -185,7 +193,8 @@ class AmdpPlanner::Run {
     std::unique_ptr<MdpPolicy> fresh_policy;
     if (level != Level::kL0 && planner_.params_.exact_abstract_levels) {
       fresh_policy = solve_deterministic_exactly(
-          *fresh_mdp, max_states > 0 ? max_states : planner_.params_.max_abstract_states);
+          *fresh_mdp, max_states > 0 ? max_states : planner_.params_.max_abstract_states,
+          last_among_equals_);
     }
     if (!fresh_policy) {
       fresh_policy = planner_.solver_->solve(*fresh_mdp, planner_.params_.solve_limits(level));
@@ -276,13 +285,40 @@ class AmdpPlanner::Run {
   }
 
   const AmdpPlanner& planner_;
+  const bool last_among_equals_;
   const PlanningProblem& problem_;
   const TaskHierarchy& hierarchy_;
   WorldState state_;
   const int max_steps_;
   const int max_abstract_actions_;
+  bool met_a_tie_ = false;
   Plan plan_;
 };
+
+Plan AmdpPlanner::plan_once(const PlanningProblem& problem, bool last_among_equals,
+                            bool* met_a_tie) const {
+  const auto started = std::chrono::steady_clock::now();
+  Run run(*this, problem, last_among_equals);
+  try {
+    run.achieve(problem.goal.level, problem.goal, 0);
+  } catch (const std::invalid_argument& error) {
+    run.fail(FailureKind::kBadInput, error.what());
+  } catch (const std::exception& error) {
+    run.fail(FailureKind::kInternal, error.what());
+  }
+  if (met_a_tie != nullptr) *met_a_tie = run.met_a_tie();
+  return run.finish(started);
+}
+
+namespace {
+
+bool names_a_block(const Goal& goal) {
+  return std::any_of(goal.atoms.begin(), goal.atoms.end(), [](const GoalAtom& atom) {
+    return atom.predicate == Predicate::kBlockInRoom || atom.predicate == Predicate::kBlockInRegion;
+  });
+}
+
+}  // namespace
 
 Plan AmdpPlanner::plan(const PlanningProblem& problem) {
   const auto started = std::chrono::steady_clock::now();
@@ -293,15 +329,30 @@ Plan AmdpPlanner::plan(const PlanningProblem& problem) {
                        : Failure{FailureKind::kInternal, "amdp: plan() before configure()"};
     return plan;
   }
-  Run run(*this, problem);
-  try {
-    run.achieve(problem.goal.level, problem.goal, 0);
-  } catch (const std::invalid_argument& error) {
-    run.fail(FailureKind::kBadInput, error.what());
-  } catch (const std::exception& error) {
-    run.fail(FailureKind::kInternal, error.what());
+  bool met_a_tie = false;
+  Plan plan = plan_once(problem, false, &met_a_tie);
+  // Equally short abstract paths differ on the grid where a block is pushed: each turn of the
+  // block costs the agent a walk round it, and a block not in line with a door must be
+  // shifted first. The abstraction cannot see that, so block goals are planned with the ties
+  // broken both ways and the shorter plan is kept (the first on equal length). Without a tie
+  // on the way, the second run would make the same plan.
+  if (plan.solved && met_a_tie && params_.both_tie_breaks && params_.exact_abstract_levels &&
+      names_a_block(problem.goal)) {
+    Plan other = plan_once(problem, true, nullptr);
+    PlanStats total = plan.stats;
+    total.bellman_updates += other.stats.bellman_updates;
+    total.rollouts += other.stats.rollouts;
+    total.subtasks += other.stats.subtasks;
+    const bool second = other.solved && other.steps.size() < plan.steps.size();
+    if (second) plan = std::move(other);
+    plan.stats = total;
+    if (problem.with_trace) {
+      plan.trace.push_back(std::string("ties broken both ways: kept the ") +
+                           (second ? "second plan (highest action index)" : "first plan"));
+    }
   }
-  return run.finish(started);
+  plan.stats.plan_ms = milliseconds_since(started);
+  return plan;
 }
 
 }  // namespace strata::amdp

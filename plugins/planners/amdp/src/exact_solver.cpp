@@ -5,16 +5,19 @@
 namespace strata::amdp {
 
 ExactPolicy::ExactPolicy(const Mdp& mdp, std::unordered_map<StateKey, double> values,
-                         std::int64_t expanded, bool stopped_on_limit)
+                         std::int64_t expanded, bool stopped_on_limit, bool last_among_equals)
     : mdp_(&mdp),
       values_(std::move(values)),
       expanded_(expanded),
-      stopped_on_limit_(stopped_on_limit) {}
+      stopped_on_limit_(stopped_on_limit),
+      last_among_equals_(last_among_equals) {}
 
 int ExactPolicy::action(StateKey state) const {
-  // Greedy on the values, the lowest index among equals: what a converged BRTDP picks.
+  // Greedy on the values, the lowest index among equals (what a converged BRTDP picks) unless
+  // asked for the highest.
   int best_action = -1;
   double best_value = -std::numeric_limits<double>::infinity();
+  last_choice_was_a_tie_ = false;
   mdp_->applicable_actions(state, &actions_);
   for (const int candidate : actions_) {
     mdp_->outcomes(state, candidate, &outcomes_);
@@ -22,7 +25,9 @@ int ExactPolicy::action(StateKey state) const {
     for (const Outcome& outcome : outcomes_) {
       value += outcome.probability * (outcome.reward + mdp_->discount() * lower(outcome.next));
     }
-    if (value > best_value) {
+    if (value == best_value) last_choice_was_a_tie_ = true;
+    if (value > best_value) last_choice_was_a_tie_ = false;
+    if (value > best_value || (last_among_equals_ && value == best_value)) {
       best_value = value;
       best_action = candidate;
     }
@@ -50,12 +55,13 @@ struct Edge {
 
 }  // namespace
 
-std::unique_ptr<MdpPolicy> solve_deterministic_exactly(const Mdp& mdp, std::int64_t max_states) {
+std::unique_ptr<MdpPolicy> solve_deterministic_exactly(const Mdp& mdp, std::int64_t max_states,
+                                                       bool last_among_equals) {
   const StateKey start = mdp.initial_state();
   std::unordered_map<StateKey, double> values;
   if (mdp.is_terminal(start)) {
     values.emplace(start, 0.0);
-    return std::make_unique<ExactPolicy>(mdp, std::move(values), 0, false);
+    return std::make_unique<ExactPolicy>(mdp, std::move(values), 0, false, last_among_equals);
   }
   std::unordered_map<StateKey, std::int64_t> index{{start, 0}};
   std::vector<StateKey> order{start};
@@ -115,7 +121,7 @@ std::unique_ptr<MdpPolicy> solve_deterministic_exactly(const Mdp& mdp, std::int6
   values.reserve(expanded);
   for (std::size_t s = 0; s < expanded; ++s) values.emplace(order[s], value[s]);
   return std::make_unique<ExactPolicy>(mdp, std::move(values), static_cast<std::int64_t>(expanded),
-                                       limit && !goal_found);
+                                       limit && !goal_found, last_among_equals);
 }
 
 }  // namespace strata::amdp

@@ -33,6 +33,9 @@ struct AmdpParams {
   /// A command naming several objects is first solved jointly at its level with at most this
   /// many exact-search states; beyond, it is planned one object at a time. 0 = always jointly.
   std::int64_t max_joint_states = 0;
+  /// Block goals are planned twice, equal abstract paths broken by the lowest and by the
+  /// highest action index, and the shorter plan kept (exact abstract levels only).
+  bool both_tie_breaks = true;
   /// Per-level limits of a subtask solve, index = level.
   std::array<SolveLimits, kNumLevels> level_limits{};
 

@@ -20,6 +20,8 @@ class AmdpPlanner final : public Planner {
 
  private:
   class Run;
+  // One top-down run; `met_a_tie` (optional): whether an abstract choice was a tie.
+  Plan plan_once(const PlanningProblem& problem, bool last_among_equals, bool* met_a_tie) const;
 
   PluginPtr<Planner> subtask_planner_;
   MdpSolver* solver_ = nullptr;  // owned by subtask_planner_
