@@ -26,7 +26,15 @@ Goal region_goal(const std::vector<std::pair<std::string, std::string>>& objects
   return goal;
 }
 
-void expect_every_room_reached(int rows, int cols, int base_every) {
+// AMDP plans the agent and the chair to every room of a rows x cols building; each plan
+// replays. BASE (flat BRTDP on its default 10.24M backups) plans the agent to the rooms
+// `agent_base` picks and the chair to those `chair_base` picks (it takes about a second a goal
+// from 36 rooms on, and runs out of budget on the far rooms of 64 and more); where it finishes,
+// AMDP's plan is no longer than BASE's. With `optimum`, every AMDP plan must be as short as the
+// breadth-first optimum (agent x block x facing), which no BASE plan can beat.
+template <typename PicksAgent, typename PicksChair>
+void expect_every_room_reached(int rows, int cols, const PicksAgent& agent_base,
+                               const PicksChair& chair_base, bool optimum = false) {
   BuildingOptions options;
   options.rows = rows;
   options.cols = cols;
@@ -34,36 +42,73 @@ void expect_every_room_reached(int rows, int cols, int base_every) {
   const WorldMap& map = world.config().map;
   const auto amdp = world.planner("amdp");
   const auto base = world.planner("base");
-  int reached = 0;
-  int compared = 0;
-  double worst_ms = 0.0;
-  for (std::size_t room = 0; room < map.rooms.size(); ++room) {
+  std::vector<Goal> goals;
+  for (const RoomSpec& room : map.rooms) {
     for (const std::string& object : {map.agent.name, map.blocks[0].name}) {
-      const Goal goal = region_goal({{object, map.rooms[room].name}}, map);
-      SCOPED_TRACE(to_string(goal));
-      const PlanningProblem problem{&world.hierarchy(), goal, world.start(), {}};
-      const Plan plan = amdp->plan(problem);
-      ASSERT_TRUE(plan.solved) << to_string(plan.failure.kind) << ": " << plan.failure.detail;
-      EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
-      ++reached;
-      worst_ms = std::max(worst_ms, plan.stats.plan_ms);
-      if (room % base_every != 0 || object != map.agent.name) continue;
-      const Plan flat = base->plan(problem);
-      if (!flat.solved) continue;
-      ++compared;
-      EXPECT_LE(plan.steps.size(), flat.steps.size());
+      goals.push_back(region_goal({{object, room.name}}, map));
     }
   }
-  std::cout << rows * cols << " rooms: " << reached << " goals reached by AMDP (slowest "
-            << worst_ms << " ms), " << compared << " compared with BASE\n";
+  const std::vector<int> shortest =
+      optimum ? shortest_plan_lengths(world.hierarchy(), goals, world.start()) : std::vector<int>{};
+  int compared = 0;
+  double worst_ms = 0.0;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const Goal& goal = goals[g];
+    const int room = static_cast<int>(g / 2);
+    const bool agent = g % 2 == 0;
+    SCOPED_TRACE(to_string(goal));
+    const PlanningProblem problem{&world.hierarchy(), goal, world.start(), {}};
+    const Plan plan = amdp->plan(problem);
+    ASSERT_TRUE(plan.solved) << to_string(plan.failure.kind) << ": " << plan.failure.detail;
+    EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), plan), "");
+    worst_ms = std::max(worst_ms, plan.stats.plan_ms);
+    if (optimum) {
+      EXPECT_EQ(static_cast<int>(plan.steps.size()), shortest[g]) << "breadth-first optimum";
+    }
+    if (!(agent ? agent_base(room) : chair_base(room))) continue;
+    const Plan flat = base->plan(problem);
+    if (!flat.solved) continue;
+    ++compared;
+    EXPECT_LE(plan.steps.size(), flat.steps.size());
+  }
+  std::cout << rows * cols << " rooms: " << goals.size() << " goals reached by AMDP (slowest "
+            << worst_ms << " ms), " << compared << " compared with BASE"
+            << (optimum ? ", each as short as the breadth-first optimum" : "") << "\n";
 }
 
+// Where BASE is quick (4 to 16 rooms; 4 and 9 in the sanitizer build), it plans every goal
+// too, and every plan is optimal: the tie-breaking of the abstract levels once made
+// the chair's plan to the far room 16 steps against BASE's 12 in 4 rooms, 36 against 32 in 16.
+TEST(BuildingPlanning, AmdpIsNoLongerThanBaseToEveryRoomOfTheSmallBuildings) {
+#if defined(__SANITIZE_ADDRESS__)
+  const std::vector<int> sides{2, 3};
+#else
+  const std::vector<int> sides{2, 3, 4};
+#endif
+  const auto every = [](int) { return true; };
+  for (const int side : sides) expect_every_room_reached(side, side, every, every, true);
+}
+
+// BASE only on a sample here (about a second a goal): the agent to every 14th room, the chair
+// to every 14th from the 7th and to the far room (where the tie-breaking mattered: 56 steps
+// against BASE's 54). Instead every plan must be optimal (a breadth-first search over 1.6 M
+// states, ~5 s; left out of the sanitizer build), so no BASE plan is shorter.
 TEST(BuildingPlanning, AmdpReachesEveryRoomWithTheAgentAndTheChairIn36Rooms) {
-  expect_every_room_reached(6, 6, 7);
+#if defined(__SANITIZE_ADDRESS__)
+  const bool optimum = false;
+#else
+  const bool optimum = true;
+#endif
+  expect_every_room_reached(
+      6, 6, [](int room) { return room % 14 == 0; },
+      [](int room) { return room % 14 == 7 || room == 35; }, optimum);
 }
 
+// BASE runs out of its budget on the far rooms here, so it plans the agent and the chair to
+// rooms 33 and 66 only.
 TEST(BuildingPlanning, AmdpReachesEveryRoomWithTheAgentAndTheChairIn100Rooms) {
-  expect_every_room_reached(10, 10, 33);
+  const auto sample = [](int room) { return room == 33 || room == 66; };
+  expect_every_room_reached(10, 10, sample, sample);
 }
 
 // The agent and every block (the other blocks untracked at L1/L2) to every `every`-th room.
