@@ -36,14 +36,14 @@ void AmdpPlanner::configure(const PluginContext& context, const ParameterValues&
 // One plan() call: the simulated world state and the plan being built.
 class AmdpPlanner::Run {
  public:
-  // `last_among_equals`: the exact abstract solves break ties the other way (see ExactPolicy).
-  Run(const AmdpPlanner& planner, const PlanningProblem& problem, bool last_among_equals)
+  Run(const AmdpPlanner& planner, const PlanningProblem& problem, const RunOptions& options)
       : planner_(planner),
-        last_among_equals_(last_among_equals),
+        options_(options),
         problem_(problem),
         hierarchy_(*problem.hierarchy),
         state_(problem.start),
-        max_steps_(planner.params_.step_limit(hierarchy_.map())),
+        max_steps_(options.max_steps > 0 ? options.max_steps
+                                         : planner.params_.step_limit(hierarchy_.map())),
         max_abstract_actions_(planner.params_.abstract_action_limit(hierarchy_.map())) {}
 
   // Reaches `goal` (evaluated at goal.level) by planning at `level`; false = failure set.
@@ -71,6 +71,9 @@ class AmdpPlanner::Run {
       }
       StateKey key = mdp ? mdp->key_of(state_) : 0;
       // Plan (again) when the true state left the part of the abstract MDP already solved.
+      if (!mdp && may_split && options_.skip_joint_search) {
+        return achieve_object_by_object(level, goal);
+      }
       if (!mdp || policy->lower(key) <= 0.0) {
         const std::int64_t limit = may_split ? joint_limit : planner_.params_.max_abstract_states;
         if (!solve(level, goal, depth, &mdp, &policy, true, limit)) return false;
@@ -82,13 +85,16 @@ class AmdpPlanner::Run {
           return achieve(static_cast<Level>(static_cast<int>(level) - 1), goal, depth);
         }
         if (policy->lower(key) <= 0.0) {
-          if (may_split && policy->stopped_on_limit()) return achieve_object_by_object(level, goal);
+          if (may_split && policy->stopped_on_limit()) {
+            facts_.joint_search_ran_out = true;
+            return achieve_object_by_object(level, goal);
+          }
           return fail_without_path(level, goal, *mdp, *policy, key);
         }
       }
       const int action = policy->action(key);
       const auto* exact = dynamic_cast<const ExactPolicy*>(policy.get());
-      if (exact != nullptr && exact->last_choice_was_a_tie()) met_a_tie_ = true;
+      if (exact != nullptr && exact->last_choice_was_a_tie()) facts_.met_a_tie = true;
       if (action < 0) {
         return fail(FailureKind::kGoalUnreachable,
                     "no applicable " + to_string(level) + " action in " + mdp->state_name(key));
@@ -170,9 +176,7 @@ class AmdpPlanner::Run {
     return std::move(plan_);
   }
 
-  /// Whether an abstract level chose among equally good actions: breaking the ties the other
-  /// way may then give another plan.
-  bool met_a_tie() const { return met_a_tie_; }
+  const RunFacts& facts() const { return facts_; }
 
   bool fail(FailureKind kind, const std::string& why) {
     if (!plan_.failure) plan_.failure = Failure{kind, "amdp: " + why};
@@ -186,18 +190,27 @@ class AmdpPlanner::Run {
              std::unique_ptr<MdpPolicy>* policy, bool bounded = true, std::int64_t max_states = 0) {
     if (problem_.cancelled && problem_.cancelled())
       return fail(FailureKind::kPreempted, "cancelled");
+    const std::int64_t left = options_.max_updates - plan_.stats.bellman_updates;
+    if (options_.max_updates > 0 && left <= 0) {
+      return fail(FailureKind::kNoPlanInBudget,
+                  "used the " + std::to_string(options_.max_updates) + " updates this run had");
+    }
     std::unique_ptr<LevelMdp> fresh_mdp =
         bounded && depth > 0 && planner_.params_.end_subtasks_outside
             ? hierarchy_.make_subtask_mdp(level, goal, state_, planner_.params_.heuristic)
             : hierarchy_.make_mdp(level, goal, state_, planner_.params_.heuristic);
     std::unique_ptr<MdpPolicy> fresh_policy;
     if (level != Level::kL0 && planner_.params_.exact_abstract_levels) {
-      fresh_policy = solve_deterministic_exactly(
-          *fresh_mdp, max_states > 0 ? max_states : planner_.params_.max_abstract_states,
-          last_among_equals_);
+      std::int64_t states = max_states > 0 ? max_states : planner_.params_.max_abstract_states;
+      if (options_.max_updates > 0) states = std::min(states, left);
+      fresh_policy = solve_deterministic_exactly(*fresh_mdp, states, options_.last_among_equals);
     }
     if (!fresh_policy) {
-      fresh_policy = planner_.solver_->solve(*fresh_mdp, planner_.params_.solve_limits(level));
+      SolveLimits limits = planner_.params_.solve_limits(level);
+      if (options_.max_updates > 0) {
+        limits.max_bellman_updates = std::min(limits.max_bellman_updates, left);
+      }
+      fresh_policy = planner_.solver_->solve(*fresh_mdp, limits);
     }
     plan_.stats.bellman_updates += fresh_policy->bellman_updates();
     plan_.stats.rollouts += fresh_policy->rollouts();
@@ -285,20 +298,20 @@ class AmdpPlanner::Run {
   }
 
   const AmdpPlanner& planner_;
-  const bool last_among_equals_;
+  const RunOptions options_;
   const PlanningProblem& problem_;
   const TaskHierarchy& hierarchy_;
   WorldState state_;
   const int max_steps_;
   const int max_abstract_actions_;
-  bool met_a_tie_ = false;
+  RunFacts facts_;
   Plan plan_;
 };
 
-Plan AmdpPlanner::plan_once(const PlanningProblem& problem, bool last_among_equals,
-                            bool* met_a_tie) const {
+Plan AmdpPlanner::plan_once(const PlanningProblem& problem, const RunOptions& options,
+                            RunFacts* facts) const {
   const auto started = std::chrono::steady_clock::now();
-  Run run(*this, problem, last_among_equals);
+  Run run(*this, problem, options);
   try {
     run.achieve(problem.goal.level, problem.goal, 0);
   } catch (const std::invalid_argument& error) {
@@ -306,7 +319,7 @@ Plan AmdpPlanner::plan_once(const PlanningProblem& problem, bool last_among_equa
   } catch (const std::exception& error) {
     run.fail(FailureKind::kInternal, error.what());
   }
-  if (met_a_tie != nullptr) *met_a_tie = run.met_a_tie();
+  if (facts != nullptr) *facts = run.facts();
   return run.finish(started);
 }
 
@@ -329,16 +342,22 @@ Plan AmdpPlanner::plan(const PlanningProblem& problem) {
                        : Failure{FailureKind::kInternal, "amdp: plan() before configure()"};
     return plan;
   }
-  bool met_a_tie = false;
-  Plan plan = plan_once(problem, false, &met_a_tie);
+  RunFacts facts;
+  Plan plan = plan_once(problem, RunOptions{}, &facts);
   // Equally short abstract paths differ on the grid where a block is pushed: each turn of the
   // block costs the agent a walk round it, and a block not in line with a door must be
   // shifted first. The abstraction cannot see that, so block goals are planned with the ties
   // broken both ways and the shorter plan is kept (the first on equal length). Without a tie
-  // on the way, the second run would make the same plan.
-  if (plan.solved && met_a_tie && params_.both_tie_breaks && params_.exact_abstract_levels &&
-      names_a_block(problem.goal)) {
-    Plan other = plan_once(problem, true, nullptr);
+  // on the way, the second run would make the same plan. The second run stops where it would
+  // not be shorter, or would cost twice the first (its L0 fall-backs may search far more).
+  if (plan.solved && facts.met_a_tie && params_.both_tie_breaks && params_.exact_abstract_levels &&
+      names_a_block(problem.goal) && plan.steps.size() > 1) {
+    RunOptions options;
+    options.last_among_equals = true;
+    options.max_steps = static_cast<int>(plan.steps.size()) - 1;
+    options.max_updates = 2 * plan.stats.bellman_updates + 1000;
+    options.skip_joint_search = facts.joint_search_ran_out;  // it would run out again
+    Plan other = plan_once(problem, options, nullptr);
     PlanStats total = plan.stats;
     total.bellman_updates += other.stats.bellman_updates;
     total.rollouts += other.stats.rollouts;

@@ -20,8 +20,18 @@ class AmdpPlanner final : public Planner {
 
  private:
   class Run;
-  // One top-down run; `met_a_tie` (optional): whether an abstract choice was a tie.
-  Plan plan_once(const PlanningProblem& problem, bool last_among_equals, bool* met_a_tie) const;
+  struct RunOptions {
+    bool last_among_equals = false;  ///< exact abstract solves break ties the other way
+    int max_steps = 0;               ///< 0: the parameters' step limit
+    std::int64_t max_updates = 0;    ///< backups and exact-search states at most; 0: no cap
+    bool skip_joint_search = false;  ///< plan a conjunction one object at a time at once
+  };
+  struct RunFacts {
+    bool met_a_tie = false;             ///< an abstract choice was among equally good actions
+    bool joint_search_ran_out = false;  ///< the conjunction's joint search hit max_joint_states
+  };
+  // One top-down run; `facts` (optional) says what it met.
+  Plan plan_once(const PlanningProblem& problem, const RunOptions& options, RunFacts* facts) const;
 
   PluginPtr<Planner> subtask_planner_;
   MdpSolver* solver_ = nullptr;  // owned by subtask_planner_
