@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <fstream>
 #include <iostream>
@@ -99,6 +100,75 @@ LengthBounds length_bounds(const CleanupHierarchy& hierarchy, const WorldState& 
   return bounds;
 }
 
+// Up to 100 rooms (12.7 M states, ~50 MB of distances and ~50 MB of queue); 400 rooms have 205 M.
+constexpr std::int64_t kMaxOptimumStates = 20'000'000;
+
+// The optimum of "block 0 in room r" for every room: a breadth-first search over agent cell x
+// block cell x facing with the hierarchy's own dynamics, ended when every room is reached.
+// -1 for a room the block cannot reach; empty when the building has more than `max_states`.
+std::vector<int> chair_optima(const CleanupHierarchy& hierarchy, const WorldState& start,
+                              std::int64_t max_states) {
+  const WorldMap& map = hierarchy.map();
+  std::vector<int> cell_index(static_cast<std::size_t>(map.width * map.height), -1);
+  std::vector<std::pair<int, int>> cells;
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      if (hierarchy.is_wall(x, y)) continue;
+      cell_index[y * map.width + x] = static_cast<int>(cells.size());
+      cells.emplace_back(x, y);
+    }
+  }
+  const std::int64_t n = static_cast<std::int64_t>(cells.size());
+  if (n * n * 4 > max_states) return {};
+  // The rooms whose goal holds with the block on each cell (holds() decides, so a door cell
+  // counts wherever L2 counts it).
+  const int rooms = static_cast<int>(map.rooms.size());
+  std::vector<std::vector<int>> rooms_held(static_cast<std::size_t>(n));
+  WorldState probe = start;
+  for (int r = 0; r < rooms; ++r) {
+    const Goal goal{Level::kL2, {region_atom(map, map.blocks[0].name, map.rooms[r].name)}};
+    for (std::int64_t c = 0; c < n; ++c) {
+      probe.blocks[0] = BlockState{cells[c].first, cells[c].second};
+      if (hierarchy.holds(goal, probe)) rooms_held[c].push_back(r);
+    }
+  }
+  const auto index_of = [&](const WorldState& state) {
+    const std::int64_t agent = cell_index[state.agent.y * map.width + state.agent.x];
+    const std::int64_t block = cell_index[state.blocks[0].y * map.width + state.blocks[0].x];
+    return static_cast<std::uint32_t>((agent * n + block) * 4 +
+                                      static_cast<int>(state.agent.facing));
+  };
+  constexpr std::uint16_t kUnseen = 0xFFFF;
+  std::vector<std::uint16_t> distance(static_cast<std::size_t>(n * n * 4), kUnseen);
+  std::vector<std::uint32_t> queue{index_of(start)};
+  distance[queue.front()] = 0;
+  std::vector<int> optimum(static_cast<std::size_t>(rooms), -1);
+  int open = rooms;
+  const std::vector<PrimitiveAction> actions = primitive_actions(hierarchy.action_set());
+  WorldState state = start;
+  for (std::size_t head = 0; head < queue.size() && open > 0; ++head) {
+    const std::uint32_t index = queue[head];
+    const auto& [agent_x, agent_y] = cells[index / 4 / n];
+    const auto& [block_x, block_y] = cells[index / 4 % n];
+    state.agent = AgentState{agent_x, agent_y, static_cast<Facing>(index % 4)};
+    state.blocks[0] = BlockState{block_x, block_y};
+    const int here = distance[index];
+    for (const int r : rooms_held[index / 4 % n]) {
+      if (optimum[r] < 0) {
+        optimum[r] = here;
+        --open;
+      }
+    }
+    for (const PrimitiveAction action : actions) {
+      const std::uint32_t next = index_of(hierarchy.step(state, action));
+      if (distance[next] != kUnseen) continue;
+      distance[next] = static_cast<std::uint16_t>(here + 1);
+      queue.push_back(next);
+    }
+  }
+  return optimum;
+}
+
 class ScaleBench {
  public:
   ScaleBench(int trials, bool cpu_clock) : trials_(trials), cpu_clock_(cpu_clock) {}
@@ -148,6 +218,7 @@ class ScaleBench {
     }
     if (!every_room) return;
     const LengthBounds bounds = length_bounds(hierarchy, start);
+    const std::vector<int> optima = chair_optima(hierarchy, start, kMaxOptimumStates);
     for (int room = 0; room < rooms; ++room) {
       for (const std::string& object : {map.agent.name, map.blocks[0].name}) {
         const Goal goal{Level::kL2, {region_atom(map, object, map.rooms[room].name)}};
@@ -155,6 +226,7 @@ class ScaleBench {
         ScaleResult& result = run(hierarchy, start, *amdp, "amdp",
                                   agent ? "agent_room" : "block_room", goal, rooms, blocks);
         result.bound = agent ? bounds.agent[room] : bounds.block[room];
+        if (!agent && !optima.empty()) result.optimum = optima[room];
       }
     }
   }

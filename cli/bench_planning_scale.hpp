@@ -28,6 +28,9 @@ struct ScaleResult {
   /// unless the block stands in the way; block goals: steps to reach the block plus the block's
   /// own breadth-first steps, a lower bound. -1 when not computed.
   int bound = -1;
+  /// block goals: the breadth-first optimum over agent x block x facing, in buildings of at
+  /// most 20 M such states (100 rooms: 12.7 M); -1 when not computed.
+  int optimum = -1;
   std::string failure;
 };
 

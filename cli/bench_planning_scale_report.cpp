@@ -22,8 +22,13 @@ struct SizeFigures {
   int agent_ratios = 0;
   double block_ratio_sum = 0.0;  // plan length / block lower bound
   int block_ratios = 0;
+  double block_optimum_ratio_sum = 0.0;  // plan length / block breadth-first optimum
+  int block_optimum_ratios = 0;
   double agent_ratio() const { return agent_ratios > 0 ? agent_ratio_sum / agent_ratios : NAN; }
   double block_ratio() const { return block_ratios > 0 ? block_ratio_sum / block_ratios : NAN; }
+  double block_optimum_ratio() const {
+    return block_optimum_ratios > 0 ? block_optimum_ratio_sum / block_optimum_ratios : NAN;
+  }
 };
 
 struct ScaleFloor {
@@ -80,6 +85,8 @@ void add_floors(const ScaleReport& report, Summary* summary) {
   floor("100 rooms, 1 block: AMDP p90 ms over those goals", have_100, p90, "<= 20", p90 <= 20.0);
   floor("100 rooms, 1 block: mean length / optimum, agent goals", have_100, figures.agent_ratio(),
         "<= 1.10", figures.agent_ratio() <= 1.10);
+  floor("100 rooms, 1 block: mean length / optimum, chair goals", have_100,
+        figures.block_optimum_ratio(), "<= 1.10", figures.block_optimum_ratio() <= 1.10);
   floor("100 rooms, 1 block: mean length / lower bound, chair goals (not a floor)", have_100,
         figures.block_ratio(), "-", true);
   for (const int blocks : {2, 3}) {
@@ -116,6 +123,10 @@ Summary summarise(const ScaleReport& report) {
       if (r.reached && r.bound > 0 && r.kind == "block_room") {
         figures.block_ratio_sum += static_cast<double>(r.steps) / r.bound;
         ++figures.block_ratios;
+      }
+      if (r.reached && r.optimum > 0 && r.kind == "block_room") {
+        figures.block_optimum_ratio_sum += static_cast<double>(r.steps) / r.optimum;
+        ++figures.block_optimum_ratios;
       }
     }
     const bool in_range = r.rooms >= 4 && r.rooms <= 100;
@@ -154,13 +165,16 @@ void print_scale_report(const ScaleReport& report) {
                 r.reached ? "yes" : "NO", r.failure.c_str());
   }
   std::printf("\nevery agent and chair goal to every room, 1 block (AMDP):\n");
-  std::printf("%6s %8s %10s %10s %8s %14s %14s\n", "rooms", "goals", "p50 ms", "p90 ms", "missed",
-              "agent/optimum", "chair/bound");
+  std::printf("%6s %8s %10s %10s %8s %14s %14s %14s\n", "rooms", "goals", "p50 ms", "p90 ms",
+              "missed", "agent/optimum", "chair/optimum", "chair/bound");
   for (const auto& [rooms, figures] : summary.sizes) {
-    std::printf("%6d %8zu %10.3f %10.3f %8d %14.3f %14.3f\n", rooms, figures.times_ms.size(),
+    std::printf("%6d %8zu %10.3f %10.3f %8d %14.3f %14.3f %14.3f\n", rooms, figures.times_ms.size(),
                 percentile(figures.times_ms, 50), percentile(figures.times_ms, 90), figures.missed,
-                figures.agent_ratio(), figures.block_ratio());
+                figures.agent_ratio(), figures.block_optimum_ratio(), figures.block_ratio());
   }
+  std::printf(
+      "(chair/optimum: the breadth-first optimum over agent x block x facing, up to 100 "
+      "rooms; chair/bound: a lower bound)\n");
   std::printf(
       "\nlog-log slope of time in rooms (4..100): AMDP %.2f (median over every-room "
       "goals), BASE %.2f (agent to the far room)\n",
@@ -189,6 +203,7 @@ void print_scale_report_json(const ScaleReport& report) {
                               {"steps", r.steps},
                               {"reached", r.reached},
                               {"length_bound", r.bound},
+                              {"length_optimum", r.optimum},
                               {"failure", r.failure}});
   }
   const auto number = [](double value) -> nlohmann::json {
@@ -200,6 +215,7 @@ void print_scale_report_json(const ScaleReport& report) {
         {"amdp_p90_ms", percentile(figures.times_ms, 90)},
         {"amdp_missed", figures.missed},
         {"agent_length_over_optimum", number(figures.agent_ratio())},
+        {"chair_length_over_optimum", number(figures.block_optimum_ratio())},
         {"chair_length_over_lower_bound", number(figures.block_ratio())}};
   }
   out["amdp_log_log_slope"] = number(summary.amdp_slope);

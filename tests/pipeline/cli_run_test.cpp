@@ -186,12 +186,20 @@ TEST(CliBenchPlanning, ScaleReachesTheConjunctionsOfThreeBlocksAndChartsTimeAgai
   ASSERT_EQ(result.status, 0) << result.out;
   const nlohmann::json json = nlohmann::json::parse(result.out);
   int conjunctions = 0;
+  int chair_optima = 0;
   for (const auto& r : json["results"]) {
     if (r["planner"] != "amdp") continue;
     EXPECT_TRUE(r["reached"].get<bool>()) << r.dump();
     if (r["kind"] == "conjunction") ++conjunctions;
+    if (r["kind"] != "block_room") continue;
+    // The breadth-first optimum lies between the lower bound and AMDP's plan.
+    const int optimum = r["length_optimum"].get<int>();
+    EXPECT_GE(optimum, r["length_bound"].get<int>()) << r.dump();
+    EXPECT_LE(optimum, r["steps"].get<int>()) << r.dump();
+    ++chair_optima;
   }
-  EXPECT_EQ(conjunctions, 4);  // 2 and 3 blocks in 4 and 16 rooms
+  EXPECT_EQ(conjunctions, 4);   // 2 and 3 blocks in 4 and 16 rooms
+  EXPECT_EQ(chair_optima, 20);  // the chair to each of 4 and 16 rooms
   ASSERT_TRUE(json.contains("floors"));
   bool slope_listed = false;
   for (const auto& floor : json["floors"]) {
