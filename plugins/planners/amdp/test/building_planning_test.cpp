@@ -89,6 +89,36 @@ TEST(BuildingPlanning, AmdpIsNoLongerThanBaseToEveryRoomOfTheSmallBuildings) {
   for (const int side : sides) expect_every_room_reached(side, side, every, every, true);
 }
 
+// The chair to the far room of 4 rooms: both abstract routes (east then north, north then
+// east) are two rooms long, but the chair starts in line with the north door only. Planned once
+// (the paper's AMDP, abstract_ties: first) the plan goes east and takes 16 steps; with the ties
+// broken both ways (the default) it takes the optimal 12 and the trace says which run won.
+TEST(BuildingPlanning, TiesBrokenBothWaysFindTheShorterRouteForTheChair) {
+  BuildingOptions options;
+  options.rows = 2;
+  options.cols = 2;
+  PlanningWorld world(building_world_yaml(options), "building");
+  const WorldMap& map = world.config().map;
+  const Goal goal = region_goal({{map.blocks[0].name, map.rooms.back().name}}, map);
+  PlanningProblem problem{&world.hierarchy(), goal, world.start(), {}};
+  problem.with_trace = true;
+  const Plan once =
+      world.planner_plugin("amdp", {{"abstract_ties", std::string("first")}})->plan(problem);
+  const Plan both = world.planner("amdp")->plan(problem);
+  ASSERT_TRUE(once.solved) << once.failure.detail;
+  ASSERT_TRUE(both.solved) << both.failure.detail;
+  EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), once), "");
+  EXPECT_EQ(check_plan(world.hierarchy(), goal, world.start(), both), "");
+  const int optimum = shortest_plan_length(world.hierarchy(), goal, world.start());
+  EXPECT_EQ(optimum, 12);
+  EXPECT_GT(once.steps.size(), both.steps.size());
+  EXPECT_EQ(static_cast<int>(both.steps.size()), optimum);
+  ASSERT_FALSE(both.trace.empty());
+  EXPECT_EQ(both.trace.back(),
+            "ties broken both ways: kept the second plan (highest action index)");
+  EXPECT_GT(both.stats.subtasks, once.stats.subtasks);  // the work of both runs is counted
+}
+
 // BASE only on a sample here (about a second a goal): the agent to every 14th room, the chair
 // to every 14th from the 7th and to the far room (where the tie-breaking mattered: 56 steps
 // against BASE's 54). Instead every plan must be optimal (a breadth-first search over 1.6 M
