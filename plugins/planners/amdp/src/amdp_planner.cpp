@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <memory>
 #include <stdexcept>
@@ -94,7 +95,7 @@ class AmdpPlanner::Run {
       }
       const int action = policy->action(key);
       const auto* exact = dynamic_cast<const ExactPolicy*>(policy.get());
-      if (exact != nullptr && exact->last_choice_was_a_tie()) facts_.met_a_tie = true;
+      if (depth == 0 && exact != nullptr && exact->last_choice_was_a_tie()) facts_.met_a_tie = true;
       if (action < 0) {
         return fail(FailureKind::kGoalUnreachable,
                     "no applicable " + to_string(level) + " action in " + mdp->state_name(key));
@@ -325,6 +326,18 @@ Plan AmdpPlanner::plan_once(const PlanningProblem& problem, const RunOptions& op
 
 namespace {
 
+// The fewest steps any plan needs, from the L0 MDP's admissible upper bound on the value:
+// V* = discount^(steps - 1) with the goal's reward 1 on arrival, so steps >= 1 + log(U) / log(d).
+int steps_lower_bound(const TaskHierarchy& hierarchy, const Goal& goal, const WorldState& start,
+                      Heuristic heuristic) {
+  const std::unique_ptr<LevelMdp> mdp = hierarchy.make_mdp(Level::kL0, goal, start, heuristic);
+  const StateKey key = mdp->initial_state();
+  if (mdp->is_terminal(key)) return 0;
+  const double upper = mdp->upper_bound(key);
+  if (upper >= 1.0 || upper <= 0.0) return 1;
+  return 1 + static_cast<int>(std::ceil(std::log(upper) / std::log(mdp->discount()) - 1e-9));
+}
+
 bool names_a_block(const Goal& goal) {
   return std::any_of(goal.atoms.begin(), goal.atoms.end(), [](const GoalAtom& atom) {
     return atom.predicate == Predicate::kBlockInRoom || atom.predicate == Predicate::kBlockInRegion;
@@ -350,8 +363,11 @@ Plan AmdpPlanner::plan(const PlanningProblem& problem) {
   // broken both ways and the shorter plan is kept (the first on equal length). Without a tie
   // on the way, the second run would make the same plan. The second run stops where it would
   // not be shorter, or would cost twice the first (its L0 fall-backs may search far more).
+  // Nor can it beat a plan as short as the L0 bound.
   if (plan.solved && facts.met_a_tie && params_.both_tie_breaks && params_.exact_abstract_levels &&
-      names_a_block(problem.goal) && plan.steps.size() > 1) {
+      names_a_block(problem.goal) && plan.steps.size() > 1 &&
+      static_cast<int>(plan.steps.size()) >
+          steps_lower_bound(*problem.hierarchy, problem.goal, problem.start, params_.heuristic)) {
     RunOptions options;
     options.last_among_equals = true;
     options.max_steps = static_cast<int>(plan.steps.size()) - 1;
