@@ -95,7 +95,10 @@ LengthBounds length_bounds(const CleanupHierarchy& hierarchy, const WorldState& 
   for (int room = 0; room < static_cast<int>(map.rooms.size()); ++room) {
     bounds.agent.push_back(distance_to_room(hierarchy, from_agent, room));
     const int block_steps = distance_to_room(hierarchy, from_block, room);
-    bounds.block.push_back(block_steps < 0 || to_block < 0 ? -1 : to_block + block_steps);
+    // A block already in the room needs no step (and the agent need not walk to it).
+    bounds.block.push_back(block_steps < 0 || to_block < 0 ? -1
+                           : block_steps == 0              ? 0
+                                                           : to_block + block_steps);
   }
   return bounds;
 }
