@@ -330,7 +330,12 @@ namespace {
 // V* = discount^(steps - 1) with the goal's reward 1 on arrival, so steps >= 1 + log(U) / log(d).
 int steps_lower_bound(const TaskHierarchy& hierarchy, const Goal& goal, const WorldState& start,
                       Heuristic heuristic) {
-  const std::unique_ptr<LevelMdp> mdp = hierarchy.make_mdp(Level::kL0, goal, start, heuristic);
+  std::unique_ptr<LevelMdp> mdp;
+  try {
+    mdp = hierarchy.make_mdp(Level::kL0, goal, start, heuristic);
+  } catch (const std::exception&) {
+    return 0;  // no bound: the goal was planned above, so this does not happen on a valid one
+  }
   const StateKey key = mdp->initial_state();
   if (mdp->is_terminal(key)) return 0;
   const double upper = mdp->upper_bound(key);
