@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "small_world.hpp"
 #include "strata/runtime/mcap_file.hpp"
 #include "strata/runtime/scene_stream.hpp"
 #include "strata_foxglove/foxglove_server.hpp"
@@ -27,6 +28,7 @@ namespace strata {
 namespace {
 
 namespace fs = std::filesystem;
+using foxglove_test::small_map;
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
@@ -169,18 +171,6 @@ class ReadingClient {
   std::string buffer_;
 };
 
-WorldMap small_map() {
-  WorldMap map;
-  map.name = "small";
-  map.width = 5;
-  map.height = 5;
-  map.cell_size_m = 0.5;
-  map.rooms = {{"room0", "red", Rect{4, 0, 0, 4}, {}}};
-  map.blocks = {{"block0", "chair", "blue", 2, 2}};
-  map.agent = {"agent0", 1, 1, Facing::kNorth};
-  return map;
-}
-
 constexpr auto kMap = static_cast<std::uint32_t>(SceneChannel::kMap);
 constexpr auto kPose = static_cast<std::uint32_t>(SceneChannel::kPose);
 constexpr auto kTransform = static_cast<std::uint32_t>(SceneChannel::kTransform);
@@ -286,15 +276,25 @@ TEST(FoxgloveLiveView, AFastRunIsThinnedToTheWallRateEndsOnItsLastPoseAndKeepsEv
   fs::remove(file);
 }
 
-TEST(FoxgloveLiveView, TheLastPoseArrivesWithoutAFlush) {
+// A live view at `rate_hz` with the map published, and a client subscribed to the map and the
+// pose that has read the map.
+void open_map_and_pose_view(const double rate_hz, std::unique_ptr<foxglove::FoxgloveServer>* server,
+                            std::unique_ptr<ReadingClient>* client) {
   int port = 0;
-  const std::unique_ptr<foxglove::FoxgloveServer> server = start_server(5.0, &port);
-  ASSERT_TRUE(server) << "no free port";
-  server->advertise(scene_channels());
-  server->publish(kMap, 0, "{}");
-  ReadingClient client(port);
-  client.subscribe({int(kMap), int(kPose)});
-  ASSERT_TRUE(client.read_until([](const auto& m) { return m.subscription == kMap; }, 60.0));
+  *server = start_server(rate_hz, &port);
+  ASSERT_TRUE(*server) << "no free port";
+  (*server)->advertise(scene_channels());
+  (*server)->publish(kMap, 0, "{}");
+  *client = std::make_unique<ReadingClient>(port);
+  (*client)->subscribe({int(kMap), int(kPose)});
+  ASSERT_TRUE((*client)->read_until([](const auto& m) { return m.subscription == kMap; }, 60.0));
+}
+
+TEST(FoxgloveLiveView, TheLastPoseArrivesWithoutAFlush) {
+  std::unique_ptr<foxglove::FoxgloveServer> server;
+  std::unique_ptr<ReadingClient> reader;
+  ASSERT_NO_FATAL_FAILURE(open_map_and_pose_view(5.0, &server, &reader));
+  ReadingClient& client = *reader;
   // Three samples inside one period: the first goes, the third waits for the period to end.
   for (int i = 1; i <= 3; ++i) server->publish(kPose, static_cast<std::uint64_t>(i), "{}");
   ASSERT_TRUE(client.read_until([](const auto& m) { return m.time_ns == 3; }, 60.0))
@@ -303,14 +303,10 @@ TEST(FoxgloveLiveView, TheLastPoseArrivesWithoutAFlush) {
 }
 
 TEST(FoxgloveLiveView, RateZeroSendsEverySample) {
-  int port = 0;
-  const std::unique_ptr<foxglove::FoxgloveServer> server = start_server(0.0, &port);
-  ASSERT_TRUE(server) << "no free port";
-  server->advertise(scene_channels());
-  server->publish(kMap, 0, "{}");
-  ReadingClient client(port);
-  client.subscribe({int(kMap), int(kPose)});
-  ASSERT_TRUE(client.read_until([](const auto& m) { return m.subscription == kMap; }, 60.0));
+  std::unique_ptr<foxglove::FoxgloveServer> server;
+  std::unique_ptr<ReadingClient> reader;
+  ASSERT_NO_FATAL_FAILURE(open_map_and_pose_view(0.0, &server, &reader));
+  ReadingClient& client = *reader;
   for (int i = 1; i <= 300; ++i) server->publish(kPose, static_cast<std::uint64_t>(i), "{}");
   ASSERT_TRUE(client.read_until([](const auto& m) { return m.time_ns == 300; }, 60.0));
   EXPECT_EQ(count_on(client.messages, kPose), 300u);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "small_world.hpp"
 #include "strata/runtime/mcap_file.hpp"
 #include "strata/runtime/scene_stream.hpp"
 #include "strata_foxglove/foxglove_server.hpp"
@@ -21,24 +22,13 @@ namespace strata {
 namespace {
 
 namespace fs = std::filesystem;
+using foxglove_test::small_map;
 
 fs::path fresh_folder(const std::string& name) {
   const fs::path folder = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;
-}
-
-WorldMap small_map() {
-  WorldMap map;
-  map.name = "small";
-  map.width = 5;
-  map.height = 5;
-  map.cell_size_m = 0.5;
-  map.rooms = {{"room0", "red", Rect{4, 0, 0, 4}, {}}};
-  map.blocks = {{"block0", "chair", "blue", 2, 2}};
-  map.agent = {"agent0", 1, 1, Facing::kNorth};
-  return map;
 }
 
 TEST(McapFile, RoundTripsChannelsMessagesAndSeeksByTime) {
