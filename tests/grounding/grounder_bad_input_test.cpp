@@ -35,7 +35,9 @@ void expect_sane(const std::vector<GroundingHypothesis>& hypotheses, int k,
               inventory.classes.end())
         << what << ": '" << hypothesis.label << "' is not a candidate";
   }
-  EXPECT_LE(total, 1.0 + 1e-9) << what;
+  // Rounding only: the networks compute in single precision (a less trained model spreads its
+  // mass over more hypotheses, so their sum carries more of it).
+  EXPECT_LE(total, 1.0 + 1e-6) << what;
 }
 
 TEST(GrounderBadInput, EveryGrounderSurvivesOddText) {
@@ -59,7 +61,8 @@ TEST(GrounderBadInput, EveryGrounderSurvivesOddText) {
   };
   for (const std::string& name : names) {
     SCOPED_TRACE("grounder " + name);
-    PluginPtr<Grounder> grounder = make_grounder(&loader, name);
+    PluginPtr<Grounder> grounder =
+        make_grounder(&loader, name, testing::quick_training(&loader, name));
     TrainOptions options;
     options.seed = 3;
     grounder->train(data, options);
@@ -89,8 +92,10 @@ TEST(GrounderDeterminism, SameSeedSameModel) {
       "push the chair through the left door into the green room"};
   for (const std::string& name : installed_grounders(&loader)) {
     SCOPED_TRACE("grounder " + name);
-    PluginPtr<Grounder> first = make_grounder(&loader, name);
-    PluginPtr<Grounder> second = make_grounder(&loader, name);
+    PluginPtr<Grounder> first =
+        make_grounder(&loader, name, testing::quick_training(&loader, name));
+    PluginPtr<Grounder> second =
+        make_grounder(&loader, name, testing::quick_training(&loader, name));
     TrainOptions options;
     options.seed = 11;
     options.threads = 1;

@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,6 @@ inline TrainingData training_data(const Corpus& corpus) {
   return data;
 }
 
-/// Names of every grounder plugin on the search path.
 /// The grounder plugins that can be made with their defaults. A host plugin with required
 /// settings (python: which module and class to host) has its own tests.
 inline std::vector<std::string> installed_grounders(PluginLoader* loader) {
@@ -52,6 +53,18 @@ inline std::vector<std::string> installed_grounders(PluginLoader* loader) {
     if (info.kind == PluginKind::kGrounder && !needs_settings) names.push_back(info.name);
   }
   return names;
+}
+
+/// Settings for a quick model of `name` (3 epochs where it trains in epochs), for tests of
+/// behaviour that does not depend on how well the model learned: odd text, determinism. Full
+/// training takes minutes under the sanitizers.
+inline std::map<std::string, ParameterValue> quick_training(PluginLoader* loader,
+                                                            const std::string& name) {
+  const PluginInfo info = loader->find(PluginKind::kGrounder, name);
+  for (const ParameterSpec& spec : info.schema) {
+    if (spec.name == "epochs") return {{"epochs", std::int64_t{3}}};
+  }
+  return {};
 }
 
 inline bool grounder_is_built(PluginLoader* loader, const std::string& name) {
