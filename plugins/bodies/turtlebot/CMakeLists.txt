@@ -7,6 +7,12 @@ if(NOT STRATA_WITH_OPENCV)
   return()
 endif()
 
+# The sanitizer build's -O1 rounds the controllers' arithmetic differently from -O2 (no fused
+# multiply-adds), which moves the physics floors' marginal runs; -O2 keeps them as in release.
+if(STRATA_SANITIZE)
+  add_compile_options(-O2)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(urdfdom REQUIRED)
