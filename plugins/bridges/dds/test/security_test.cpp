@@ -12,7 +12,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr int kDomain = 153;
+constexpr int kDomain = 158;  // a domain of its own: bridge_process_test serves on 153
 
 class SecurityTest : public ::testing::Test {
  protected:
