@@ -1,4 +1,5 @@
 // `strata eval`: the paper's grounding evaluations (Fig. 5 cross-validation, Fig. 4 levels).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include "grounder_cli.hpp"
 #include "strata/evaluation/eval_chart.hpp"
 #include "strata/evaluation/paper_figures.hpp"
+#include "strata/runtime/atomic_text_file.hpp"
 #include "strata/runtime/progress_bar.hpp"
 #include "strata/runtime/report_json.hpp"
 
@@ -20,6 +22,7 @@ const char* const kEvalUsage =
     "                   [--protocol paper|cross-level|unseen-goal|recoloured]\n"
     "                   [--trials N] [--folds N] [--threads N] [--seed N] [--params k=v,...]\n"
     "                   [--arrangement ibm2|single-rnn] [--json] [--png FILE] [--quiet]\n"
+    "                   [--mistakes FILE]\n"
     "\n"
     "--protocol paper (default): the paper's 10-fold cross-validation with its exact folds\n"
     "  (cv_order.json; a seeded shuffle for corpora without one), level and reward (exact\n"
@@ -40,7 +43,10 @@ const char* const kEvalUsage =
     "overrides them. --grounder all = ibm2, multi_nn, multi_rnn, single_rnn, lifted (those\n"
     "installed).\n"
     "--json prints one object per grounder (an array for several); accuracies in percent.\n"
-    "--png FILE draws a chart with the paper's numbers as markers.";
+    "--png FILE draws a chart with the paper's numbers as markers.\n"
+    "--mistakes FILE writes every command graded wrong (paper, recoloured, unseen-goal) as TSV:\n"
+    "  grounder, trial, fold, level, row, gold label, read level, read label, probability,\n"
+    "  refused, text; the file is written whole, then renamed into place.";
 
 double percent(double fraction) {
   return fraction * 100.0;
@@ -116,11 +122,40 @@ void print_cross_level_result(const EvaluationResult& result) {
   std::printf("  wall %.2f s\n", result.wall_s);
 }
 
+// One TSV row per wrongly graded item, for error analysis.
+std::string mistakes_tsv(const EvaluationResult& result) {
+  std::string out;
+  const auto clean = [](std::string text) {
+    for (char& c : text)
+      if (c == '\t' || c == '\n' || c == '\r') c = ' ';
+    return text;
+  };
+  for (const TrialResult& trial : result.trials) {
+    for (const FoldResult& fold : trial.folds) {
+      for (const ItemPrediction& item : fold.predictions) {
+        if (item.reward_correct) continue;
+        out += result.grounder + "\t" + std::to_string(trial.trial) + "\t" +
+               std::to_string(fold.fold) + "\tL" +
+               std::to_string(static_cast<int>(item.gold_level)) + "\t" + std::to_string(item.row) +
+               "\t" + item.gold_label + "\t" +
+               (item.predicted_label.empty()
+                    ? std::string("-")
+                    : "L" + std::to_string(static_cast<int>(item.predicted_level))) +
+               "\t" + (item.predicted_label.empty() ? "-" : item.predicted_label) + "\t" +
+               std::to_string(item.probability) + "\t" + (item.refused ? "refused" : "-") + "\t" +
+               clean(item.text) + "\n";
+      }
+    }
+  }
+  return out;
+}
+
 int run_eval(const std::vector<std::string>& args) {
-  const Arguments arguments(args,
-                            {"--grounder", "--corpus", "--protocol", "--trials", "--folds",
-                             "--threads", "--seed", "--params", "--png", "--arrangement"},
-                            {"--json", "--quiet"});
+  const Arguments arguments(
+      args,
+      {"--grounder", "--corpus", "--protocol", "--trials", "--folds", "--threads", "--seed",
+       "--params", "--png", "--arrangement", "--mistakes"},
+      {"--json", "--quiet"});
   if (!arguments.positionals().empty())
     throw UsageError{"unexpected argument '" + arguments.positionals()[0] + "'"};
   const std::string protocol = arguments.value("--protocol", "paper");
@@ -150,6 +185,10 @@ int run_eval(const std::vector<std::string>& args) {
   if (options.threads < 0) throw UsageError{"--threads must be >= 0"};
   if (seed < 0) throw UsageError{"--seed must be >= 0"};
   options.seed = static_cast<std::uint64_t>(seed);
+  const std::string mistakes_file = arguments.value("--mistakes");
+  if (!mistakes_file.empty() && protocol == "cross-level")
+    throw UsageError{"--mistakes applies to the paper, recoloured and unseen-goal protocols"};
+  options.keep_predictions = !mistakes_file.empty();
   const bool json_output = arguments.has("--json");
   const bool quiet = arguments.has("--quiet");
 
@@ -217,6 +256,18 @@ int run_eval(const std::vector<std::string>& args) {
       print_cross_level_result(result);
     }
     results.push_back(std::move(result));
+  }
+  if (!mistakes_file.empty()) {
+    std::string tsv =
+        "grounder\ttrial\tfold\tlevel\trow\tgold\tread_level\tread\tprobability\trefused\ttext\n";
+    std::size_t rows = 0;
+    for (const EvaluationResult& result : results) {
+      const std::string part = mistakes_tsv(result);
+      rows += static_cast<std::size_t>(std::count(part.begin(), part.end(), '\n'));
+      tsv += part;
+    }
+    write_text_file_atomically(mistakes_file, tsv);
+    if (!json_output) std::cout << "wrote " << rows << " mistakes to " << mistakes_file << "\n";
   }
   if (json_output)
     std::cout << (json_results.size() == 1 ? json_results[0] : json_results).dump(2) << "\n";

@@ -1,10 +1,10 @@
 // `strata world building ROWS COLS [--blocks N] [--out FILE]`: writes a generated world file.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
 #include "cli_command.hpp"
+#include "strata/runtime/atomic_text_file.hpp"
 #include "strata/runtime/building_world.hpp"
 #include "strata/runtime/world_config.hpp"
 
@@ -56,24 +56,10 @@ int run_world(const std::vector<std::string>& args) {
     std::cout << yaml;
     return 0;
   }
-  const std::filesystem::path target(out);
-  const std::filesystem::path temporary = target.string() + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file << yaml;
-    file.close();
-    if (!file) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      std::cerr << "strata world: cannot write " << out << "\n";
-      return 1;
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    std::cerr << "strata world: cannot write " << out << ": " << error.message() << "\n";
+  try {
+    write_text_file_atomically(out, yaml);
+  } catch (const OutputFileError& error) {
+    std::cerr << "strata world: " << error.what() << "\n";
     return 1;
   }
   std::cerr << "wrote " << out << " (" << options.rows * options.cols << " rooms, "

@@ -464,6 +464,9 @@ void SceneStream::state(const WorldState& observed) {
 void SceneStream::status(const std::string& command_id, CommandStatus status,
                          const std::string& message) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  // The robot stops to plan: the pose it stopped at goes out now, not after the live view's
+  // hold-back for a newer sample (a planning pause is longer than that hold-back).
+  if (status == CommandStatus::kPlanning) flush_sinks();
   publish(SceneChannel::kCommandLog, json{{"timestamp", stamp(now_ns_)},
                                           {"kind", "status"},
                                           {"id", command_id},

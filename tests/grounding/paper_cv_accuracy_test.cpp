@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "grounding_test_support.hpp"
 #include "strata/evaluation/evaluation.hpp"
+#include "strata_testing/scratch_file.hpp"
 
 namespace strata {
 namespace {
@@ -153,6 +156,43 @@ TEST(EvalCommand, OwnCorpusWithoutCvOrderUsesASeededShuffle) {
   EXPECT_NE(json.at("folds_from").get<std::string>().find("seeded shuffle"), std::string::npos);
   // Better than always answering the most common class (about 1 in 10 here).
   EXPECT_GT(json.at("reward_accuracy").get<double>(), 20.0);
+}
+
+TEST(EvalCommand, MistakesFileListsExactlyTheCommandsGradedWrong) {
+  const char* cli = std::getenv("STRATA_CLI");
+  ASSERT_NE(cli, nullptr);
+  const std::filesystem::path file = testing::scratch_file("eval_command", "mistakes.tsv");
+  const std::string command = std::string(cli) + " eval --grounder ibm2 --corpus " +
+                              (testing::source_dir() / "corpus").string() +
+                              " --trials 1 --json --quiet --mistakes " + file.string();
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  ASSERT_EQ(pclose(pipe), 0) << output;
+  const nlohmann::json json = nlohmann::json::parse(output);
+  int items = 0;
+  for (const auto& fold : json.at("trials")[0].at("folds")) items += fold.at("items").get<int>();
+  std::ifstream in(file);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line.substr(0, 14), "grounder\ttrial");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::size_t from = 0;
+    for (std::size_t tab; (tab = line.find('\t', from)) != std::string::npos; from = tab + 1)
+      fields.push_back(line.substr(from, tab - from));
+    fields.push_back(line.substr(from));
+    ASSERT_EQ(fields.size(), 11u) << line;
+    // Wrong: another level, another goal, or refused.
+    EXPECT_TRUE(fields[3] != fields[6] || fields[5] != fields[7] || fields[9] == "refused") << line;
+    ++rows;
+  }
+  const double wrong = items * (1.0 - json.at("reward_accuracy").get<double>() / 100.0);
+  EXPECT_NEAR(rows, wrong, 0.5) << items << " items";
+  std::filesystem::remove(file);
 }
 
 TEST(EvalCommand, BadUsageIsExplained) {

@@ -302,6 +302,29 @@ TEST(FoxgloveLiveView, TheLastPoseArrivesWithoutAFlush) {
   EXPECT_EQ(count_on(client.messages, kPose), 2u);  // the second was replaced by the third
 }
 
+TEST(FoxgloveLiveView, TheRobotStoppingToPlanSendsItsHeldPoseAtOnce) {
+  // One pose per 20 s: without the planning status the second pose would wait that long.
+  int port = 0;
+  const std::unique_ptr<foxglove::FoxgloveServer> server = start_server(0.05, &port);
+  ASSERT_TRUE(server) << "no free port";
+  ServerSink live_view(*server);
+  const WorldMap map = small_map();
+  SceneStream scene(map, {&live_view});
+  scene.start(initial_state(map));
+  ReadingClient client(port);
+  client.subscribe({int(kMap), int(kPose), int(kLog)});
+  ASSERT_TRUE(client.read_until([](const auto& m) { return m.subscription == kMap; }, 60.0));
+  scene.sample(sample_number(0));  // the first of a period goes at once
+  scene.sample(sample_number(1));  // held for the period
+  const auto held_ns = static_cast<std::uint64_t>(std::llround(sample_number(1).sim_time_s * 1e9));
+  const auto start = Clock::now();
+  scene.status("plan", CommandStatus::kPlanning, "replanning");
+  ASSERT_TRUE(client.read_until(
+      [&](const auto& m) { return m.subscription == kPose && m.time_ns == held_ns; }, 10.0))
+      << "the pose the robot stopped at waited for the period";
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 10.0);
+}
+
 TEST(FoxgloveLiveView, RateZeroSendsEverySample) {
   std::unique_ptr<foxglove::FoxgloveServer> server;
   std::unique_ptr<ReadingClient> reader;
