@@ -215,13 +215,15 @@ std::string read_model_file(const std::filesystem::path& file, const std::string
                          expected_plugin + "'");
   }
   if (format != expected_format_version) {
-    throw ModelFileError(where + "format version " + std::to_string(format) + ", plugin '" +
-                         expected_plugin + "' reads version " +
-                         std::to_string(expected_format_version) + "; retrain it");
+    throw ModelFormatVersionError(where + "format version " + std::to_string(format) +
+                                      ", plugin '" + expected_plugin + "' reads version " +
+                                      std::to_string(expected_format_version) + "; retrain it",
+                                  format, expected_format_version);
   }
   return body.substr(header_size, payload_size);
 }
 
 ModelFileError::~ModelFileError() = default;
+ModelFormatVersionError::~ModelFormatVersionError() = default;
 
 }  // namespace strata

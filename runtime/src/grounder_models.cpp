@@ -5,6 +5,7 @@
 
 #include "strata/evaluation/corpus.hpp"
 #include "strata/executable_dir.hpp"
+#include "strata/model_file.hpp"
 
 namespace strata {
 
@@ -35,8 +36,21 @@ void load_or_train_grounder_model(Grounder& grounder, const GrounderModelRequest
                                   std::ostream& log) {
   const fs::path& model = request.model_file;
   if (!model.empty() && fs::exists(model)) {
-    grounder.load(model);
-    return;
+    try {
+      grounder.load(model);
+      return;
+    } catch (const ModelFormatVersionError& error) {
+      // A cache an older build wrote: retrain it, keeping the old file beside the new one.
+      // Anything else wrong with the file (corrupt, another plugin's, newer) is the caller's.
+      if (!request.train_missing_model || error.found() > error.expected()) throw;
+      const fs::path kept = model.string() + ".format" + std::to_string(error.found());
+      std::error_code moved;
+      fs::rename(model, kept, moved);
+      if (moved) throw;
+      log << "strata: " << model.string() << " is a format " << error.found()
+          << " model and this build reads format " << error.expected()
+          << ": retraining it (the old file is now " << kept.string() << ")\n";
+    }
   }
   if (!request.train_missing_model) {
     throw std::runtime_error("grounder '" + request.instance_id + "': model file " +

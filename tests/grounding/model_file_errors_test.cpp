@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 #include "grounding_test_support.hpp"
 #include "strata/model_file.hpp"
+#include "strata/runtime/grounder_models.hpp"
 
 namespace strata {
 namespace {
@@ -252,6 +254,36 @@ TEST(ModelFileErrors, FailedWriteLeavesTheOldFile) {
   EXPECT_EQ(leftovers, 0) << "a temporary file was left behind";
   PluginPtr<Grounder> reader = make_grounder(&loader, "ibm2");
   EXPECT_NO_THROW(reader->load(file));
+}
+
+TEST(ModelFileErrors, AnOlderFormatCacheIsRetrainedAndKeptAsideANewerOneIsRefused) {
+  PluginLoader loader;
+  const TempDir dir;
+  const fs::path file = dir.path() / "ibm2.model";
+  GrounderModelRequest request;
+  request.instance_id = "g";
+  request.plugin = "ibm2";
+  request.model_file = file;
+  request.train_corpus = testing::source_dir() / "corpus";
+
+  write_model_file(file, "ibm2", 0, "a model an older build wrote");
+  const std::string old_bytes = read_bytes(file);
+  PluginPtr<Grounder> grounder = make_grounder(&loader, "ibm2");
+  std::ostringstream log;
+  ASSERT_NO_THROW(load_or_train_grounder_model(*grounder, request, log));
+  EXPECT_TRUE(grounder->trained());
+  EXPECT_NE(log.str().find("retraining"), std::string::npos) << log.str();
+  EXPECT_EQ(read_bytes(dir.path() / "ibm2.model.format0"), old_bytes) << "the old file was lost";
+  PluginPtr<Grounder> reader = make_grounder(&loader, "ibm2");
+  EXPECT_NO_THROW(reader->load(file)) << "the retrained model was not cached";
+
+  // A newer build's file is not this build's to replace.
+  write_model_file(file, "ibm2", 999, "a model a newer build wrote");
+  const std::string newer_bytes = read_bytes(file);
+  PluginPtr<Grounder> other = make_grounder(&loader, "ibm2");
+  std::ostringstream quiet;
+  EXPECT_THROW(load_or_train_grounder_model(*other, request, quiet), ModelFormatVersionError);
+  EXPECT_EQ(read_bytes(file), newer_bytes);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // worlds/four_rooms.yaml end to end with the world-aware grounder (issue 10): a room colour the
-// paper never had, a second block by shape and colour, an absent room refused, and a sequence.
+// paper never had, a second block by shape and colour, an absent room refused, a sequence, and
+// two blocks in one command.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -72,6 +73,16 @@ TEST_F(FourRooms, GoToTheRedRoomThenNorthTwiceIsASequence) {
   EXPECT_EQ(agent_room(in_red), std::optional<int>(0));
   EXPECT_EQ(end.agent.x, in_red.agent.x);
   EXPECT_EQ(end.agent.y, in_red.agent.y + 2);
+}
+
+// Two blocks in one command: both end in their rooms (the later goal keeps the earlier block).
+TEST_F(FourRooms, TheChairAndTheBasketEachEndInTheirRoom) {
+  const RunReport report = run("bring the chair to the green room and the basket to the red room");
+  ASSERT_TRUE(report.reached()) << report.failure();
+  ASSERT_EQ(report.goals.size(), 2u);
+  const WorldState end = report.states().back();
+  EXPECT_EQ(session_->hierarchy().room_of(end.blocks[0].x, end.blocks[0].y), std::optional<int>(1));
+  EXPECT_EQ(session_->hierarchy().room_of(end.blocks[1].x, end.blocks[1].y), std::optional<int>(0));
 }
 
 TEST_F(FourRooms, PurpleRoomIsRefusedWithExitThreeNamingTheRooms) {

@@ -23,6 +23,21 @@ class STRATA_EXPORT ModelFileError : public std::runtime_error {
   ~ModelFileError() override;
 };
 
+/// A model file of the right plugin written in another format version (an older or newer
+/// build): a cache of such a file may be retrained, a corrupt one may not.
+class STRATA_EXPORT ModelFormatVersionError : public ModelFileError {
+ public:
+  ModelFormatVersionError(const std::string& what, std::uint32_t found, std::uint32_t expected)
+      : ModelFileError(what), found_(found), expected_(expected) {}
+  ~ModelFormatVersionError() override;
+  std::uint32_t found() const { return found_; }
+  std::uint32_t expected() const { return expected_; }
+
+ private:
+  std::uint32_t found_;
+  std::uint32_t expected_;
+};
+
 /// Writes to a temporary file beside `file`, fsyncs, then renames: a crash leaves the old file.
 STRATA_EXPORT void write_model_file(const std::filesystem::path& file,
                                     const std::string& plugin_name, std::uint32_t format_version,

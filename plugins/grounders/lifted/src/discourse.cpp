@@ -79,20 +79,55 @@ std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::siz
   return clauses;
 }
 
-int repeats_in(const std::vector<std::string>& tokens, int max_repeats) {
+std::vector<std::vector<std::string>> coordinated_parts(const std::vector<std::string>& tokens) {
+  std::vector<std::vector<std::string>> parts(1);
+  for (const std::string& token : tokens) {
+    if (token == "and") {
+      if (!parts.back().empty()) parts.emplace_back();
+      continue;
+    }
+    parts.back().push_back(token);
+  }
+  if (parts.back().empty()) parts.pop_back();
+  return parts;
+}
+
+namespace {
+
+// The repetition said at tokens[i] ("twice", "three times", "4 steps"): its count and width in
+// tokens; width 0 when there is none.
+std::pair<int, std::size_t> repetition_at(const std::vector<std::string>& tokens, std::size_t i) {
   static const std::map<std::string, int> numbers = {
       {"one", 1}, {"two", 2},   {"three", 3}, {"four", 4}, {"five", 5},
       {"six", 6}, {"seven", 7}, {"eight", 8}, {"nine", 9}, {"ten", 10}};
   static const std::set<std::string> units = {"times",  "time",   "steps", "step",  "squares",
                                               "square", "spaces", "space", "cells", "cell"};
+  if (tokens[i] == "twice") return {2, 1};
+  if (tokens[i] == "thrice") return {3, 1};
+  const auto number = numbers.find(tokens[i]);
+  if (number != numbers.end() && i + 1 < tokens.size() && units.count(tokens[i + 1]) != 0)
+    return {number->second, 2};
+  return {1, 0};
+}
+
+}  // namespace
+
+int repeats_in(const std::vector<std::string>& tokens, int max_repeats) {
   for (std::size_t i = 0; i < tokens.size(); ++i) {
-    if (tokens[i] == "twice") return std::min(2, max_repeats);
-    if (tokens[i] == "thrice") return std::min(3, max_repeats);
-    const auto number = numbers.find(tokens[i]);
-    if (number != numbers.end() && i + 1 < tokens.size() && units.count(tokens[i + 1]) != 0)
-      return std::min(number->second, max_repeats);
+    const auto [count, width] = repetition_at(tokens, i);
+    if (width != 0) return std::min(count, max_repeats);
   }
   return 1;
+}
+
+std::vector<std::string> without_repetitions(const std::vector<std::string>& tokens) {
+  std::vector<std::string> kept;
+  for (std::size_t i = 0; i < tokens.size();) {
+    const std::size_t width = repetition_at(tokens, i).second;
+    if (width == 0) kept.push_back(tokens[i]);
+    i += std::max<std::size_t>(width, 1);
+  }
+  return kept;
 }
 
 }  // namespace strata::lifted

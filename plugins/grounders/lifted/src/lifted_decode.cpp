@@ -1,7 +1,9 @@
 // The lifted grounder's reading of a command in a world: refusal, the network's lifted
 // structure substituted with the world's rooms and blocks, and goal sequences.
 #include <algorithm>
+#include <cstdint>
 #include <optional>
+#include <unordered_map>
 
 #include "strata/goal_grammar.hpp"
 #include "strata/text.hpp"
@@ -23,6 +25,13 @@ constexpr std::size_t kMaxClauses = 4;
 constexpr std::size_t kMaxSequenceTokens = 30;
 
 const char* const kMoves[4] = {"goNorth", "goSouth", "goEast", "goWest"};
+
+// One number per reading (level, move, agent region, block, block region), for lookups.
+std::uint64_t reading_key(const LiftedReading& reading) {
+  const auto field = [](int value) { return static_cast<std::uint64_t>(value + 1); };
+  return field(reading.level) | field(reading.move) << 2 | field(reading.block) << 5 |
+         field(reading.agent_region) << 16 | field(reading.block_region) << 40;
+}
 
 bool same_goal(const LiftedReading& a, const LiftedReading& b) {
   return a.move == b.move && a.agent_region == b.agent_region && a.block == b.block &&
@@ -54,6 +63,42 @@ std::optional<LiftedReading> end_goal(const std::vector<LiftedReading>& goals) {
   return end;
 }
 
+// Each goal after a block goal keeps the blocks earlier goals put somewhere (their last
+// places), unless it moves that block itself.
+void keep_earlier_blocks(std::vector<LiftedReading>* goals) {
+  std::vector<std::pair<int, int>> placed;
+  for (LiftedReading& goal : *goals) {
+    goal.kept.clear();
+    for (const auto& entry : placed)
+      if (entry.first != goal.block) goal.kept.push_back(entry);
+    if (goal.block < 0) continue;
+    const auto same_block = [&](const auto& entry) { return entry.first == goal.block; };
+    placed.erase(std::remove_if(placed.begin(), placed.end(), same_block), placed.end());
+    placed.emplace_back(goal.block, goal.block_region);
+  }
+}
+
+// Whether the mentions name two different blocks, each unambiguously.
+bool names_several_blocks(const LiftedText& lifted, const WorldMap& map) {
+  int first = -1;
+  for (const BlockMention& mention : lifted.blocks) {
+    const std::vector<int> fitting = blocks_fitting(mention, map);
+    if (fitting.size() != 1) continue;
+    if (first >= 0 && fitting.front() != first) return true;
+    first = fitting.front();
+  }
+  return false;
+}
+
+// The distinct blocks the goals move.
+std::size_t blocks_moved(const std::vector<LiftedReading>& goals) {
+  std::vector<int> blocks;
+  for (const LiftedReading& goal : goals)
+    if (goal.block >= 0 && std::find(blocks.begin(), blocks.end(), goal.block) == blocks.end())
+      blocks.push_back(goal.block);
+  return blocks.size();
+}
+
 GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, double probability,
                                   const WorldMap& map) {
   std::vector<GroundedGoal> grounded;
@@ -73,6 +118,11 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
         return at < rooms ? lifted_room_name(map, at) : map.doors.at(at - rooms).name;
       };
       std::vector<std::string> block_regions(map.blocks.size());
+      for (const auto& [block, block_region] : goal.kept) {
+        // Rooms are regions at every level, doors at L1 only.
+        if (block_region < static_cast<int>(map.rooms.size()) || goal.level == 1)
+          block_regions[block] = region(block_region);
+      }
       if (goal.block >= 0) block_regions[goal.block] = region(goal.block_region);
       out.label = conjunction_label(
           grammar, goal.agent_region >= 0 ? region(goal.agent_region) : "", block_regions);
@@ -131,61 +181,69 @@ std::string LiftedGrounder::refusal(const LiftedText& lifted, const WorldMap& ma
   return {};
 }
 
+RegionMasses LiftedGrounder::region_masses(const LiftedText& lifted,
+                                           const nn::Matrix<float>& agent_head,
+                                           const nn::Matrix<float>& block_head, const int column,
+                                           const GroundingWorld& world, const bool literals,
+                                           const int preferred_block) const {
+  const WorldMap& map = world.map;
+  RegionMasses masses;
+  if (!literals) masses.meant_doors = doors_meant(lifted, world);
+  // Mass of each world region (rooms in map order, then doors) from slots and literals, and
+  // whether more of it came from a literal than from a room the command names.
+  const auto region_mass = [&](const nn::Matrix<float>& head, std::vector<double>* mass,
+                               std::vector<char>* literal) {
+    for (std::size_t r = 0; r < map.rooms.size(); ++r) {
+      double named = 0.0;
+      for (std::size_t s = 0; s < lifted.slot_rooms.size() && s < kMaxSlots; ++s)
+        if (lifted.slot_rooms[s] == static_cast<int>(r)) named += head(static_cast<int>(s), column);
+      double literal_mass = 0.0;
+      if (literals)
+        if (const auto c = regions_.literal_class(map.rooms[r].name))
+          literal_mass = head(*c, column);
+      mass->push_back(named + literal_mass);
+      literal->push_back(literal_mass > named ? 1 : 0);
+    }
+    double door_total = 0.0;  // the network's mass on any door, for doors that do not transfer
+    for (const std::string& name : regions_.literals())
+      if (name.rfind("door", 0) == 0) door_total += head(*regions_.literal_class(name), column);
+    for (std::size_t d = 0; d < map.doors.size(); ++d) {
+      double door_mass = 0.0;
+      if (literals) {
+        if (const auto c = regions_.literal_class(map.doors[d].name)) door_mass = head(*c, column);
+      } else if (std::find(masses.meant_doors.begin(), masses.meant_doors.end(),
+                           static_cast<int>(d)) != masses.meant_doors.end()) {
+        door_mass = door_total / static_cast<double>(masses.meant_doors.size());
+      }
+      mass->push_back(door_mass);
+      literal->push_back(literals ? 1 : 0);
+    }
+  };
+  region_mass(agent_head, &masses.agent, &masses.agent_literal);
+  region_mass(block_head, &masses.block, &masses.block_literal);
+  for (const BlockMention& mention : lifted.blocks) {
+    masses.candidates = blocks_fitting(mention, map);
+    if (!masses.candidates.empty()) break;
+  }
+  if (masses.candidates.empty() && lifted.blocks.empty() && preferred_block >= 0)
+    masses.candidates.push_back(preferred_block);
+  if (masses.candidates.empty())
+    for (int b = 0; b < static_cast<int>(map.blocks.size()); ++b) masses.candidates.push_back(b);
+  masses.block_share =
+      masses.candidates.empty() ? 0.0 : 1.0 / static_cast<double>(masses.candidates.size());
+  return masses;
+}
+
 std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
                                                  const std::array<nn::Matrix<float>, kHeads>& p,
                                                  const int column, const GroundingWorld& world,
                                                  const bool literals, const int preferred_block,
                                                  const int limit) const {
   const WorldMap& map = world.map;
-  // Mass of each world region (rooms in map order, then doors) from slots and literals, and
-  // whether more of it came from a literal than from a room the command names.
-  std::vector<int> meant_doors;
-  if (!literals) meant_doors = doors_meant(lifted, world);
-  const auto region_mass = [&](int head, std::vector<char>* literal) {
-    std::vector<double> mass;
-    for (std::size_t r = 0; r < map.rooms.size(); ++r) {
-      double named = 0.0;
-      for (std::size_t s = 0; s < lifted.slot_rooms.size() && s < kMaxSlots; ++s)
-        if (lifted.slot_rooms[s] == static_cast<int>(r))
-          named += p[head](static_cast<int>(s), column);
-      double literal_mass = 0.0;
-      if (literals)
-        if (const auto c = regions_.literal_class(map.rooms[r].name))
-          literal_mass = p[head](*c, column);
-      mass.push_back(named + literal_mass);
-      literal->push_back(literal_mass > named ? 1 : 0);
-    }
-    double door_total = 0.0;  // the network's mass on any door, for doors that do not transfer
-    for (const std::string& name : regions_.literals())
-      if (name.rfind("door", 0) == 0) door_total += p[head](*regions_.literal_class(name), column);
-    for (std::size_t d = 0; d < map.doors.size(); ++d) {
-      double door_mass = 0.0;
-      if (literals) {
-        if (const auto c = regions_.literal_class(map.doors[d].name))
-          door_mass = p[head](*c, column);
-      } else if (std::find(meant_doors.begin(), meant_doors.end(), static_cast<int>(d)) !=
-                 meant_doors.end()) {
-        door_mass = door_total / static_cast<double>(meant_doors.size());
-      }
-      mass.push_back(door_mass);
-      literal->push_back(literals ? 1 : 0);
-    }
-    return mass;
-  };
-  std::vector<char> agent_literal, block_literal;
-  const std::vector<double> agent_mass = region_mass(kAgentRegionHead, &agent_literal);
-  const std::vector<double> block_mass = region_mass(kBlockRegionHead, &block_literal);
-  std::vector<int> candidates;
-  for (const BlockMention& mention : lifted.blocks) {
-    candidates = blocks_fitting(mention, map);
-    if (!candidates.empty()) break;
-  }
-  if (candidates.empty() && lifted.blocks.empty() && preferred_block >= 0)
-    candidates.push_back(preferred_block);
-  if (candidates.empty())
-    for (int b = 0; b < static_cast<int>(map.blocks.size()); ++b) candidates.push_back(b);
-  const double block_share =
-      candidates.empty() ? 0.0 : 1.0 / static_cast<double>(candidates.size());
+  const RegionMasses masses = region_masses(lifted, p[kAgentRegionHead], p[kBlockRegionHead],
+                                            column, world, literals, preferred_block);
+  const std::vector<double>& agent_mass = masses.agent;
+  const std::vector<double>& block_mass = masses.block;
 
   // The `limit` most probable regions of a mass over the first `regions`: a conjunction among
   // the top `limit` readings has each of its two regions among these (the factors are >= 0).
@@ -206,8 +264,8 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
   double total = 0.0;  // of every reading, the conjunctions not enumerated included
   std::vector<LiftedReading> scored;
   const auto add = [&](double probability, int level, int agent, int block, int block_region) {
-    const bool literal = (agent >= 0 && agent_literal[agent] != 0) ||
-                         (block >= 0 && block_literal[block_region] != 0);
+    const bool literal = (agent >= 0 && masses.agent_literal[agent] != 0) ||
+                         (block >= 0 && masses.block_literal[block_region] != 0);
     scored.push_back({probability, level, -1, agent, block, block_region, literal});
   };
   for (int level = 0; level < kNumLevels; ++level) {
@@ -218,12 +276,12 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
     }
     const int regions = static_cast<int>(map.rooms.size() + (level == 1 ? map.doors.size() : 0));
     const double p_agent = p_level * p[kTemplateHead](kAgentOnly, column);
-    const double p_block = p_level * p[kTemplateHead](kBlockOnly, column) * block_share;
-    const double p_both = p_level * p[kTemplateHead](kAgentAndBlock, column) * block_share;
+    const double p_block = p_level * p[kTemplateHead](kBlockOnly, column) * masses.block_share;
+    const double p_both = p_level * p[kTemplateHead](kAgentAndBlock, column) * masses.block_share;
     for (int a = 0; a < regions; ++a) add(p_agent * agent_mass[a], level, a, -1, -1);
     const std::vector<int> top_agent = top_regions(agent_mass, regions);
     const std::vector<int> top_block = top_regions(block_mass, regions);
-    for (const int b : candidates) {
+    for (const int b : masses.candidates) {
       for (int r = 0; r < regions; ++r) add(p_block * block_mass[r], level, -1, b, r);
       for (const int r : top_block)
         for (const int a : top_agent) add(p_both * agent_mass[a] * block_mass[r], level, a, b, r);
@@ -235,12 +293,115 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
                                       p[kTemplateHead](kAgentAndBlock, column))
                          : 0.0) +
              p_agent * agents +
-             static_cast<double>(candidates.size()) * (p_block * blocks + p_both * agents * blocks);
+             static_cast<double>(masses.candidates.size()) *
+                 (p_block * blocks + p_both * agents * blocks);
   }
   // Where literal places do not transfer their mass is gone; the rest is the distribution.
   if (!literals && total > 0.0)
     for (LiftedReading& reading : scored) reading.probability /= total;
+  if (options_.joint_weight > 0.0 && joint_.size() > 0)
+    mix_joint(lifted, p, column, world, literals, masses, literals ? 1.0 : total, &scored);
   return scored;
+}
+
+void LiftedGrounder::mix_joint(const LiftedText& lifted,
+                               const std::array<nn::Matrix<float>, kHeads>& p, const int column,
+                               const GroundingWorld& world, const bool literals,
+                               const RegionMasses& masses, const double total,
+                               std::vector<LiftedReading>* scored) const {
+  const WorldMap& map = world.map;
+  const int rooms = static_cast<int>(map.rooms.size());
+  // The world regions a region class means at `level`, each with its share of the class.
+  const auto class_regions = [&](const int region_class, const int level) {
+    std::vector<std::pair<int, double>> meant;
+    if (region_class < 0) return meant;
+    if (region_class < kMaxSlots) {
+      if (region_class < static_cast<int>(lifted.slot_rooms.size()) &&
+          lifted.slot_rooms[region_class] >= 0)
+        meant.emplace_back(lifted.slot_rooms[region_class], 1.0);
+      return meant;
+    }
+    const std::string& name = regions_.literals()[region_class - kMaxSlots];
+    const bool door = name.rfind("door", 0) == 0;
+    if (door && level != 1) return meant;
+    if (!literals) {
+      for (const int d : masses.meant_doors)
+        if (door)
+          meant.emplace_back(rooms + d, 1.0 / static_cast<double>(masses.meant_doors.size()));
+      return meant;
+    }
+    for (int r = 0; r < rooms; ++r)
+      if (map.rooms[r].name == name) meant.emplace_back(r, 1.0);
+    for (int d = 0; d < static_cast<int>(map.doors.size()); ++d)
+      if (map.doors[d].name == name) meant.emplace_back(rooms + d, 1.0);
+    return meant;
+  };
+  std::vector<LiftedReading> joint;
+  std::unordered_map<std::uint64_t, std::size_t> joint_index;
+  double joint_total = 0.0;
+  const auto add = [&](const LiftedReading& reading) {
+    joint_total += reading.probability;
+    const auto [at, inserted] = joint_index.try_emplace(reading_key(reading), joint.size());
+    if (inserted) {
+      joint.push_back(reading);
+    } else {
+      joint[at->second].probability += reading.probability;
+    }
+  };
+  for (int c = 0; c < joint_.size(); ++c) {
+    const double p_class = p[kJointHead](c, column);
+    if (p_class < 1e-6) continue;  // below what can change a ranking or a threshold
+    const auto& [level, shape, agent_class, block_class] = joint_.structures()[c];
+    if (shape < kAgentOnly) {
+      if (level == 0) add({p_class, 0, shape});
+      continue;
+    }
+    const std::vector<std::pair<int, double>> agents =
+        shape == kBlockOnly ? std::vector<std::pair<int, double>>{{-1, 1.0}}
+                            : class_regions(agent_class, level);
+    const std::vector<std::pair<int, double>> blocks = shape == kAgentOnly
+                                                           ? std::vector<std::pair<int, double>>{}
+                                                           : class_regions(block_class, level);
+    for (const auto& [agent, agent_share] : agents) {
+      if (shape == kAgentOnly) {
+        add({p_class * agent_share, level, -1, agent});
+        continue;
+      }
+      for (const int b : masses.candidates)
+        for (const auto& [region, block_share] : blocks)
+          add({p_class * agent_share * block_share * masses.block_share, level, -1, agent, b,
+               region});
+    }
+  }
+  // Where literal places do not transfer, the joint head's lost mass goes as the factored's.
+  const double joint_scale = !literals && joint_total > 0.0 ? 1.0 / joint_total : 1.0;
+  const double w = options_.joint_weight;
+  std::unordered_map<std::uint64_t, std::size_t> scored_index;
+  for (std::size_t i = 0; i < scored->size(); ++i)
+    scored_index.emplace(reading_key((*scored)[i]), i);
+  std::vector<char> mixed(scored->size(), 0);
+  for (const LiftedReading& reading : joint) {
+    const double joint_p = reading.probability * joint_scale;
+    if (const auto known = scored_index.find(reading_key(reading)); known != scored_index.end()) {
+      LiftedReading& same = (*scored)[known->second];
+      same.probability = (1.0 - w) * same.probability + w * joint_p;
+      mixed[known->second] = 1;
+      continue;
+    }
+    // A conjunction the factored enumeration left out: its factored probability here.
+    const double p_level = p[kLevelHead](reading.level, column);
+    const double factored = p_level * p[kTemplateHead](kAgentAndBlock, column) *
+                            masses.block_share * masses.agent[reading.agent_region] *
+                            masses.block[reading.block_region] / (total > 0.0 ? total : 1.0);
+    LiftedReading added = reading;
+    added.probability = (1.0 - w) * factored + w * joint_p;
+    added.literal = masses.agent_literal[reading.agent_region] != 0 ||
+                    masses.block_literal[reading.block_region] != 0;
+    scored->push_back(added);
+    mixed.push_back(1);
+  }
+  for (std::size_t i = 0; i < mixed.size(); ++i)
+    if (!mixed[i]) (*scored)[i].probability *= 1.0 - w;
 }
 
 std::vector<LiftedReading> LiftedGrounder::sequence(
@@ -275,12 +436,15 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
       goals.erase(goals.end() - 2);
     if (goals.size() < 2) return {};
     goals.front().probability = whole.probability;
+    keep_earlier_blocks(&goals);
     return goals;
   }
-  // A relative move cannot be folded into one goal; unless the whole command reads as a route
-  // told without naming its room, which the corpus grounds to where such routes led.
-  if (!moves || (whole.literal && whole.move < 0)) return {};
+  // A relative move, or goals for two blocks (a reading has one block slot), cannot be folded
+  // into one goal; unless the whole command reads as a route told without naming its room,
+  // which the corpus grounds to where such routes led.
+  if (!(moves || blocks_moved(goals) > 1) || (whole.literal && whole.move < 0)) return {};
   goals.front().probability = probability;
+  keep_earlier_blocks(&goals);
   return goals;
 }
 
@@ -295,21 +459,31 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const std::vector<std::string> tokens = corrected(
         tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens), world.map, lexicon_, known);
     if (tokens.empty()) return result;
-    const LiftedText lifted = lift(tokens, world.map, lexicon_);
+    const bool literals = layout_signature(world) == training_layout_;
+    // Where the rooms are the training world's, what they hold is known to the network too.
+    const WorldState* holding = literals ? &world.state : nullptr;
+    // The corpus's "N times" are routes to its own rooms; elsewhere the grounder repeats the
+    // move itself, and the network reads the move alone.
+    const auto readable = [literals](const std::vector<std::string>& words) {
+      return literals ? words : without_repetitions(words);
+    };
+    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, holding);
     result.refusal = refusal(lifted, world.map);
     if (result.refused()) return result;
-    const bool literals = layout_signature(world) == training_layout_;
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
     // the whole command, column c + 1 clause c).
     std::vector<std::vector<std::string>> clauses;
     if (tokens.size() <= kMaxSequenceTokens && may_have_clauses(text, tokens))
       clauses = clauses_of(text, kMaxGroundTokens);
+    if (clauses.size() < 2 && tokens.size() <= kMaxSequenceTokens &&
+        names_several_blocks(lifted, world.map))
+      clauses = coordinated_parts(tokens);  // "the box to the red room and the bin to the blue"
     if (clauses.size() < 2 || clauses.size() > kMaxClauses) clauses.clear();
     std::vector<LiftedText> clause_lifted;
     std::vector<std::vector<int>> ids = {vocabulary_.ids(lifted.tokens)};
     for (std::vector<std::string>& clause : clauses) {
       clause = corrected(clause, world.map, lexicon_, known);
-      clause_lifted.push_back(lift(clause, world.map, lexicon_));
+      clause_lifted.push_back(lift(readable(clause), world.map, lexicon_, holding));
       ids.push_back(vocabulary_.ids(clause_lifted.back().tokens));
       if (ids.back().empty()) {  // nothing left to read ("the red robot"): no sequence
         clauses.clear();

@@ -94,7 +94,11 @@ ParameterSchema LiftedGrounder::parameter_schema() {
           number_spec("seed", T::kInt, "training seed", static_cast<double>(d.seed), 1, 1e15),
           number_spec("synthetic_fraction", T::kDouble,
                       "synthetic 'X then Y' commands added, as a fraction of the corpus",
-                      d.synthetic_fraction, 0.0, 10.0)};
+                      d.synthetic_fraction, 0.0, 10.0),
+          number_spec("joint_weight", T::kDouble,
+                      "share of the joint head (structures seen in training) in a reading's "
+                      "probability; the rest is the factored heads'",
+                      d.joint_weight, 0.0, 1.0)};
 }
 
 void LiftedGrounder::configure(const PluginContext& /*context*/,
@@ -109,6 +113,7 @@ void LiftedGrounder::configure(const PluginContext& /*context*/,
   options_.init_stddev = parameters.get_double("init_stddev");
   options_.seed = static_cast<std::uint64_t>(parameters.get_int("seed"));
   options_.synthetic_fraction = parameters.get_double("synthetic_fraction");
+  options_.joint_weight = parameters.get_double("joint_weight");
 }
 
 void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_options) {
@@ -139,10 +144,15 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
 
   std::vector<std::vector<std::string>> lifted_tokens;
   std::vector<std::array<int, kHeads>> targets;
+  JointClasses joint;
   for (const TrainingExample& example : examples) {
-    const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon);
-    const auto example_targets = targets_of(example, lifted, data.world, regions);
+    // What the training world's rooms hold is part of its commands' meaning (nobody sends the
+    // robot to the room it is in); grounding says it only where the rooms are these rooms.
+    const LiftedText lifted =
+        lift(tokens_of(example.text), data.world.map, lexicon, &data.world.state);
+    auto example_targets = targets_of(example, lifted, data.world, regions);
     if (!example_targets || lifted.tokens.empty()) continue;
+    (*example_targets)[kJointHead] = joint.add(*example_targets);
     lifted_tokens.push_back(lifted.tokens);
     targets.push_back(*example_targets);
   }
@@ -160,7 +170,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   sizes.embedding = options_.embedding_size;
   sizes.gru = options_.gru_size;
   sizes.hidden = options_.hidden_size;
-  sizes.classes = {kNumLevels, kTemplates, regions.size(), regions.size()};
+  sizes.classes = {kNumLevels, kTemplates, regions.size(), regions.size(), joint.size()};
   sizes.keep_probability = options_.keep_probability;
   auto network = std::make_unique<LiftedNetwork<float>>(sizes);
   network->initialize(options_.init_stddev, options_.init_stddev, &random);
@@ -198,6 +208,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   }
   lexicon_ = std::move(lexicon);
   regions_ = std::move(regions);
+  joint_ = std::move(joint);
   vocabulary_ = std::move(vocabulary);
   max_length_ = max_length;
   training_layout_ = training_layout;
@@ -218,6 +229,9 @@ void LiftedGrounder::save(const std::filesystem::path& file) const {
   writer.u64(regions_.literals().size());
   for (const std::string& name : regions_.literals()) writer.str(name);
   writer.str(training_layout_);
+  writer.u64(joint_.structures().size());
+  for (const JointClasses::Structure& structure : joint_.structures())
+    for (const int target : structure) writer.u32(static_cast<std::uint32_t>(target + 1));
   nn::write_parameters(&writer, network_->parameters());
   write_model_file(file, kPluginName, kModelFormatVersion, writer.bytes());
 }
@@ -231,8 +245,9 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
     BinaryReader reader(payload);
     const int max_length = static_cast<int>(reader.u32());
     LiftedSizes sizes;
-    for (int* size : {&sizes.vocabulary, &sizes.embedding, &sizes.gru, &sizes.hidden,
-                      &sizes.classes[0], &sizes.classes[1], &sizes.classes[2], &sizes.classes[3]}) {
+    for (int* size :
+         {&sizes.vocabulary, &sizes.embedding, &sizes.gru, &sizes.hidden, &sizes.classes[0],
+          &sizes.classes[1], &sizes.classes[2], &sizes.classes[3], &sizes.classes[4]}) {
       const std::uint32_t value = reader.u32();
       if (value == 0 || value > (1u << 24)) fail("implausible layer size " + std::to_string(value));
       *size = static_cast<int>(value);
@@ -251,6 +266,27 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
     RegionClasses regions;
     for (std::uint64_t i = 0; i < literals; ++i) regions.add_literal(reader.str());
     std::string training_layout = reader.str();
+    const std::uint64_t structures = reader.u64();
+    if (structures > 4096) fail("implausible joint structure count " + std::to_string(structures));
+    if (structures != static_cast<std::uint64_t>(sizes.classes[kJointHead]))
+      fail("joint structure count " + std::to_string(structures) + " disagrees with the network");
+    // Each target is stored + 1 (kNoTarget = 0) and must name a class of its own head.
+    const std::array<int, kFactoredHeads> head_classes = {kNumLevels, kTemplates, regions.size(),
+                                                          regions.size()};
+    JointClasses joint;
+    for (std::uint64_t i = 0; i < structures; ++i) {
+      std::array<int, kHeads> targets{};
+      for (int head = 0; head < kFactoredHeads; ++head) {
+        const std::uint32_t stored = reader.u32();
+        if (stored > static_cast<std::uint32_t>(head_classes[head]))
+          fail("joint structure " + std::to_string(i) + " names class " +
+               std::to_string(stored - 1) + " of a head with " +
+               std::to_string(head_classes[head]));
+        targets[head] = static_cast<int>(stored) - 1;
+      }
+      if (joint.add(targets) != static_cast<int>(i))
+        fail("joint structure " + std::to_string(i) + " is listed twice");
+    }
     if (sizes.classes[0] != kNumLevels || sizes.classes[1] != kTemplates ||
         sizes.classes[2] != regions.size() || sizes.classes[3] != regions.size()) {
       fail("head sizes disagree with the levels, templates or regions");
@@ -269,6 +305,7 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
     if (!reader.at_end()) fail("unexpected bytes after the parameters");
     lexicon_ = std::move(lexicon);
     regions_ = std::move(regions);
+    joint_ = std::move(joint);
     vocabulary_ = std::move(vocabulary);
     max_length_ = max_length;
     training_layout_ = std::move(training_layout);

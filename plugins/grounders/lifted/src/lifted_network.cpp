@@ -9,7 +9,8 @@ namespace strata::lifted {
 
 namespace {
 
-constexpr const char* kHeadNames[kHeads] = {"level", "template", "agent_region", "block_region"};
+constexpr const char* kHeadNames[kHeads] = {"level", "template", "agent_region", "block_region",
+                                            "joint"};
 
 // Mean cross-entropy over the columns that have a target; d_logits is zero elsewhere.
 template <class Scalar>

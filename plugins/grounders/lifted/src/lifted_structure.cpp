@@ -26,6 +26,19 @@ int RegionClasses::class_of_room(int room, const LiftedText& text, const WorldMa
   return literal_class(map.rooms[room].name).value_or(kNoTarget);
 }
 
+int JointClasses::add(const std::array<int, kHeads>& targets) {
+  const Structure structure{targets[0], targets[1], targets[2], targets[3]};
+  if (const std::optional<int> known = find(structure)) return *known;
+  structures_.push_back(structure);
+  return size() - 1;
+}
+
+std::optional<int> JointClasses::find(const Structure& structure) const {
+  const auto found = std::find(structures_.begin(), structures_.end(), structure);
+  if (found == structures_.end()) return std::nullopt;
+  return static_cast<int>(found - structures_.begin());
+}
+
 std::string region_name(const std::string& lifted_region, const WorldMap& map) {
   if (lifted_region.rfind("roomIs", 0) == 0 && lifted_region.size() > 6) {
     std::string colour = lifted_region.substr(6);
@@ -89,7 +102,8 @@ std::optional<std::array<int, kHeads>> targets_of(const TrainingExample& example
   } catch (const GoalSyntaxError&) {
     return std::nullopt;
   }
-  std::array<int, kHeads> targets{static_cast<int>(example.level), kNoTarget, kNoTarget, kNoTarget};
+  std::array<int, kHeads> targets{static_cast<int>(example.level), kNoTarget, kNoTarget, kNoTarget,
+                                  kNoTarget};
   bool agent = false;
   bool block = false;
   const auto region_class = [&](const std::string& lifted_region) {

@@ -147,6 +147,25 @@ TEST(LiftedGrounder, AGoalThenAnotherKeepsTheBlockWhereItWasPut) {
   EXPECT_EQ(goals[1].label, "agentInRegion agent0 roomIsBlue blockInRegion block1 roomIsRed");
 }
 
+TEST(LiftedGrounder, TwoBlocksAreTwoGoalsAndTheLaterKeepsTheEarlier) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  // Coordinated in one sentence, and told one after the other: either way the run ends with
+  // both blocks in their rooms (one reading of the network has one block slot).
+  for (const char* text : {"bring the chair to the green room and the basket to the yellow room",
+                           "take the chair to the green room, then take the basket to the "
+                           "yellow room"}) {
+    const std::vector<GroundedGoal> goals = goals_of(best(text, four_rooms));
+    ASSERT_EQ(goals.size(), 2u) << text;
+    EXPECT_EQ(goals[0].label, "blockInRegion block0 roomIsGreen") << text;
+    EXPECT_EQ(goals[1].label, "blockInRegion block0 roomIsGreen blockInRegion block1 roomIsYellow")
+        << text;
+  }
+  // One block named twice is not two blocks: the later goal replaces the earlier.
+  const std::vector<GroundedGoal> moved_on = goals_of(
+      best("take the chair to the green room, then take the chair to the blue room", four_rooms));
+  EXPECT_EQ(moved_on.back().label, "blockInRegion block0 roomIsBlue");
+}
+
 TEST(LiftedGrounder, ARepeatedMoveIsOneGoalPerRepetition) {
   const std::vector<GroundedGoal> goals = goals_of(best("go east twice", world("four_rooms")));
   ASSERT_EQ(goals.size(), 2u);

@@ -1,4 +1,4 @@
-// The whole lifted-network loss (four heads, some targets missing) against central finite
+// The whole lifted-network loss (five heads, some targets missing) against central finite
 // differences in double precision.
 #include "strata_lifted/lifted_network.hpp"
 
@@ -15,7 +15,7 @@ TEST(LiftedNetwork, WholeLossGradientMatchesFiniteDifferences) {
   sizes.embedding = 4;
   sizes.gru = 5;
   sizes.hidden = 6;
-  sizes.classes = {3, 4, 5, 5};
+  sizes.classes = {3, 4, 5, 5, 4};
   LiftedNetwork<double> network(sizes);
   nn::Random init(3);
   network.initialize(0.5, 0.3, &init);
@@ -24,7 +24,8 @@ TEST(LiftedNetwork, WholeLossGradientMatchesFiniteDifferences) {
   // A move (no regions), an agent goal, a block goal, and an agent + block goal.
   const std::array<std::vector<int>, kHeads> targets = {
       std::vector<int>{0, 2, 1, 2}, std::vector<int>{0, 1, 2, 3},
-      std::vector<int>{kNoTarget, 4, kNoTarget, 0}, std::vector<int>{kNoTarget, kNoTarget, 3, 1}};
+      std::vector<int>{kNoTarget, 4, kNoTarget, 0}, std::vector<int>{kNoTarget, kNoTarget, 3, 1},
+      std::vector<int>{0, 1, 2, 3}};
   const int max_length = 3;
   const auto loss = [&]() {
     nn::Random dropout(17);
@@ -43,7 +44,7 @@ TEST(LiftedNetwork, WholeLossGradientMatchesFiniteDifferences) {
 TEST(LiftedNetwork, PredictionsAreDistributionsPerHead) {
   LiftedSizes sizes;
   sizes.vocabulary = 5;
-  sizes.classes = {3, 7, 9, 9};
+  sizes.classes = {3, 7, 9, 9, 12};
   LiftedNetwork<float> network(sizes);
   nn::Random init(1);
   network.initialize(0.5, 0.1, &init);

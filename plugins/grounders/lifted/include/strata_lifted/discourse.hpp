@@ -18,8 +18,15 @@ std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::siz
 /// Cheap test before clauses_of(): false when `text` (tokenised as `tokens`) surely is one clause.
 bool may_have_clauses(std::string_view text, const std::vector<std::string>& tokens);
 
+/// The parts of a clause coordinated by "and" ("put the box in the red room and the basket in
+/// the blue room"), each non-empty; one part when there is no "and" between words.
+std::vector<std::vector<std::string>> coordinated_parts(const std::vector<std::string>& tokens);
+
 /// How often a clause asks its action to be done: "twice" 2, "three times" 3, "4 steps" 4
 /// (digits arrive as words), else 1; at most `max_repeats`.
 int repeats_in(const std::vector<std::string>& tokens, int max_repeats);
+
+/// `tokens` without the repetitions repeats_in() reads ("go north twice" -> "go north").
+std::vector<std::string> without_repetitions(const std::vector<std::string>& tokens);
 
 }  // namespace strata::lifted

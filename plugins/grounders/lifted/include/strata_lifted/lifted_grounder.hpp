@@ -18,7 +18,7 @@
 namespace strata::lifted {
 
 inline constexpr const char* kPluginName = "lifted";
-inline constexpr std::uint32_t kModelFormatVersion = 2;  // 2: the training layout
+inline constexpr std::uint32_t kModelFormatVersion = 3;  // 2: the training layout; 3: joint head
 
 struct LiftedOptions {
   int embedding_size = 30;
@@ -31,7 +31,10 @@ struct LiftedOptions {
   double init_stddev = 0.3;
   std::uint64_t seed = 1;
   /// Synthetic "X then Y" commands added to training, as a fraction of the corpus.
-  double synthetic_fraction = 0.25;
+  double synthetic_fraction = 0.1;
+  /// A reading's probability mixes the joint head's (structures seen in training) with the
+  /// factored heads' (any structure of the world's grammar) in this proportion.
+  double joint_weight = 0.5;
 };
 
 /// One single-goal reading in a world: a level and either a move or an agent region and/or one
@@ -46,6 +49,18 @@ struct LiftedReading {
   /// A region came from the training world's literal classes (a route told without naming the
   /// room), not from a room the command names.
   bool literal = false;
+  /// Other blocks' goals this goal keeps: (block, region) put there by earlier goals of its
+  /// sequence, so a later goal does not undo them.
+  std::vector<std::pair<int, int>> kept;
+};
+
+/// What the regions of one column of the network's output mean in a world.
+struct RegionMasses {
+  std::vector<double> agent, block;  ///< per world region: rooms in map order, then doors
+  std::vector<char> agent_literal, block_literal;  ///< more of it came from a literal class
+  std::vector<int> meant_doors;  ///< where a door literal goes when literals do not transfer
+  std::vector<int> candidates;   ///< the blocks the command may mean
+  double block_share = 0.0;      ///< 1 / candidates
 };
 
 class LiftedGrounder : public Grounder {
@@ -80,12 +95,23 @@ class LiftedGrounder : public Grounder {
                                       const std::array<nn::Matrix<float>, kHeads>& p,
                                       const LiftedReading& whole, const GroundingWorld& world,
                                       bool literals) const;
+  RegionMasses region_masses(const LiftedText& lifted, const nn::Matrix<float>& agent_head,
+                             const nn::Matrix<float>& block_head, int column,
+                             const GroundingWorld& world, bool literals, int preferred_block) const;
+  /// The joint head's readings of column `column` mixed into the factored `scored` ones (whose
+  /// normaliser was `total`): each reading's probability becomes
+  /// (1 - joint_weight) factored + joint_weight joint; readings only the joint head names are
+  /// added.
+  void mix_joint(const LiftedText& lifted, const std::array<nn::Matrix<float>, kHeads>& p,
+                 int column, const GroundingWorld& world, bool literals, const RegionMasses& masses,
+                 double total, std::vector<LiftedReading>* scored) const;
   /// Why the command cannot be said in this world (an absent room or object), or empty.
   std::string refusal(const LiftedText& lifted, const WorldMap& map) const;
 
   LiftedOptions options_;
   Lexicon lexicon_;
   RegionClasses regions_;
+  JointClasses joint_;
   nn::Vocabulary vocabulary_;
   int max_length_ = 1;
   std::string training_layout_;  ///< layout_signature() of the training world

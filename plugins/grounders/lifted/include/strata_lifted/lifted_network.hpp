@@ -1,7 +1,9 @@
 #pragma once
-// The lifted grounder's network: embedding + dropout, GRU, ReLU hidden layer, then four heads
+// The lifted grounder's network: embedding + dropout, GRU, ReLU hidden layer, then five heads
 // over the lifted structure of a goal: level, template (a move, agent, block, agent + block),
-// the agent's region and the block's region (each a mention slot or a literal region).
+// the agent's region and the block's region (each a mention slot or a literal region), and the
+// whole structure as one class (the structures seen in training: it keeps what the factored
+// heads cannot, e.g. which slot goes with the agent when the block takes the other).
 
 #include <array>
 #include <vector>
@@ -13,8 +15,16 @@
 namespace strata::lifted {
 
 /// The heads, in output order.
-enum Head : int { kLevelHead = 0, kTemplateHead = 1, kAgentRegionHead = 2, kBlockRegionHead = 3 };
-inline constexpr int kHeads = 4;
+enum Head : int {
+  kLevelHead = 0,
+  kTemplateHead = 1,
+  kAgentRegionHead = 2,
+  kBlockRegionHead = 3,
+  kJointHead = 4
+};
+inline constexpr int kHeads = 5;
+/// The factored heads, whose targets make up a joint class.
+inline constexpr int kFactoredHeads = 4;
 
 /// "No target" for a head in a training example (e.g. the agent region of a block-only goal).
 inline constexpr int kNoTarget = -1;
@@ -24,7 +34,7 @@ struct LiftedSizes {
   int embedding = 30;
   int gru = 50;
   int hidden = 60;
-  std::array<int, kHeads> classes{3, 7, 1, 1};
+  std::array<int, kHeads> classes{3, 7, 1, 1, 1};
   double keep_probability = 0.5;
 };
 

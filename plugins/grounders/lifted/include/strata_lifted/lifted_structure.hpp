@@ -39,8 +39,23 @@ class RegionClasses {
   std::vector<std::string> literals_;
 };
 
-/// The network targets of one example said in `world`; nullopt when its goal has no lifted
-/// structure here (e.g. two blocks, or a region the world lacks).
+/// The joint head's classes: the lifted structures (level, template, agent region class, block
+/// region class; kNoTarget where a goal has none) that occur in training, in order of first use.
+class JointClasses {
+ public:
+  using Structure = std::array<int, kFactoredHeads>;
+  /// The class of the structure of `targets` (its factored heads), added when new.
+  int add(const std::array<int, kHeads>& targets);
+  std::optional<int> find(const Structure& structure) const;
+  int size() const { return static_cast<int>(structures_.size()); }
+  const std::vector<Structure>& structures() const { return structures_; }
+
+ private:
+  std::vector<Structure> structures_;
+};
+
+/// The network targets of one example said in `world` (the joint head's left kNoTarget); nullopt
+/// when its goal has no lifted structure here (e.g. two blocks, or a region the world lacks).
 std::optional<std::array<int, kHeads>> targets_of(const TrainingExample& example,
                                                   const LiftedText& text,
                                                   const GroundingWorld& world,
