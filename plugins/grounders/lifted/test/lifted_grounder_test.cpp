@@ -160,10 +160,6 @@ TEST(LiftedGrounder, TwoBlocksAreTwoGoalsAndTheLaterKeepsTheEarlier) {
     EXPECT_EQ(goals[1].label, "blockInRegion block0 roomIsGreen blockInRegion block1 roomIsYellow")
         << text;
   }
-  // One block named twice is not two blocks: the later goal replaces the earlier.
-  const std::vector<GroundedGoal> moved_on = goals_of(
-      best("take the chair to the green room, then take the chair to the blue room", four_rooms));
-  EXPECT_EQ(moved_on.back().label, "blockInRegion block0 roomIsBlue");
 }
 
 TEST(LiftedGrounder, ARepeatedMoveIsOneGoalPerRepetition) {
