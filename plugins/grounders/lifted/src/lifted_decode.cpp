@@ -460,14 +460,12 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
         tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens), world.map, lexicon_, known);
     if (tokens.empty()) return result;
     const bool literals = layout_signature(world) == training_layout_;
-    // Where the rooms are the training world's, what they hold is known to the network too.
-    const WorldState* holding = literals ? &world.state : nullptr;
     // The corpus's "N times" are routes to its own rooms; elsewhere the grounder repeats the
     // move itself, and the network reads the move alone.
     const auto readable = [literals](const std::vector<std::string>& words) {
       return literals ? words : without_repetitions(words);
     };
-    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, holding);
+    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_);
     result.refusal = refusal(lifted, world.map);
     if (result.refused()) return result;
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
@@ -483,7 +481,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     std::vector<std::vector<int>> ids = {vocabulary_.ids(lifted.tokens)};
     for (std::vector<std::string>& clause : clauses) {
       clause = corrected(clause, world.map, lexicon_, known);
-      clause_lifted.push_back(lift(readable(clause), world.map, lexicon_, holding));
+      clause_lifted.push_back(lift(readable(clause), world.map, lexicon_));
       ids.push_back(vocabulary_.ids(clause_lifted.back().tokens));
       if (ids.back().empty()) {  // nothing left to read ("the red robot"): no sequence
         clauses.clear();

@@ -146,10 +146,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   std::vector<std::array<int, kHeads>> targets;
   JointClasses joint;
   for (const TrainingExample& example : examples) {
-    // What the training world's rooms hold is part of its commands' meaning (nobody sends the
-    // robot to the room it is in); grounding says it only where the rooms are these rooms.
-    const LiftedText lifted =
-        lift(tokens_of(example.text), data.world.map, lexicon, &data.world.state);
+    const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon);
     auto example_targets = targets_of(example, lifted, data.world, regions);
     if (!example_targets || lifted.tokens.empty()) continue;
     (*example_targets)[kJointHead] = joint.add(*example_targets);

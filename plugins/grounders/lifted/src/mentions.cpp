@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cctype>
 
-#include "strata_lifted/lifted_structure.hpp"
-
 namespace strata::lifted {
 namespace {
 
@@ -259,15 +257,9 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
   return rooms;
 }
 
-LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, const Lexicon& lexicon,
-                const WorldState* state) {
+LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
+                const Lexicon& lexicon) {
   LiftedText lifted;
-  // The rooms holding the robot and the blocks (-1: none, or a wall cell).
-  const int robot_room = state != nullptr ? room_at(map, state->agent.x, state->agent.y) : -1;
-  std::vector<int> block_rooms;
-  if (state != nullptr)
-    for (const BlockState& block : state->blocks)
-      block_rooms.push_back(room_at(map, block.x, block.y));
   // Each token's word class, looked up once.
   std::vector<char> noun(tokens.size());
   for (std::size_t i = 0; i < tokens.size(); ++i)
@@ -298,9 +290,6 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, con
         slot = static_cast<int>(lifted.slot_rooms.size()) - 1;
       }
       lifted.tokens.push_back("<r" + std::to_string(std::min(slot, kMaxSlots - 1) + 1) + ">");
-      if (rooms[0] == robot_room) lifted.tokens.push_back("<here>");
-      if (std::find(block_rooms.begin(), block_rooms.end(), rooms[0]) != block_rooms.end())
-        lifted.tokens.push_back("<objhere>");
       continue;
     }
     if (noun[i] != 0) {

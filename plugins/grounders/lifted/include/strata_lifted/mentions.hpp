@@ -59,11 +59,9 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
                                    const Lexicon& lexicon,
                                    const std::function<bool(const std::string&)>& known);
 
-/// Finds the mentions of `tokens` in `map` and lifts them. With a `state`, a room placeholder
-/// is followed by what the room holds: "<here>" (the robot), "<objhere>" (a block). The network
-/// learns these from one start state, so they mean something only in the training world.
-LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, const Lexicon& lexicon,
-                const WorldState* state = nullptr);
+/// Finds the mentions of `tokens` in `map` and lifts them.
+LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
+                const Lexicon& lexicon);
 
 /// The rooms a colour word names in `map` (its colour or one of its also_called words).
 std::vector<int> rooms_named(const std::string& colour, const WorldMap& map);
