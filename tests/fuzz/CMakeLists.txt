@@ -139,6 +139,7 @@ if(TARGET strata_idl)
   get_target_property(strata_fuzz_idl_include_dirs strata_idl INTERFACE_INCLUDE_DIRECTORIES)
   add_executable(fuzz_dds_payload fuzz_dds_payload.cpp ${strata_dds_dir}/src/messages.cpp
                  ${strata_dds_dir}/src/event_format.cpp ${strata_dds_dir}/src/accepted_ids.cpp
+                 ${strata_dds_dir}/src/client_events.cpp
                  ${strata_fuzz_idl_sources})
   add_dependencies(fuzz_dds_payload strata_idl_generate)
   target_include_directories(fuzz_dds_payload PRIVATE ${strata_dds_dir}/include

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "strata_dds/accepted_ids.hpp"
+#include "strata_dds/client_events.hpp"
 #include "strata_dds/event_format.hpp"
 #include "strata_dds/messages.hpp"
 
@@ -65,22 +66,20 @@ void use_sample(const std::size_t type, const void* data) {
     }
     case 2: {
       const auto* sample = static_cast<const strata_msgs_msg_dds__CommandStatus_*>(data);
-      ClientEvent event;
-      event.id = sample->id == nullptr ? "" : sample->id;
-      event.status =
-          strata::dds::status_from_code(sample->status).value_or(strata::CommandStatus::kFailed);
-      event.message = sample->message == nullptr ? "" : sample->message;
-      print_event(event);
+      print_event(strata::dds::status_event(*sample));
       break;
     }
     case 3: {
+      // As a client shows it: the statuses it lists (put in order, repeats dropped), then it.
       const auto* sample = static_cast<const strata_msgs_msg_dds__CommandResult_*>(data);
-      ClientEvent event;
-      event.kind = ClientEvent::Kind::kResult;
-      event.result = strata::dds::result_from_sample(*sample);
-      event.id = event.result.id;
-      event.status = event.result.status;
-      print_event(event);
+      const ClientEvent event = strata::dds::result_event(*sample);
+      strata::dds::StatusLedger ledger;
+      std::size_t results = 0;
+      for (const ClientEvent& shown : ledger.admit(event)) {
+        print_event(shown);
+        if (shown.kind == ClientEvent::Kind::kResult) ++results;
+      }
+      if (results != 1) __builtin_trap();  // a fresh ledger shows every result once
       break;
     }
     default: {
@@ -126,6 +125,7 @@ void write_seeds(const std::string& directory) {
   status.status = 3;
   status.status_name = const_cast<char*>("planning");
   status.message = const_cast<char*>("L2 blockInRegion block0 roomIsBlue");
+  status.sequence_number = 2;
   write_seed(directory, "status", 2, &status);
 
   strata::CommandResult result;
@@ -137,7 +137,11 @@ void write_seeds(const std::string& directory) {
   result.alternatives = {{"L1", "blockInRegion block0 door0", 0.1}};
   result.goals = {{"L2", "blockInRegion block0 roomIsBlue", "blockInRegion block0 room2", true, "",
                    "", 13, 0.2}};
-  const strata::dds::ResultSample result_sample(result);
+  const std::vector<strata::dds::SentStatus> statuses{
+      {0, strata::CommandStatus::kReceived, "strata-send", {}},
+      {1, strata::CommandStatus::kGrounded, "blockInRegion block0 room2", {}},
+      {2, strata::CommandStatus::kSucceeded, "", {}}};
+  const strata::dds::ResultSample result_sample(result, statuses);
   write_seed(directory, "result", 3, result_sample.get());
 
   const auto pose = strata::dds::pose_sample({1.5, 2.5, 0.3}, "map");

@@ -14,6 +14,7 @@ add_library(strata_dds_client STATIC
   src/accepted_ids.cpp
   src/bridge_client.cpp
   src/bridge_params.cpp
+  src/client_events.cpp
   src/client_flags.cpp
   src/event_format.cpp
   src/cyclone_config.cpp

@@ -94,22 +94,27 @@ int run_send(const std::vector<std::string>& args) {
   CommandResult result;
   bool answered = false;
   if (arguments.has("--ros")) {
-    // No id to match on: the first result for this text (final, with --wait) is ours.
+    // No id to match on: the first result for this text (final, with --wait) is ours; it lists
+    // the command's statuses before it, so they are shown too.
     client.send_text(text);
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     std::string id;
+    dds::StatusLedger ledger;
     while (!answered && std::chrono::steady_clock::now() < deadline) {
-      for (const dds::ClientEvent& event : client.receive(std::chrono::milliseconds(100))) {
-        if (event.kind == dds::ClientEvent::Kind::kResult && id.empty() &&
-            event.result.text == text) {
-          id = event.id;
+      for (const dds::ClientEvent& heard : client.receive(std::chrono::milliseconds(100))) {
+        if (heard.kind == dds::ClientEvent::Kind::kResult && id.empty() &&
+            heard.result.text == text) {
+          id = heard.id;
         }
-        if (id.empty() || event.id != id) continue;
-        print(event);
-        if (event.kind == dds::ClientEvent::Kind::kResult &&
-            (!wait || dds::is_terminal(event.result.status))) {
-          result = event.result;
-          answered = true;
+        if (id.empty() || heard.id != id || answered) continue;
+        for (const dds::ClientEvent& event : ledger.admit(heard)) {
+          print(event);
+          if (event.kind == dds::ClientEvent::Kind::kResult &&
+              (!wait || dds::is_terminal(event.result.status))) {
+            result = event.result;
+            answered = true;
+            break;
+          }
         }
       }
     }

@@ -16,10 +16,6 @@ constexpr std::size_t kTakeBatch = 64;
 /// The server's limit on request ids.
 constexpr std::size_t kMaxRequestIdBytes = 256;
 
-double seconds_of(const builtin_interfaces_msg_dds__Time_& stamp) {
-  return static_cast<double>(stamp.sec) + 1e-9 * static_cast<double>(stamp.nanosec);
-}
-
 }  // namespace
 
 BridgeClient::BridgeClient(ClientOptions options)
@@ -117,14 +113,16 @@ void BridgeClient::send_text(const std::string& text) {
 }
 
 std::vector<ClientEvent> BridgeClient::receive(const std::chrono::milliseconds timeout) {
+  // Results first: a result lists its command's statuses up to it, so a status taken in the
+  // same batch is either listed there already or came after it.
   std::vector<ClientEvent> events;
-  take_statuses(&events);
   take_results(&events);
+  take_statuses(&events);
   if (pose_reader_ != 0) take_poses(&events);
   if (!events.empty()) return events;
   dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(std::max<std::int64_t>(0, timeout.count())));
-  take_statuses(&events);
   take_results(&events);
+  take_statuses(&events);
   if (pose_reader_ != 0) take_poses(&events);
   return events;
 }
@@ -137,15 +135,8 @@ void BridgeClient::take_results(std::vector<ClientEvent>* events) {
     if (count <= 0) return;
     for (dds_return_t i = 0; i < count; ++i) {
       if (!infos[i].valid_data) continue;
-      const auto* sample = static_cast<const strata_msgs_msg_dds__CommandResult_*>(samples[i]);
-      ClientEvent event;
-      event.kind = ClientEvent::Kind::kResult;
-      event.result = result_from_sample(*sample);
-      event.id = event.result.id;
-      event.status = event.result.status;
-      event.message = event.result.message;
-      event.stamp_s = seconds_of(sample->stamp);
-      events->push_back(std::move(event));
+      events->push_back(
+          result_event(*static_cast<const strata_msgs_msg_dds__CommandResult_*>(samples[i])));
     }
     dds_return_loan(result_reader_, samples, count);
   }
@@ -159,14 +150,8 @@ void BridgeClient::take_statuses(std::vector<ClientEvent>* events) {
     if (count <= 0) return;
     for (dds_return_t i = 0; i < count; ++i) {
       if (!infos[i].valid_data) continue;
-      const auto* sample = static_cast<const strata_msgs_msg_dds__CommandStatus_*>(samples[i]);
-      ClientEvent event;
-      event.kind = ClientEvent::Kind::kStatus;
-      event.id = sample->id == nullptr ? "" : sample->id;
-      event.status = status_from_code(sample->status).value_or(CommandStatus::kFailed);
-      event.message = sample->message == nullptr ? "" : sample->message;
-      event.stamp_s = seconds_of(sample->stamp);
-      events->push_back(std::move(event));
+      events->push_back(
+          status_event(*static_cast<const strata_msgs_msg_dds__CommandStatus_*>(samples[i])));
     }
     dds_return_loan(status_reader_, samples, count);
   }
@@ -184,7 +169,8 @@ void BridgeClient::take_poses(std::vector<ClientEvent>* events) {
       ClientEvent event;
       event.kind = ClientEvent::Kind::kPose;
       event.pose = pose_from_sample(*sample);
-      event.stamp_s = seconds_of(sample->header.stamp);
+      event.stamp_s = static_cast<double>(sample->header.stamp.sec) +
+                      1e-9 * static_cast<double>(sample->header.stamp.nanosec);
       events->push_back(std::move(event));
     }
     dds_return_loan(pose_reader_, samples, count);
@@ -202,6 +188,7 @@ CallOutcome BridgeClient::call(const CommandRequest& request, const bool until_f
   const auto start = std::chrono::steady_clock::now();
   const auto deadline = start + timeout;
   auto last_heard = start;
+  StatusLedger ledger;
   // Liveliness: the server's participant lease is a few seconds; when it runs out Cyclone
   // unmatches its endpoints, and waiting longer cannot bring an answer from that server.
   const bool was_matched = server_matched();
@@ -219,15 +206,19 @@ CallOutcome BridgeClient::call(const CommandRequest& request, const bool until_f
     const auto wait =
         std::min(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now),
                  options_.resend_after);
-    for (const ClientEvent& event : receive(std::max(wait, std::chrono::milliseconds(1)))) {
-      if (event.kind == ClientEvent::Kind::kPose || event.id != request.id) continue;
-      last_heard = std::chrono::steady_clock::now();
-      if (on_event) on_event(event);
-      if (event.kind == ClientEvent::Kind::kResult &&
-          (!until_final || is_terminal(event.result.status))) {
-        outcome.answered = true;
-        outcome.result = event.result;
-        return outcome;
+    for (const ClientEvent& heard : receive(std::max(wait, std::chrono::milliseconds(1)))) {
+      if (heard.kind == ClientEvent::Kind::kPose || heard.id != request.id) continue;
+      // A status held back behind a gap is not "heard": after resend_after the request goes
+      // again, and the server's answer (its last result) lists the statuses missed.
+      for (const ClientEvent& event : ledger.admit(heard)) {
+        last_heard = std::chrono::steady_clock::now();
+        if (on_event) on_event(event);
+        if (event.kind == ClientEvent::Kind::kResult &&
+            (!until_final || is_terminal(event.result.status))) {
+          outcome.answered = true;
+          outcome.result = event.result;
+          return outcome;
+        }
       }
     }
     if (std::chrono::steady_clock::now() - last_heard >= options_.resend_after) {

@@ -23,6 +23,9 @@ constexpr int kReaderMaxSamples = 256;
 /// stops reading (its history full, never acknowledging) cannot stall the answers to everybody
 /// else; a client that misses one asks again and is answered from memory.
 constexpr int kAnswerHistoryDepth = 1024;
+/// Statuses of one command its results list (a command has a few: received, grounded, then a
+/// planning and an executing per goal and its final one).
+constexpr std::size_t kMaxListedStatuses = 64;
 
 void warn(const std::string& message) {
   std::cerr << "[dds] " << message << "\n";
@@ -288,12 +291,10 @@ void DdsBridge::admit(CommandRequest request, std::vector<CommandRequest>* incom
 void DdsBridge::refuse(CommandRequest request, const std::string& message,
                        std::vector<CommandRequest>* incoming) {
   {
-    // Resends of the same refused request are answered from memory, not refused again.
+    // Resends of the same refused request are answered from memory (the rejection the server
+    // publishes for it), not refused again.
     const std::lock_guard<std::mutex> lock(mutex_);
-    Answered& answer = remember(request.id);
-    answer.fingerprint = request_fingerprint(request);
-    answer.status = CommandStatus::kRejected;
-    answer.status_message = message;
+    remember(request.id).fingerprint = request_fingerprint(request);
   }
   request.refusal = message;
   incoming->push_back(std::move(request));
@@ -301,18 +302,19 @@ void DdsBridge::refuse(CommandRequest request, const std::string& message,
 
 void DdsBridge::refuse_reused_id(const CommandRequest& request, const std::string& message) {
   warn("refused " + request.id + " from " + request.client + ": " + message);
-  write_status(request.id, CommandStatus::kRejected, message);
+  // The only status of this answer (the id's own statuses belong to the other command).
+  const std::vector<SentStatus> statuses{{0, CommandStatus::kRejected, message, now_stamp()}};
+  write_status(request.id, statuses.front());
   CommandResult result;
   result.id = request.id;
   result.text = request.text.size() > 64 ? request.text.substr(0, 64) + "..." : request.text;
   result.status = CommandStatus::kRejected;
   result.message = message;
-  write_result(result);
+  write_result(result, statuses);
 }
 
 bool DdsBridge::repeat_answer(const CommandRequest& request, const std::uint64_t fingerprint) {
-  CommandStatus status = CommandStatus::kReceived;
-  std::string message;
+  std::vector<SentStatus> statuses;
   std::unique_ptr<CommandResult> result;
   std::string used_for;
   {
@@ -322,8 +324,7 @@ bool DdsBridge::repeat_answer(const CommandRequest& request, const std::uint64_t
     if (known->second.fingerprint && *known->second.fingerprint != fingerprint) {
       used_for = known->second.result ? known->second.result->text : std::string("another command");
     } else {
-      status = known->second.status;
-      message = known->second.status_message;
+      statuses = known->second.statuses;
       if (known->second.result) result = std::make_unique<CommandResult>(*known->second.result);
     }
   }
@@ -333,9 +334,10 @@ bool DdsBridge::repeat_answer(const CommandRequest& request, const std::uint64_t
                                   "id; the same id and text again repeats the first answer)");
     return true;
   }
-  // A resend (the client heard nothing yet, or asks again): say again what was last said.
-  write_status(request.id, status, message);
-  if (result) write_result(*result);
+  // A resend (the client heard nothing yet, missed a status, or asks again): say again what was
+  // last said; the result lists every status so far.
+  if (!statuses.empty()) write_status(request.id, statuses.back());
+  if (result) write_result(*result, statuses);
   return true;
 }
 
@@ -358,39 +360,38 @@ std::string DdsBridge::generated_id() {
 void DdsBridge::publish_status(const std::string& id, const CommandStatus status,
                                const std::string& message) {
   if (participant_ == nullptr) return;
+  SentStatus sent{0, status, message, now_stamp()};
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     Answered& answer = remember(id);
-    answer.status = status;
-    answer.status_message = message;
+    sent.sequence = answer.next_sequence++;
+    answer.statuses.push_back(sent);
+    if (answer.statuses.size() > kMaxListedStatuses) answer.statuses.erase(answer.statuses.begin());
   }
-  write_status(id, status, message);
+  write_status(id, sent);
 }
 
 void DdsBridge::publish_result(const CommandResult& result) {
   if (participant_ == nullptr) return;
+  std::vector<SentStatus> statuses;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    remember(result.id).result = std::make_unique<CommandResult>(result);
+    Answered& answer = remember(result.id);
+    answer.result = std::make_unique<CommandResult>(result);
+    statuses = answer.statuses;
   }
-  write_result(result);
+  write_result(result, statuses);
 }
 
-void DdsBridge::write_status(const std::string& id, const CommandStatus status,
-                             const std::string& message) {
-  const std::string name = status_name(status);
-  strata_msgs_msg_dds__CommandStatus_ sample{};
-  sample.stamp = now_stamp();
-  sample.id = const_cast<char*>(id.c_str());
-  sample.status = static_cast<std::uint8_t>(status);
-  sample.status_name = const_cast<char*>(name.c_str());
-  sample.message = const_cast<char*>(message.c_str());
+void DdsBridge::write_status(const std::string& id, const SentStatus& status) {
+  const std::string name = status_name(status.status);
+  const strata_msgs_msg_dds__CommandStatus_ sample = status_sample(id, status, name);
   const dds_return_t written = dds_write(status_writer_, &sample);
   if (written < 0) warn("publishing status of " + id + " failed: " + dds_strretcode(written));
 }
 
-void DdsBridge::write_result(const CommandResult& result) {
-  const ResultSample sample(result);
+void DdsBridge::write_result(const CommandResult& result, const std::vector<SentStatus>& statuses) {
+  const ResultSample sample(result, statuses);
   const dds_return_t written = dds_write(result_writer_, sample.get());
   if (written < 0)
     warn("publishing result of " + result.id + " failed: " + dds_strretcode(written));

@@ -73,6 +73,7 @@ std::string event_json(const ClientEvent& event) {
       json["id"] = event.id;
       json["status"] = status_name(event.status);
       json["message"] = event.message;
+      json["sequence"] = event.sequence;
       break;
     case ClientEvent::Kind::kResult: {
       const CommandResult& result = event.result;

@@ -134,7 +134,25 @@ CommandResult result_from_sample(const strata_msgs_msg_dds__CommandResult_& samp
   return result;
 }
 
-ResultSample::ResultSample(const CommandResult& result) : status_name_(status_name(result.status)) {
+strata_msgs_msg_dds__CommandStatus_ status_sample(const std::string& id, const SentStatus& status,
+                                                  const std::string& name) {
+  strata_msgs_msg_dds__CommandStatus_ sample{};
+  sample.stamp = status.stamp;
+  sample.id = mutable_text(id);
+  sample.status = static_cast<std::uint8_t>(status.status);
+  sample.status_name = mutable_text(name);
+  sample.message = mutable_text(status.message);
+  sample.sequence_number = status.sequence;
+  return sample;
+}
+
+ResultSample::ResultSample(const CommandResult& result, const std::vector<SentStatus>& statuses)
+    : status_name_(status_name(result.status)) {
+  status_names_.reserve(statuses.size());
+  for (const SentStatus& status : statuses) {
+    status_names_.push_back(status_name(status.status));
+    statuses_.push_back(status_sample(result.id, status, status_names_.back()));
+  }
   for (const CommandAlternative& alternative : result.alternatives) {
     strata_msgs_msg_dds__CommandAlternative_ entry{};
     entry.level = mutable_text(alternative.level);
@@ -176,6 +194,10 @@ ResultSample::ResultSample(const CommandResult& result) : status_name_(status_na
   sample_.goals._length = static_cast<std::uint32_t>(goals_.size());
   sample_.goals._maximum = static_cast<std::uint32_t>(goals_.size());
   sample_.goals._release = false;
+  sample_.statuses._buffer = statuses_.empty() ? nullptr : statuses_.data();
+  sample_.statuses._length = static_cast<std::uint32_t>(statuses_.size());
+  sample_.statuses._maximum = static_cast<std::uint32_t>(statuses_.size());
+  sample_.statuses._release = false;
 }
 
 geometry_msgs_msg_dds__PoseStamped_ pose_sample(const BodyPose& pose, const char* frame_id) {

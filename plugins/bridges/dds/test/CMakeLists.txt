@@ -12,7 +12,7 @@ target_compile_definitions(strata_dds_test_support PRIVATE
   STRATA_DDS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   STRATA_DDS_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-strata_add_test(dds_bridge_unit_test SOURCES bridge_unit_test.cpp LINK strata_dds_client TIMEOUT 60
+strata_add_test(dds_bridge_unit_test SOURCES bridge_unit_test.cpp status_ledger_test.cpp LINK strata_dds_client TIMEOUT 60
   LABELS dds)
 strata_add_test(dds_bridge_process_test SOURCES bridge_process_test.cpp
   LINK strata_dds_client strata_dds_test_support
@@ -49,3 +49,8 @@ strata_add_test(dds_fault_test SOURCES fault_test.cpp LINK strata_dds_client str
 if(STRATA_SANITIZE OR CMAKE_CXX_FLAGS MATCHES "sanitize")
   target_compile_definitions(dds_fault_test PRIVATE STRATA_FAULTS_SANITIZED=1)
 endif()
+
+# The DDS first-status race: clients that missed a command's first statuses still show them.
+strata_add_test(dds_missed_status_test SOURCES missed_status_test.cpp
+  LINK strata_dds_client strata_dds_test_support nlohmann_json::nlohmann_json
+  PLUGINS dds grid amdp brtdp strata_cli strata_dds_commands TIMEOUT 300 LABELS dds)

@@ -19,11 +19,23 @@ TEST(CClient, DrivesAGoalToSuccessOverLoopback) {
   ASSERT_TRUE(exit_status.has_value()) << client.stdout_text();
   EXPECT_EQ(*exit_status, 0) << client.stdout_text() << client.stderr_text();
   const std::string out = client.stdout_text();
-  EXPECT_NE(out.find("status received"), std::string::npos) << out;
-  EXPECT_NE(out.find("result grounded level=L2 grounded=L2 blockInRegion block0 room1"),
-            std::string::npos)
-      << out;
-  EXPECT_NE(out.find("result succeeded"), std::string::npos) << out;
+  // Every status once and in order, each before its result (the client takes those its reader
+  // missed from the result's list).
+  const std::size_t received = out.find("status received");
+  const std::size_t grounded = out.find("status grounded");
+  const std::size_t grounding =
+      out.find("result grounded level=L2 grounded=L2 blockInRegion block0 room1");
+  const std::size_t planning = out.find("status planning");
+  const std::size_t succeeded = out.find("status succeeded");
+  const std::size_t final_result = out.find("result succeeded");
+  ASSERT_NE(received, std::string::npos) << out;
+  EXPECT_LT(received, grounded) << out;
+  EXPECT_LT(grounded, grounding) << out;
+  EXPECT_LT(grounded, planning) << out;
+  EXPECT_LT(planning, succeeded) << out;
+  EXPECT_LT(succeeded, final_result) << out;
+  EXPECT_NE(final_result, std::string::npos) << out;
+  EXPECT_EQ(out.find("status received", received + 1), std::string::npos) << out;
 }
 
 }  // namespace

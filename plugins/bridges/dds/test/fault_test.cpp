@@ -108,13 +108,11 @@ TEST_F(FaultTest, Item11AKilledServerIsNoticedAndARestartDoesNotRunTheCommandAga
 TEST_F(FaultTest, AKilledClientLosesNothingForTheOthers) {
   auto server = serve("bridge_goals.yaml", 162);
   ChildProcess doomed({strata_cli(), "send", kReachGoal, "--goal", "--wait", "--domain", "162"});
-  // A loaded machine may finish the command before the kill (and a client can miss the first
-  // status when the server's writer matches its reader a moment after it sent): either way
-  // the command was taken, and what follows must still lose nothing.
-  if (!doomed.wait_for_stdout("received", 30s)) {
-    ASSERT_EQ(doomed.wait_for_exit(10s).value_or(-1), 0)
-        << doomed.stdout_text() << doomed.stderr_text();
-  }
+  // "received" is shown even when the client's status reader missed it (the grounding result
+  // lists it). A loaded machine may finish the command before the kill: either way the command
+  // was taken, and what follows must still lose nothing.
+  ASSERT_TRUE(doomed.wait_for_stdout("received", 30s))
+      << doomed.stdout_text() << doomed.stderr_text();
   doomed.kill_now();
   auto bridge = client(162);
   for (int i = 0; i < 20; ++i) {

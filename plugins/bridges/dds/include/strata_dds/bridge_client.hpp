@@ -10,26 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "strata/body.hpp"
 #include "strata/bridge.hpp"
+#include "strata_dds/client_events.hpp"
 #include "strata_dds/participant.hpp"
 
 namespace strata::dds {
-
-/// One thing a client heard.
-struct ClientEvent {
-  enum class Kind { kStatus, kResult, kPose };
-  Kind kind = Kind::kStatus;
-  std::string id;  ///< command id (status and result)
-  CommandStatus status = CommandStatus::kReceived;
-  std::string message;   ///< status message
-  CommandResult result;  ///< kResult
-  BodyPose pose;         ///< kPose
-  double stamp_s = 0.0;  ///< the sender's wall-clock time
-  /// The robot's namespace, set by clients that listen to several ("/" = the root one);
-  /// printed only when set.
-  std::string robot;
-};
 
 struct ClientOptions {
   NetworkOptions network;
@@ -76,7 +61,9 @@ class BridgeClient {
   /// Waits up to `timeout` for events and returns those that arrived (maybe none).
   std::vector<ClientEvent> receive(std::chrono::milliseconds timeout);
   /// Sends `request` (it needs an id) and waits for its result: the first one, or with
-  /// `until_final` the one with a final status. Every event about it goes to `on_event`.
+  /// `until_final` the one with a final status. Every event about it goes to `on_event`, once
+  /// and in order: each status of the command (those this client's reader missed are taken
+  /// from the result, which lists them), each before the result that follows it.
   /// Gives up early when the server it was talking to goes away (CallOutcome::server_lost).
   /// Throws std::invalid_argument for an id no server accepts (empty is fine: the server
   /// picks one, but then the answer cannot be matched).

@@ -17,6 +17,7 @@
 #include "strata/velocity_commands.hpp"
 #include "strata_dds/accepted_ids.hpp"
 #include "strata_dds/bridge_params.hpp"
+#include "strata_dds/messages.hpp"
 #include "strata_dds/participant.hpp"
 
 namespace strata::dds {
@@ -40,11 +41,12 @@ class DdsBridge final : public Bridge, public ForwardsBaseVelocity {
   void forward_base_velocity() override;
 
  private:
-  /// What was last said about a request id, so a client's resend gets it again.
+  /// What was said about a request id, so a client's resend gets it again and every result
+  /// lists the command's statuses (for a client whose status reader missed some).
   struct Answered {
-    CommandStatus status = CommandStatus::kReceived;
-    std::string status_message;
-    std::unique_ptr<CommandResult> result;
+    std::vector<SentStatus> statuses;  ///< in order; the last kMaxListedStatuses of them
+    std::uint32_t next_sequence = 0;
+    std::unique_ptr<CommandResult> result;     ///< the last one
     std::optional<std::uint64_t> fingerprint;  ///< of the request, once admitted
   };
 
@@ -66,8 +68,8 @@ class DdsBridge final : public Bridge, public ForwardsBaseVelocity {
   void announce_server();
   /// "strata serve (pid 123 on host, namespace '/robot1', DDS domain 0)".
   std::string server_description() const;
-  void write_status(const std::string& id, CommandStatus status, const std::string& message);
-  void write_result(const CommandResult& result);
+  void write_status(const std::string& id, const SentStatus& status);
+  void write_result(const CommandResult& result, const std::vector<SentStatus>& statuses);
   Answered& remember(const std::string& id);
   std::string generated_id();
   void create_cmd_vel_writer();

@@ -3,6 +3,7 @@
 /// Conversions between Strata's bridge values and the IDL-generated DDS samples, and the
 /// checks every incoming command text passes before anything else reads it.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,11 +34,23 @@ builtin_interfaces_msg_dds__Time_ now_stamp();
 CommandRequest request_from_sample(const strata_msgs_msg_dds__CommandRequest_& sample);
 CommandResult result_from_sample(const strata_msgs_msg_dds__CommandResult_& sample);
 
-/// A sample that points into a CommandResult (and owns the alternatives array); valid while
-/// both live, which is long enough for dds_write.
+/// One status of a command as the server sent it, kept for the results that list them.
+struct SentStatus {
+  std::uint32_t sequence = 0;  ///< its place in the command's statuses (0 = the first)
+  CommandStatus status = CommandStatus::kReceived;
+  std::string message;
+  builtin_interfaces_msg_dds__Time_ stamp{};
+};
+
+/// A status sample of command `id` pointing into `status` and `name` (its status name).
+strata_msgs_msg_dds__CommandStatus_ status_sample(const std::string& id, const SentStatus& status,
+                                                  const std::string& name);
+
+/// A sample that points into a CommandResult and the command's statuses (and owns the arrays);
+/// valid while all three live, which is long enough for dds_write.
 class ResultSample {
  public:
-  explicit ResultSample(const CommandResult& result);
+  explicit ResultSample(const CommandResult& result, const std::vector<SentStatus>& statuses = {});
   ResultSample(const ResultSample&) = delete;
   ResultSample& operator=(const ResultSample&) = delete;
   const strata_msgs_msg_dds__CommandResult_* get() const { return &sample_; }
@@ -45,6 +58,8 @@ class ResultSample {
  private:
   std::vector<strata_msgs_msg_dds__CommandAlternative_> alternatives_;
   std::vector<strata_msgs_msg_dds__CommandGoalResult_> goals_;
+  std::vector<std::string> status_names_;  ///< of statuses_ (reserved: never reallocated)
+  std::vector<strata_msgs_msg_dds__CommandStatus_> statuses_;
   std::string status_name_;
   strata_msgs_msg_dds__CommandResult_ sample_{};
 };

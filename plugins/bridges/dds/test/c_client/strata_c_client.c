@@ -3,7 +3,13 @@
  *
  * usage: strata_c_client DOMAIN GOAL    (network configuration from CYCLONEDDS_URI)
  * Sends GOAL as a formal-goal CommandRequest, prints every status and result about it, and exits
- * 0 when the final result is "succeeded", 1 when it is another final status, 3 on timeout. */
+ * 0 when the final result is "succeeded", 1 when it is another final status, 3 on timeout.
+ *
+ * Every status is printed once and in order: statuses carry their place in the command's list
+ * (`sequence_number`), and each result lists the command's statuses so far. A status reader can
+ * miss a command's first statuses (DDS matches the server's status writer with this reader on
+ * its own, maybe only after the request arrived), so a status past a gap waits for the next
+ * result. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -81,31 +87,43 @@ int main(int argc, char** argv) {
   void* samples[MAX_SAMPLES];
   dds_sample_info_t infos[MAX_SAMPLES];
   int heard = 0;
+  uint32_t next_status = 0;     /* statuses before this one are printed */
+  int results_printed[8] = {0}; /* by status code: a resend's answer repeats a result */
   for (int tick = 0; tick < 600; ++tick) { /* 600 x 100 ms */
     /* The server answers a repeated id with what it last said, so resending until heard is safe. */
     if (!heard && tick % 5 == 0) dds_write(writer, &request);
     dds_sleepfor(DDS_MSECS(100));
-    memset(samples, 0, sizeof samples);
-    dds_return_t count = dds_take(statuses, samples, infos, MAX_SAMPLES, MAX_SAMPLES);
-    for (dds_return_t i = 0; i < count; ++i) {
-      const strata_msgs_msg_dds__CommandStatus_* status = samples[i];
-      if (!infos[i].valid_data || strcmp(status->id, request.id) != 0) continue;
-      heard = 1;
-      printf("status %s %s\n", status->status_name, status->message);
-    }
-    if (count > 0) dds_return_loan(statuses, samples, count);
-    memset(samples, 0, sizeof samples);
-    count = dds_take(results, samples, infos, MAX_SAMPLES, MAX_SAMPLES);
+    /* Results first: a result lists the statuses before it, later ones follow it. */
     int finished = -1;
+    memset(samples, 0, sizeof samples);
+    dds_return_t count = dds_take(results, samples, infos, MAX_SAMPLES, MAX_SAMPLES);
     for (dds_return_t i = 0; i < count; ++i) {
       const strata_msgs_msg_dds__CommandResult_* result = samples[i];
       if (!infos[i].valid_data || strcmp(result->id, request.id) != 0) continue;
       heard = 1;
+      for (uint32_t k = 0; k < result->statuses._length; ++k) {
+        const strata_msgs_msg_dds__CommandStatus_* listed = &result->statuses._buffer[k];
+        if (listed->sequence_number < next_status) continue;
+        printf("status %s %s\n", listed->status_name, listed->message);
+        next_status = listed->sequence_number + 1;
+      }
+      if (result->status < 8 && results_printed[result->status]++) continue;
       printf("result %s level=%s grounded=%s steps=%d\n", result->status_name, result->level, result->grounded,
              result->steps);
       if (is_final(result->status)) finished = result->status == strata_msgs_msg_CommandStatus_Constants_SUCCEEDED;
     }
     if (count > 0) dds_return_loan(results, samples, count);
+    memset(samples, 0, sizeof samples);
+    count = dds_take(statuses, samples, infos, MAX_SAMPLES, MAX_SAMPLES);
+    for (dds_return_t i = 0; i < count; ++i) {
+      const strata_msgs_msg_dds__CommandStatus_* status = samples[i];
+      if (!infos[i].valid_data || strcmp(status->id, request.id) != 0) continue;
+      heard = 1;
+      if (status->sequence_number != next_status) continue; /* a repeat, or past a gap */
+      printf("status %s %s\n", status->status_name, status->message);
+      ++next_status;
+    }
+    if (count > 0) dds_return_loan(statuses, samples, count);
     fflush(stdout);
     if (finished >= 0) {
       dds_delete(participant);

@@ -1,0 +1,148 @@
+// The client's status ledger: every status of a command once, in order, before the result that
+// follows it, also when the status reader missed some (the DDS first-status race).
+#include <gtest/gtest.h>
+
+#include "strata_dds/client_events.hpp"
+#include "strata_dds/messages.hpp"
+
+namespace strata::dds {
+namespace {
+
+ClientEvent status_numbered(const std::uint32_t sequence, const CommandStatus code) {
+  ClientEvent event;
+  event.kind = ClientEvent::Kind::kStatus;
+  event.id = "cmd-1";
+  event.status = code;
+  event.sequence = sequence;
+  return event;
+}
+
+ClientEvent result_listing(const CommandStatus code, const std::vector<ClientEvent>& statuses) {
+  ClientEvent event;
+  event.kind = ClientEvent::Kind::kResult;
+  event.id = "cmd-1";
+  event.status = code;
+  event.result.id = "cmd-1";
+  event.result.status = code;
+  event.statuses = statuses;
+  return event;
+}
+
+/// "received:0 grounded:1 result:grounded ..." for what the ledger shows.
+std::string shown(const std::vector<ClientEvent>& events) {
+  std::string text;
+  for (const ClientEvent& event : events) {
+    if (!text.empty()) text += " ";
+    text += event.kind == ClientEvent::Kind::kResult
+                ? "result:" + status_name(event.result.status)
+                : status_name(event.status) + ":" + std::to_string(event.sequence);
+  }
+  return text;
+}
+
+std::string admit_all(StatusLedger& ledger, const std::vector<ClientEvent>& events) {
+  std::vector<ClientEvent> all;
+  for (const ClientEvent& event : events) {
+    for (ClientEvent& out : ledger.admit(event)) all.push_back(std::move(out));
+  }
+  return shown(all);
+}
+
+const ClientEvent kReceived = status_numbered(0, CommandStatus::kReceived);
+const ClientEvent kGrounded = status_numbered(1, CommandStatus::kGrounded);
+const ClientEvent kPlanning = status_numbered(2, CommandStatus::kPlanning);
+const ClientEvent kSucceeded = status_numbered(3, CommandStatus::kSucceeded);
+
+TEST(StatusLedger, ShowsStatusesInOrderAsTheyArrive) {
+  StatusLedger ledger;
+  EXPECT_EQ(admit_all(ledger, {kReceived, kGrounded,
+                               result_listing(CommandStatus::kGrounded, {kReceived, kGrounded})}),
+            "received:0 grounded:1 result:grounded");
+  EXPECT_FALSE(ledger.waiting_for_a_gap());
+}
+
+// The race: the server's status writer matched this client's reader only after "received"
+// and "grounded" were sent. The grounding result lists them, and they come first.
+TEST(StatusLedger, TakesTheFirstStatusesAReaderMissedFromTheResult) {
+  StatusLedger ledger;
+  EXPECT_EQ(admit_all(ledger, {kPlanning}), "");
+  EXPECT_TRUE(ledger.waiting_for_a_gap());
+  EXPECT_EQ(admit_all(ledger, {result_listing(CommandStatus::kGrounded,
+                                              {kReceived, kGrounded, kPlanning})}),
+            "received:0 grounded:1 planning:2 result:grounded");
+  EXPECT_FALSE(ledger.waiting_for_a_gap());
+  EXPECT_EQ(admit_all(ledger,
+                      {kSucceeded, result_listing(CommandStatus::kSucceeded,
+                                                  {kReceived, kGrounded, kPlanning, kSucceeded})}),
+            "succeeded:3 result:succeeded");
+}
+
+TEST(StatusLedger, AStatusPastAGapWaitsForTheMissingOne) {
+  StatusLedger ledger;
+  EXPECT_EQ(admit_all(ledger, {kGrounded}), "");
+  EXPECT_EQ(admit_all(ledger, {kReceived}), "received:0 grounded:1");
+}
+
+TEST(StatusLedger, DropsRepeatedStatusesAndResults) {
+  // A resend's answer: the last status and the last result again.
+  StatusLedger ledger;
+  const ClientEvent grounding = result_listing(CommandStatus::kGrounded, {kReceived, kGrounded});
+  EXPECT_EQ(admit_all(ledger, {kReceived, kGrounded, grounding, kGrounded, grounding, kReceived}),
+            "received:0 grounded:1 result:grounded");
+}
+
+TEST(StatusLedger, AFinalResultShowsEverythingStillHeld) {
+  // Statuses the result does not list (a server that lists none) are not waited for after it.
+  StatusLedger ledger;
+  EXPECT_EQ(
+      admit_all(ledger, {kPlanning, kSucceeded, result_listing(CommandStatus::kSucceeded, {})}),
+      "planning:2 succeeded:3 result:succeeded");
+}
+
+TEST(StatusLedger, AResultsListSkipsStatusesTheServerNoLongerHas) {
+  // The server lists a command's last statuses only: those before are not waited for.
+  StatusLedger ledger;
+  EXPECT_EQ(admit_all(ledger, {result_listing(CommandStatus::kGrounded, {kPlanning})}),
+            "planning:2 result:grounded");
+  EXPECT_EQ(admit_all(ledger, {kReceived, kGrounded, kPlanning}), "");
+  EXPECT_EQ(admit_all(ledger, {kSucceeded}), "succeeded:3");
+}
+
+TEST(StatusLedger, HoldsBackOnlyBoundedlyManyStatuses) {
+  // A sender that numbers wildly (never 0): shown anyway once too many wait, not kept forever.
+  StatusLedger ledger;
+  std::size_t shown_count = 0;
+  for (std::uint32_t k = 0; k < 200; ++k) {
+    shown_count += ledger.admit(status_numbered(1000 + 7 * k, CommandStatus::kExecuting)).size();
+  }
+  EXPECT_EQ(shown_count, 195u);  // three times 65 (64 held, then one more)
+  const std::vector<ClientEvent> last = ledger.admit(result_listing(CommandStatus::kFailed, {}));
+  ASSERT_EQ(last.size(), 6u);  // the five still held, then the final result
+  EXPECT_EQ(last.back().kind, ClientEvent::Kind::kResult);
+}
+
+TEST(ClientEvents, AResultSampleCarriesTheCommandsStatusesInOrder) {
+  CommandResult answer;
+  answer.id = "cmd-1";
+  answer.status = CommandStatus::kGrounded;
+  const std::vector<SentStatus> sent{{0, CommandStatus::kReceived, "strata-send", now_stamp()},
+                                     {1, CommandStatus::kGrounded, "room1", now_stamp()}};
+  const ResultSample sample(answer, sent);
+  const ClientEvent event = result_event(*sample.get());
+  ASSERT_EQ(event.statuses.size(), 2u);
+  EXPECT_EQ(event.statuses[0].status, CommandStatus::kReceived);
+  EXPECT_EQ(event.statuses[0].message, "strata-send");
+  EXPECT_EQ(event.statuses[1].sequence, 1u);
+  EXPECT_EQ(event.statuses[1].id, "cmd-1");
+  EXPECT_EQ(event.statuses[1].kind, ClientEvent::Kind::kStatus);
+
+  const std::string name = status_name(CommandStatus::kPlanning);
+  const SentStatus planning{2, CommandStatus::kPlanning, "room1", now_stamp()};
+  const ClientEvent decoded = status_event(status_sample("cmd-1", planning, name));
+  EXPECT_EQ(decoded.sequence, 2u);
+  EXPECT_EQ(decoded.status, CommandStatus::kPlanning);
+  EXPECT_EQ(decoded.id, "cmd-1");
+}
+
+}  // namespace
+}  // namespace strata::dds
