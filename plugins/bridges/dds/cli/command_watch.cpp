@@ -17,7 +17,9 @@ namespace {
 
 std::string usage() {
   return "usage: strata watch [options]\n"
-         "  Prints results, statuses and poses as they arrive, until Ctrl-C. Without --robot it\n"
+         "  Prints results, statuses and poses as they arrive, until Ctrl-C (each status once; "
+         "one\n"
+         "  its reader missed comes before the result that lists it). Without --robot it\n"
          "  shows every robot served on the domain (each line names its namespace); with\n"
          "  --robot NS only that one.\n"
          "\n"
@@ -74,6 +76,8 @@ int run_watch(const std::vector<std::string>& args) {
   std::cerr << "watching DDS domain " << dds::resolve_domain_id(options.network.domain_id)
             << (every_robot ? ", every robot" : "") << " (Ctrl-C to stop)\n";
   const auto start = std::chrono::steady_clock::now();
+  // Each status once, also those this watch's readers missed (a result lists them).
+  dds::ObserverLedger ledger;
   long long printed = 0;
   bool found = false;
   while (!watch_stopped) {
@@ -100,10 +104,12 @@ int run_watch(const std::vector<std::string>& args) {
     const auto slice = std::chrono::milliseconds(std::max<long long>(
         5, 100 / std::max<long long>(1, static_cast<long long>(robots.size()))));
     for (const auto& [label, client] : robots) {
-      for (dds::ClientEvent& event : client->receive(slice)) {
-        event.robot = label;
-        std::cout << (json ? dds::event_json(event) : dds::event_line(event)) << std::endl;
-        if (count > 0 && ++printed >= count) return 0;
+      for (dds::ClientEvent& heard : client->receive(slice)) {
+        heard.robot = label;
+        for (const dds::ClientEvent& event : ledger.admit(heard)) {
+          std::cout << (json ? dds::event_json(event) : dds::event_line(event)) << std::endl;
+          if (count > 0 && ++printed >= count) return 0;
+        }
       }
     }
   }

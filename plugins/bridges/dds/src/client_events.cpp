@@ -1,5 +1,6 @@
 #include "strata_dds/client_events.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 
@@ -88,6 +89,46 @@ void StatusLedger::release(const std::optional<std::uint64_t> through,
     shown->push_back(std::move(first->second));
     held_.erase(first);
   }
+}
+
+ObserverLedger::ObserverLedger(const std::size_t max_commands)
+    : max_commands_(std::max<std::size_t>(1, max_commands)) {}
+
+ObserverLedger::Shown& ObserverLedger::shown_of(const std::string& command) {
+  const auto [entry, inserted] = shown_.try_emplace(command);
+  if (inserted) {
+    order_.push_back(command);
+    if (order_.size() > max_commands_) {
+      shown_.erase(order_.front());
+      order_.pop_front();
+    }
+  }
+  return shown_.at(command);
+}
+
+std::vector<ClientEvent> ObserverLedger::admit(const ClientEvent& event) {
+  if (event.kind == ClientEvent::Kind::kPose) return {event};
+  // The status code is part of the key: a reused id's refusal is numbered 0 like the first
+  // status of the command that owns the id, and is news.
+  const auto key = [](const ClientEvent& status) {
+    return (std::uint64_t{status.sequence} << 8) | static_cast<std::uint64_t>(status.status);
+  };
+  Shown& shown = shown_of(event.robot + "\n" + event.id);
+  std::vector<ClientEvent> to_show;
+  if (event.kind == ClientEvent::Kind::kStatus) {
+    if (shown.statuses.insert(key(event)).second) to_show.push_back(event);
+    return to_show;
+  }
+  for (const ClientEvent& status : event.statuses) {
+    if (!shown.statuses.insert(key(status)).second) continue;
+    to_show.push_back(status);
+    to_show.back().robot = event.robot;
+  }
+  if (shown.results.insert(static_cast<int>(event.result.status)).second) {
+    to_show.push_back(event);
+    to_show.back().statuses.clear();
+  }
+  return to_show;
 }
 
 }  // namespace strata::dds

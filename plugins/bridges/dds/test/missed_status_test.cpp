@@ -120,6 +120,38 @@ TEST_F(MissedStatusTest, AClientThatHeardNoneOfACommandsStatusesIsToldEveryOneIn
       << send.stdout_text();
 }
 
+TEST_F(MissedStatusTest, AWatchStartedAfterACommandShowsEachOfItsStatusesOnceFromItsResult) {
+  serve("bridge_goals.yaml", 169);
+  auto first = client(169);
+  const CommandRequest request{first->next_id(), kReachGoal, true, "", ""};
+  std::vector<std::string> statuses;
+  const CallOutcome outcome = first->call(request, true, 30s, [&](const ClientEvent& event) {
+    if (event.kind == ClientEvent::Kind::kStatus) statuses.push_back(label(event));
+  });
+  ASSERT_TRUE(outcome.answered) << outcome.problem;
+  ChildProcess watch({strata_cli(), "watch", "--json", "--no-pose", "--robot", "/", "--domain",
+                      "169", "--timeout", "120"});
+  ASSERT_TRUE(watch.wait_for_stderr("found a Strata server", 30s)) << watch.stderr_text();
+  // Ask about the finished command until the watch has seen an answer (its readers may match
+  // the server's writers a moment after it found the server); each time the server repeats its
+  // last status and result, and nothing runs again.
+  for (int attempt = 0; attempt < 10 && !watch.wait_for_stdout("\"type\":\"result\"", 1s);
+       ++attempt) {
+    ChildProcess send({strata_cli(), "send", kReachGoal, "--goal", "--wait", "--id", request.id,
+                       "--domain", "169"});
+    ASSERT_EQ(send.wait_for_exit(60s).value_or(-1), 0) << send.stdout_text() << send.stderr_text();
+  }
+  ASSERT_TRUE(watch.wait_for_stdout("\"type\":\"result\"", 1s)) << watch.stdout_text();
+  watch.terminate(10s);
+  std::vector<std::string> expected = statuses;
+  expected.push_back("result:succeeded");
+  EXPECT_EQ(joined(labels_of_json_lines(watch.stdout_text())), joined(expected))
+      << watch.stdout_text();
+  ASSERT_EQ(server_->terminate(20s).value_or(-1), 0);
+  EXPECT_NE(server_->stderr_text().find("stopping: 1 received, 1 grounded"), std::string::npos)
+      << server_->stderr_text();
+}
+
 TEST_F(MissedStatusTest, AClientJoiningARunningCommandIsToldItsFirstStatusesBeforeItsResult) {
   serve("bridge_slow.yaml", 166);  // plans for minutes: the command is still running below
   auto first = client(166);

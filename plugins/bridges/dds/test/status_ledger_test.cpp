@@ -121,6 +121,38 @@ TEST(StatusLedger, HoldsBackOnlyBoundedlyManyStatuses) {
   EXPECT_EQ(last.back().kind, ClientEvent::Kind::kResult);
 }
 
+TEST(ObserverLedger, ShowsStatusesAsTheyArriveAndThoseMissedBeforeTheResult) {
+  ObserverLedger ledger;
+  std::vector<ClientEvent> all;
+  const auto admit = [&](const ClientEvent& event) {
+    for (ClientEvent& out : ledger.admit(event)) all.push_back(std::move(out));
+  };
+  // Joined while the command ran: planning is shown at once, not held back.
+  admit(kPlanning);
+  EXPECT_EQ(shown(all), "planning:2");
+  admit(kPlanning);  // a resend's answer
+  admit(kSucceeded);
+  admit(result_listing(CommandStatus::kSucceeded, {kReceived, kGrounded, kPlanning, kSucceeded}));
+  admit(result_listing(CommandStatus::kSucceeded, {kReceived, kGrounded, kPlanning, kSucceeded}));
+  EXPECT_EQ(shown(all), "planning:2 succeeded:3 received:0 grounded:1 result:succeeded");
+}
+
+TEST(ObserverLedger, KeepsCommandsOfSeveralRobotsApartAndForgetsTheOldest) {
+  ObserverLedger ledger(2);
+  ClientEvent other_robot = kReceived;
+  other_robot.robot = "/robot2";
+  EXPECT_EQ(shown(ledger.admit(kReceived)), "received:0");
+  EXPECT_EQ(shown(ledger.admit(other_robot)), "received:0");
+  EXPECT_EQ(shown(ledger.admit(kReceived)), "");
+  ClientEvent third = kReceived;
+  third.id = "cmd-3";
+  EXPECT_EQ(shown(ledger.admit(third)), "received:0");
+  // Only two commands are remembered: the first one's status is news again.
+  EXPECT_EQ(shown(ledger.admit(kReceived)), "received:0");
+  // A reused id's refusal (numbered 0 too) is news.
+  EXPECT_EQ(shown(ledger.admit(status_numbered(0, CommandStatus::kRejected))), "rejected:0");
+}
+
 TEST(ClientEvents, AResultSampleCarriesTheCommandsStatusesInOrder) {
   CommandResult answer;
   answer.id = "cmd-1";

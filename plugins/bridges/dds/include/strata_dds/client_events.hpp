@@ -4,6 +4,7 @@
 /// puts one command's statuses in order and fills in the ones a client missed.
 
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <map>
 #include <optional>
@@ -66,6 +67,30 @@ class StatusLedger {
   std::uint64_t next_ = 0;  ///< the statuses before this one have been shown (or skipped)
   std::map<std::uint64_t, ClientEvent> held_;
   std::set<int> results_shown_;  ///< status codes of the results shown (a command has ~2)
+};
+
+/// What an observer of every command (`strata watch`) shows: each status once, as it arrives
+/// (nothing is held back: a command may have started before the observer listened), and before
+/// a result the statuses it lists that were not shown (the observer's reader missed them). A
+/// repeated status or result (a resend's answer) is dropped. Poses pass through.
+class ObserverLedger {
+ public:
+  /// Remembers what was shown of the last `max_commands` commands.
+  explicit ObserverLedger(std::size_t max_commands = 1024);
+  /// What to show now, in order, given `event` (of any command; `robot` tells apart commands
+  /// of several robots).
+  std::vector<ClientEvent> admit(const ClientEvent& event);
+
+ private:
+  struct Shown {
+    std::set<std::uint64_t> statuses;  ///< sequence number and status code
+    std::set<int> results;             ///< status codes
+  };
+  Shown& shown_of(const std::string& command);
+
+  std::size_t max_commands_;
+  std::map<std::string, Shown> shown_;
+  std::deque<std::string> order_;  ///< commands in the order first heard, for forgetting
 };
 
 }  // namespace strata::dds
