@@ -22,8 +22,9 @@ struct ClientOptions {
   /// The robot's ROS 2 namespace (the server's `namespace` parameter); "" = the root one.
   std::string robot_namespace;
   bool listen_to_poses = false;
-  /// Resend a request when nothing about it was heard for this long (the server answers a
-  /// resend with what it last said, so resending is harmless).
+  /// Resend a request when nothing about it was heard for this long, or a status of it waited
+  /// that long behind a gap (the server answers a resend with what it last said, its result
+  /// listing every status so far, so resending is harmless).
   std::chrono::milliseconds resend_after{500};
 };
 
@@ -58,7 +59,9 @@ class BridgeClient {
   /// std::invalid_argument for a text no server accepts (empty, not UTF-8, control
   /// characters): with no id to match on, the client could never see the server's rejection.
   void send_text(const std::string& text);
-  /// Waits up to `timeout` for events and returns those that arrived (maybe none).
+  /// Waits up to `timeout` for events and returns those that arrived (maybe none), results
+  /// before statuses (a result lists the statuses before it), as heard: repeats and gaps
+  /// included (StatusLedger puts one command's in order).
   std::vector<ClientEvent> receive(std::chrono::milliseconds timeout);
   /// Sends `request` (it needs an id) and waits for its result: the first one, or with
   /// `until_final` the one with a final status. Every event about it goes to `on_event`, once
