@@ -9,11 +9,13 @@ namespace {
 
 using namespace std::chrono_literals;
 
+// Domain 170: its own (151 is the refused-request test's; under ctest -j2 each saw the other's
+// server and refused to start).
 TEST(CClient, DrivesAGoalToSuccessOverLoopback) {
-  ChildProcess server({strata_cli(), "serve", test_world("bridge_goals.yaml"), "--domain", "151"});
+  ChildProcess server({strata_cli(), "serve", test_world("bridge_goals.yaml"), "--domain", "170"});
   ASSERT_TRUE(server.wait_for_stdout("ready", 60s)) << server.stderr_text();
   // The C program reads its network setup the Cyclone way; give it the same loopback config.
-  ChildProcess client({STRATA_C_CLIENT, "151", "L2 blockInRegion block0 roomIsGreen"},
+  ChildProcess client({STRATA_C_CLIENT, "170", "L2 blockInRegion block0 roomIsGreen"},
                       {{"CYCLONEDDS_URI", cyclone_config_xml(NetworkOptions{})}});
   const std::optional<int> exit_status = client.wait_for_exit(90s);
   ASSERT_TRUE(exit_status.has_value()) << client.stdout_text();

@@ -143,10 +143,15 @@ TEST_F(MissedStatusTest, AWatchStartedAfterACommandShowsEachOfItsStatusesOnceFro
   }
   ASSERT_TRUE(watch.wait_for_stdout("\"type\":\"result\"", 1s)) << watch.stdout_text();
   watch.terminate(10s);
-  std::vector<std::string> expected = statuses;
-  expected.push_back("result:succeeded");
-  EXPECT_EQ(joined(labels_of_json_lines(watch.stdout_text())), joined(expected))
-      << watch.stdout_text();
+  // Each status once (a watch shows them as heard: the repeated last status may come before
+  // the result that lists the others), then the result, once.
+  std::vector<std::string> seen = labels_of_json_lines(watch.stdout_text());
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back(), "result:succeeded") << watch.stdout_text();
+  seen.pop_back();
+  std::sort(seen.begin(), seen.end());
+  std::sort(statuses.begin(), statuses.end());
+  EXPECT_EQ(joined(seen), joined(statuses)) << watch.stdout_text();
   ASSERT_EQ(server_->terminate(20s).value_or(-1), 0);
   EXPECT_NE(server_->stderr_text().find("stopping: 1 received, 1 grounded"), std::string::npos)
       << server_->stderr_text();
