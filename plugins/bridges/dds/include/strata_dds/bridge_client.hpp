@@ -10,26 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "strata/body.hpp"
 #include "strata/bridge.hpp"
+#include "strata_dds/client_events.hpp"
 #include "strata_dds/participant.hpp"
 
 namespace strata::dds {
-
-/// One thing a client heard.
-struct ClientEvent {
-  enum class Kind { kStatus, kResult, kPose };
-  Kind kind = Kind::kStatus;
-  std::string id;  ///< command id (status and result)
-  CommandStatus status = CommandStatus::kReceived;
-  std::string message;   ///< status message
-  CommandResult result;  ///< kResult
-  BodyPose pose;         ///< kPose
-  double stamp_s = 0.0;  ///< the sender's wall-clock time
-  /// The robot's namespace, set by clients that listen to several ("/" = the root one);
-  /// printed only when set.
-  std::string robot;
-};
 
 struct ClientOptions {
   NetworkOptions network;
@@ -37,8 +22,9 @@ struct ClientOptions {
   /// The robot's ROS 2 namespace (the server's `namespace` parameter); "" = the root one.
   std::string robot_namespace;
   bool listen_to_poses = false;
-  /// Resend a request when nothing about it was heard for this long (the server answers a
-  /// resend with what it last said, so resending is harmless).
+  /// Resend a request when nothing about it was heard for this long, or a status of it waited
+  /// that long behind a gap (the server answers a resend with what it last said, its result
+  /// listing every status so far, so resending is harmless).
   std::chrono::milliseconds resend_after{500};
 };
 
@@ -73,10 +59,14 @@ class BridgeClient {
   /// std::invalid_argument for a text no server accepts (empty, not UTF-8, control
   /// characters): with no id to match on, the client could never see the server's rejection.
   void send_text(const std::string& text);
-  /// Waits up to `timeout` for events and returns those that arrived (maybe none).
+  /// Waits up to `timeout` for events and returns those that arrived (maybe none), results
+  /// before statuses (a result lists the statuses before it), as heard: repeats and gaps
+  /// included (StatusLedger puts one command's in order).
   std::vector<ClientEvent> receive(std::chrono::milliseconds timeout);
   /// Sends `request` (it needs an id) and waits for its result: the first one, or with
-  /// `until_final` the one with a final status. Every event about it goes to `on_event`.
+  /// `until_final` the one with a final status. Every event about it goes to `on_event`, once
+  /// and in order: each status of the command (those this client's reader missed are taken
+  /// from the result, which lists them), each before the result that follows it.
   /// Gives up early when the server it was talking to goes away (CallOutcome::server_lost).
   /// Throws std::invalid_argument for an id no server accepts (empty is fine: the server
   /// picks one, but then the answer cannot be matched).
