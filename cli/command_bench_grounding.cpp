@@ -1,5 +1,6 @@
 // `strata bench grounding`: grounding latency (p50 / p99) per grounder, training time and the
 // wall time of the paper's full cross-validation; `--study`: the paper's planning-time study.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -20,7 +21,7 @@ namespace {
 const char* const kBenchGroundingUsage =
     "usage: strata bench grounding [--grounder NAME|all] [--corpus DIR] [--queries N]\n"
     "                              [--params k=v,...] [--clock wall|cpu] [--no-cv] [--json]\n"
-    "                              [--quiet]\n"
+    "                              [--slowest N] [--quiet]\n"
     "       strata bench grounding --study [--corpus DIR] [--limit N] [--png FILE] [--json]\n"
     "\n"
     "Per grounder (default ibm2): training time on the whole corpus, ground() latency p50 / p99\n"
@@ -28,6 +29,7 @@ const char* const kBenchGroundingUsage =
     "one trial of the paper's 10-fold cross-validation (skip with --no-cv).\n"
     "--clock cpu times each ground() call on the calling thread's CPU clock instead of the wall\n"
     "clock: single-thread latency without the time other processes take the core away.\n"
+    "--slowest N lists the N slowest queries with their time (what the p99 is made of).\n"
     "--study: the paper's planning-time study: the commands Single-RNN grounds correctly under\n"
     "CV, planned with amdp, nh and base on worlds/cleanup.yaml and worlds/cleanup_large.yaml;\n"
     "time ratios, Wilcoxon signed-rank tests and a box plot (--png). --limit N uses every\n"
@@ -42,7 +44,7 @@ double thread_cpu_ms() {
 
 nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Corpus& corpus,
                          const CvOrder& order, const std::string& params_flag, long long queries,
-                         bool with_cv, bool cpu_clock, bool quiet) {
+                         bool with_cv, bool cpu_clock, long long slowest, bool quiet) {
   const PluginInfo info = loader->find(PluginKind::kGrounder, name);
   const std::map<std::string, ParameterValue> parameters = parse_parameter_list(info, params_flag);
   PluginPtr<Grounder> grounder =
@@ -92,6 +94,20 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
                          {"ground_p50_ms", percentile(latencies_ms, 50.0)},
                          {"ground_p99_ms", percentile(latencies_ms, 99.0)},
                          {"ground_max_ms", percentile(latencies_ms, 100.0)}};
+  if (slowest > 0) {
+    std::vector<std::size_t> by_time(latencies_ms.size());
+    for (std::size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
+    const std::size_t count = std::min(by_time.size(), static_cast<std::size_t>(slowest));
+    std::partial_sort(
+        by_time.begin(), by_time.begin() + static_cast<std::ptrdiff_t>(count), by_time.end(),
+        [&](std::size_t a, std::size_t b) { return latencies_ms[a] > latencies_ms[b]; });
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::string& text = data.examples[by_time[i] % data.examples.size()].text;
+      list.push_back({{"text", text}, {"ms", latencies_ms[by_time[i]]}});
+    }
+    json["slowest"] = list;
+  }
   if (with_cv) {
     std::map<std::string, ParameterValue> cv_parameters = protocol_parameters(info, "paper");
     for (const auto& [key, value] : parameters) cv_parameters[key] = value;
@@ -111,9 +127,10 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
 }
 
 int run_bench_grounding(const std::vector<std::string>& args) {
-  const Arguments arguments(
-      args, {"--grounder", "--corpus", "--queries", "--params", "--limit", "--png", "--clock"},
-      {"--no-cv", "--json", "--quiet", "--study"});
+  const Arguments arguments(args,
+                            {"--grounder", "--corpus", "--queries", "--params", "--limit", "--png",
+                             "--clock", "--slowest"},
+                            {"--no-cv", "--json", "--quiet", "--study"});
   if (!arguments.positionals().empty())
     throw UsageError{"unexpected argument '" + arguments.positionals()[0] + "'"};
   const bool quiet = arguments.has("--quiet");
@@ -134,6 +151,8 @@ int run_bench_grounding(const std::vector<std::string>& args) {
   if (clock != "wall" && clock != "cpu")
     throw UsageError{"--clock must be wall or cpu, not '" + clock + "'"};
   if (queries < 1) throw UsageError{"--queries must be >= 1"};
+  const long long slowest = arguments.integer("--slowest", 0);
+  if (slowest < 0) throw UsageError{"--slowest must be >= 0"};
   PluginLoader loader;
   const std::vector<std::string> names =
       resolve_grounder_names(&loader, arguments.value("--grounder", "ibm2"));
@@ -141,7 +160,7 @@ int run_bench_grounding(const std::vector<std::string>& args) {
   for (const std::string& name : names) {
     const nlohmann::json result =
         bench_one(&loader, name, corpus, *order, arguments.value("--params"), queries,
-                  !arguments.has("--no-cv"), clock == "cpu", quiet);
+                  !arguments.has("--no-cv"), clock == "cpu", slowest, quiet);
     if (!arguments.has("--json")) {
       std::printf(
           "%-11s train %8.3f s   ground p50 %8.3f ms  p99 %8.3f ms  (%lld queries, %s clock)",
@@ -153,6 +172,11 @@ int run_bench_grounding(const std::vector<std::string>& args) {
                     result["cv_reward_accuracy"].get<double>());
       }
       std::printf("\n");
+      if (result.contains("slowest")) {
+        for (const nlohmann::json& query : result["slowest"])
+          std::printf("  %8.3f ms  %s\n", query["ms"].get<double>(),
+                      query["text"].get<std::string>().c_str());
+      }
       std::fflush(stdout);
     }
     results.push_back(result);

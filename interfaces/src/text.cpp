@@ -1,6 +1,7 @@
 // Tokenisation: whitespace (the paper's protocol) or normalised (raw user text).
 #include "strata/text.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 
@@ -22,6 +23,15 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
     if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return 0;
   }
   return length;
+}
+
+// ASCII classes without the locale calls (only single bytes below 0x80 reach these).
+bool is_ascii_digit(unsigned char c) { return c >= '0' && c <= '9'; }
+bool is_ascii_alnum(unsigned char c) {
+  return is_ascii_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+char ascii_lower(unsigned char c) {
+  return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
 }
 
 const char* digit_word(const std::string& token) {
@@ -58,6 +68,7 @@ void push_token(std::string* current, std::vector<std::string>* tokens, std::siz
 
 std::vector<std::string> tokenize(std::string_view text, TokenizerMode mode, std::size_t max_tokens) {
   std::vector<std::string> tokens;
+  tokens.reserve(std::min<std::size_t>(max_tokens, 16));
   std::string current;
   if (mode == TokenizerMode::kWhitespace) {
     for (const char c : text) {
@@ -85,15 +96,15 @@ std::vector<std::string> tokenize(std::string_view text, TokenizerMode mode, std
       continue;
     }
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (std::isalnum(c)) {
+    if (is_ascii_alnum(c)) {
       // Split between letters and digits ("down1" -> down one, "x4" -> x four).
       if (!current.empty()) {
-        const bool previous_digit = std::isdigit(static_cast<unsigned char>(current.back())) != 0;
-        if (previous_digit != (std::isdigit(c) != 0) && current.back() != '\'') {
+        const bool previous_digit = is_ascii_digit(static_cast<unsigned char>(current.back()));
+        if (previous_digit != is_ascii_digit(c) && current.back() != '\'') {
           push_token(&current, &tokens, max_tokens);
         }
       }
-      current += static_cast<char>(std::tolower(c));
+      current += ascii_lower(c);
     } else if (c == '\'') {
       current += '\'';
     } else {

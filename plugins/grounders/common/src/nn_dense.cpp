@@ -1,6 +1,7 @@
 // Fully connected layer: forward and hand-written backward.
 #include "strata/nn/dense.hpp"
 #include "strata/nn/initializers.hpp"
+#include "strata/nn/small_product.hpp"
 
 namespace strata::nn {
 
@@ -19,7 +20,7 @@ void Dense<Scalar>::initialize(double stddev, Random* random) {
 template <class Scalar>
 Matrix<Scalar> Dense<Scalar>::forward(const Matrix<Scalar>& input, Cache* cache) const {
   Matrix<Scalar> output(weight_.value.rows(), input.cols());
-  output.noalias() = weight_.value * input;
+  multiply<Scalar>(weight_.value, input, output);
   output.colwise() += bias_.value.col(0);
   if (activation_ == Activation::kRelu) output = output.cwiseMax(Scalar(0));
   if (cache != nullptr) {
@@ -38,7 +39,7 @@ Matrix<Scalar> Dense<Scalar>::backward(const Matrix<Scalar>& d_output, const Cac
   weight_.gradient.noalias() += d_pre * cache.input.transpose();
   bias_.gradient.col(0) += d_pre.rowwise().sum();
   Matrix<Scalar> d_input(weight_.value.cols(), d_output.cols());
-  d_input.noalias() = weight_.value.transpose() * d_pre;
+  multiply_transposed<Scalar>(weight_.value, d_pre, d_input);
   return d_input;
 }
 

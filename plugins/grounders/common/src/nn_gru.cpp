@@ -1,8 +1,10 @@
-// GRU over packed sequences: all input projections in one GEMM, then one small recurrent GEMM
-// pair per time step over the still-active columns; backward mirrors it and accumulates the
-// recurrent weight gradient in one GEMM at the end.
+// GRU over packed sequences: all input projections in one product, then one small recurrent
+// product pair per time step over the still-active columns (the few-column kernels once few
+// are active: a sentence, its clauses, a minibatch's longest sequences); backward mirrors it and
+// accumulates the recurrent weight gradient in one GEMM at the end.
 #include "strata/nn/gru.hpp"
 #include "strata/nn/initializers.hpp"
+#include "strata/nn/small_product.hpp"
 
 namespace strata::nn {
 
@@ -34,7 +36,7 @@ Matrix<Scalar> Gru<Scalar>::forward(const Matrix<Scalar>& packed_inputs,
   const Eigen::Index h = hidden();
   const Eigen::Index columns = packing.columns();
   Matrix<Scalar> projected(3 * h, columns);
-  projected.noalias() = input_weight_.value * packed_inputs;
+  multiply<Scalar>(input_weight_.value, packed_inputs, projected);
   projected.colwise() += bias_.value.col(0);
 
   Matrix<Scalar> state = Matrix<Scalar>::Zero(h, packing.batch());
@@ -59,10 +61,10 @@ Matrix<Scalar> Gru<Scalar>::forward(const Matrix<Scalar>& packed_inputs,
     auto gates = gates_buffer.leftCols(n);
     auto reset_hidden = reset_hidden_buffer.leftCols(n);
     auto candidate = candidate_buffer.leftCols(n);
-    gates.noalias() = gate_weight * active;
+    multiply<Scalar>(gate_weight, active, gates);
     gates = (gates + projected.block(0, offset, 2 * h, n)).array().logistic().matrix();
     reset_hidden = gates.topRows(h).cwiseProduct(active);
-    candidate.noalias() = candidate_weight * reset_hidden;
+    multiply<Scalar>(candidate_weight, reset_hidden, candidate);
     candidate = (candidate + projected.block(2 * h, offset, h, n)).array().tanh().matrix();
     if (cache != nullptr) {
       cache->previous.middleCols(offset, n) = active;
@@ -88,6 +90,7 @@ Matrix<Scalar> Gru<Scalar>::backward(const Matrix<Scalar>& d_final, const Cache&
   const Eigen::Index widest = packing.batch();
   Matrix<Scalar> d_reset_hidden_buffer(h, widest);
   Matrix<Scalar> d_previous_buffer(h, widest);
+  Matrix<Scalar> d_through_gates_buffer(h, widest);
   for (int t = packing.steps() - 1; t >= 0; --t) {
     const Eigen::Index n = packing.batch_sizes[t];
     const Eigen::Index offset = packing.step_offsets[t];
@@ -98,6 +101,7 @@ Matrix<Scalar> Gru<Scalar>::backward(const Matrix<Scalar>& d_final, const Cache&
     auto d_next = d_state.leftCols(n);
     auto d_reset_hidden = d_reset_hidden_buffer.leftCols(n);
     auto d_previous = d_previous_buffer.leftCols(n);
+    auto d_through_gates = d_through_gates_buffer.leftCols(n);
 
     auto d_reset_pre = d_projected.block(0, offset, h, n);
     auto d_update_pre = d_projected.block(h, offset, h, n);
@@ -106,11 +110,13 @@ Matrix<Scalar> Gru<Scalar>::backward(const Matrix<Scalar>& d_final, const Cache&
         (d_next.array() * (previous - candidate) * update * (Scalar(1) - update)).matrix();
     d_candidate_pre =
         (d_next.array() * (Scalar(1) - update) * (Scalar(1) - candidate * candidate)).matrix();
-    d_reset_hidden.noalias() = candidate_weight.transpose() * d_candidate_pre;
+    multiply_transposed<Scalar>(candidate_weight, d_candidate_pre, d_reset_hidden);
     d_reset_pre = (d_reset_hidden.array() * previous * reset * (Scalar(1) - reset)).matrix();
     // d previous = direct path through u*h + through r*h + through the gate GEMM.
     d_previous = (d_next.array() * update + d_reset_hidden.array() * reset).matrix();
-    d_previous.noalias() += gate_weight.transpose() * d_projected.block(0, offset, 2 * h, n);
+    multiply_transposed<Scalar>(gate_weight, d_projected.block(0, offset, 2 * h, n),
+                                d_through_gates);
+    d_previous += d_through_gates;
     d_next = d_previous;
   }
   hidden_weight_.gradient.topRows(2 * h).noalias() +=

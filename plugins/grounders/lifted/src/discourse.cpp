@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_set>
 
 #include "strata/text.hpp"
 
@@ -16,8 +17,9 @@ std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i)
     static const std::string none;
     return at < tokens.size() ? tokens[at] : none;
   };
-  static const std::set<std::string> single = {"then",    "afterwards", "afterward",
-                                               "finally", "lastly",     "subsequently"};
+  // A hash set: this runs for every token of every command.
+  static const std::unordered_set<std::string> single = {"then",    "afterwards", "afterward",
+                                                         "finally", "lastly",     "subsequently"};
   if (single.count(word(i)) != 0) return 1;
   if (word(i) == "after" && (word(i + 1) == "that" || word(i + 1) == "this" ||
                              word(i + 1) == "which" || word(i + 1) == "it"))
@@ -30,8 +32,8 @@ std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i)
 
 // Words that only frame a clause ("first go ...", "... and", "please ...").
 bool is_framing_word(const std::string& word) {
-  static const std::set<std::string> words = {"first", "firstly", "and", "please", "now",
-                                              "next",  "also",    "so",  "second", "secondly"};
+  static const std::unordered_set<std::string> words = {
+      "first", "firstly", "and", "please", "now", "next", "also", "so", "second", "secondly"};
   return words.count(word) != 0;
 }
 

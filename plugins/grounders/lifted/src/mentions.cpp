@@ -2,14 +2,20 @@
 #include "strata_lifted/mentions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace strata::lifted {
 namespace {
 
 // A general English colour lexicon: lets the grounder notice a colour the world lacks.
-const std::set<std::string>& colour_lexicon() {
-  static const std::set<std::string> colours = {
+// Hash sets: every token of every command is looked up in these.
+using WordSet = std::unordered_set<std::string>;
+
+const WordSet& colour_lexicon() {
+  static const WordSet colours = {
       "red",    "green",  "blue",      "yellow", "purple",  "orange",   "pink",    "white",
       "black",  "brown",  "grey",      "gray",   "violet",  "cyan",     "magenta", "teal",
       "maroon", "beige",  "turquoise", "gold",   "golden",  "silver",   "peach",   "lime",
@@ -19,20 +25,20 @@ const std::set<std::string>& colour_lexicon() {
 }
 
 // Words for the agent: a colour before them describes the robot, not a room.
-const std::set<std::string>& agent_nouns() {
-  static const std::set<std::string> words = {"robot", "agent", "yourself", "bot"};
+const WordSet& agent_nouns() {
+  static const WordSet words = {"robot", "agent", "yourself", "bot"};
   return words;
 }
 
 // Nouns that name any object, so they never contradict a block's shape.
-const std::set<std::string>& generic_object_nouns() {
-  static const std::set<std::string> words = {"object", "thing", "item", "block", "toy", "stuff"};
+const WordSet& generic_object_nouns() {
+  static const WordSet words = {"object", "thing", "item", "block", "toy", "stuff"};
   return words;
 }
 
 // Common names of the same household object; a shape matches itself and these.
-const std::map<std::string, std::set<std::string>>& shape_synonyms() {
-  static const std::map<std::string, std::set<std::string>> synonyms = {
+const std::unordered_map<std::string, WordSet>& shape_synonyms() {
+  static const std::unordered_map<std::string, WordSet> synonyms = {
       {"bin", {"trash", "garbage", "bucket", "wastebasket", "dustbin", "trashcan"}},
       {"basket", {"hamper"}},
       {"chair", {"seat", "stool"}},
@@ -80,8 +86,8 @@ std::string lower(std::string text) {
 
 // A word before these modifies a place ("the same room", "the bottom door"), not an object.
 bool is_place_word(const std::string& word) {
-  static const std::set<std::string> words = {"room", "rooms", "door", "doors", "doorway",
-                                              "one",  "side",  "wall", "area",  "hallway"};
+  static const WordSet words = {"room", "rooms", "door", "doors", "doorway",
+                                "one",  "side",  "wall", "area",  "hallway"};
   return words.count(word) != 0;
 }
 
@@ -120,7 +126,7 @@ void Lexicon::learn(const std::vector<std::vector<std::string>>& commands,
       if (about_block[c] && seen.insert(words[i]).second) ++in_block_commands[words[i]];
     }
   }
-  object_nouns_ = generic_object_nouns();
+  object_nouns_ = {generic_object_nouns().begin(), generic_object_nouns().end()};
   for (const auto& [word, count] : total) {
     if (count < kMinNounCount || colour_lexicon().count(word) != 0 ||
         agent_nouns().count(word) != 0 || is_place_word(word))
@@ -135,6 +141,7 @@ void Lexicon::learn(const std::vector<std::vector<std::string>>& commands,
     object_nouns_.insert(shape);
     object_nouns_.insert(synonyms.begin(), synonyms.end());
   }
+  object_noun_lookup_ = {object_nouns_.begin(), object_nouns_.end()};
 }
 
 bool Lexicon::is_colour(const std::string& word, const WorldMap& map) const {
@@ -150,7 +157,7 @@ bool Lexicon::is_colour(const std::string& word, const WorldMap& map) const {
 }
 
 bool Lexicon::is_object_noun(const std::string& word, const WorldMap& map) const {
-  if (object_nouns_.count(word) != 0) return true;
+  if (object_noun_lookup_.count(word) != 0) return true;
   for (const BlockSpec& block : map.blocks)
     if (has_upper(block.shape) ? shape_matches(word, lower(block.shape))
                                : shape_matches(word, block.shape))
@@ -169,6 +176,7 @@ void Lexicon::read(BinaryReader* reader) {
     throw ModelFileError("implausible object noun count " + std::to_string(count));
   object_nouns_.clear();
   for (std::uint64_t i = 0; i < count; ++i) object_nouns_.insert(reader->str());
+  object_noun_lookup_ = {object_nouns_.begin(), object_nouns_.end()};
 }
 
 namespace {
@@ -259,7 +267,14 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
 
 LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
                 const Lexicon& lexicon) {
+  static const std::array<std::string, kMaxSlots> kSlotTokens = [] {
+    std::array<std::string, kMaxSlots> names;
+    for (int slot = 0; slot < kMaxSlots; ++slot)
+      names[slot] = "<r" + std::to_string(slot + 1) + ">";
+    return names;
+  }();
   LiftedText lifted;
+  lifted.tokens.reserve(tokens.size());
   // Each token's word class, looked up once.
   std::vector<char> noun(tokens.size());
   for (std::size_t i = 0; i < tokens.size(); ++i)
@@ -289,7 +304,7 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
         lifted.slot_rooms.push_back(rooms[0]);
         slot = static_cast<int>(lifted.slot_rooms.size()) - 1;
       }
-      lifted.tokens.push_back("<r" + std::to_string(std::min(slot, kMaxSlots - 1) + 1) + ">");
+      lifted.tokens.push_back(kSlotTokens[std::min(slot, kMaxSlots - 1)]);
       continue;
     }
     if (noun[i] != 0) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "strata/model_file.hpp"
@@ -47,7 +48,8 @@ class Lexicon {
   void read(BinaryReader* reader);
 
  private:
-  std::set<std::string> object_nouns_;
+  std::set<std::string> object_nouns_;                  // sorted, as the model file has them
+  std::unordered_set<std::string> object_noun_lookup_;  // the same words, for lookups
 };
 
 /// `tokens` with each word the grounder does not know (`known` false, not a colour or object
