@@ -13,6 +13,7 @@ if(STRATA_WITH_TESTS)
   # schedules and the codecs.
   strata_add_test(nn_layers_test
     SOURCES test/nn_gradient_test.cpp test/nn_training_parts_test.cpp
+            test/nn_small_product_test.cpp
     LINK strata_grounder_nn
     LABELS nn)
 endif()
