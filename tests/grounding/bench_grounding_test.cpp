@@ -69,5 +69,29 @@ TEST(BenchGrounding, TimesOnTheThreadsCpuClockWhenAsked) {
   EXPECT_GT(json.at("ground_p99_ms").get<double>(), 0.0);
 }
 
+TEST(BenchGrounding, ListsTheSlowestQueriesSlowestFirst) {
+  const char* cli = std::getenv("STRATA_CLI");
+  ASSERT_NE(cli, nullptr);
+  int status = -1;
+  const std::string output =
+      run_command(std::string(cli) + " bench grounding --grounder ibm2 --corpus " +
+                      (testing::source_dir() / "corpus").string() +
+                      " --queries 50 --slowest 3 --no-cv --json --quiet",
+                  &status);
+  ASSERT_EQ(status, 0) << output;
+  const nlohmann::json slowest = nlohmann::json::parse(output).at("slowest");
+  ASSERT_EQ(slowest.size(), 3u);
+  for (std::size_t i = 0; i < slowest.size(); ++i) {
+    EXPECT_FALSE(slowest[i].at("text").get<std::string>().empty());
+    if (i > 0) EXPECT_GE(slowest[i - 1].at("ms").get<double>(), slowest[i].at("ms").get<double>());
+  }
+  EXPECT_LE(slowest[0].at("ms").get<double>(),
+            nlohmann::json::parse(output).at("ground_max_ms").get<double>() + 1e-9);
+  const std::string bad =
+      run_command(std::string(cli) + " bench grounding --slowest -1 2>&1", &status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(bad.find("--slowest must be >= 0"), std::string::npos) << bad;
+}
+
 }  // namespace
 }  // namespace strata

@@ -49,6 +49,20 @@ const std::unordered_map<std::string, WordSet>& shape_synonyms() {
   return synonyms;
 }
 
+// Every word of the synonym table (shapes and their synonyms): a word outside it matches a
+// shape only by being it.
+const WordSet& synonym_table_words() {
+  static const WordSet words = [] {
+    WordSet all;
+    for (const auto& [shape, synonyms] : shape_synonyms()) {
+      all.insert(shape);
+      all.insert(synonyms.begin(), synonyms.end());
+    }
+    return all;
+  }();
+  return words;
+}
+
 bool shape_matches(const std::string& word, const std::string& shape) {
   if (word == shape) return true;
   const auto& synonyms = shape_synonyms();
@@ -158,10 +172,14 @@ bool Lexicon::is_colour(const std::string& word, const WorldMap& map) const {
 
 bool Lexicon::is_object_noun(const std::string& word, const WorldMap& map) const {
   if (object_noun_lookup_.count(word) != 0) return true;
-  for (const BlockSpec& block : map.blocks)
-    if (has_upper(block.shape) ? shape_matches(word, lower(block.shape))
-                               : shape_matches(word, block.shape))
+  // Most words are no shape word at all: one lookup instead of two per block.
+  const bool in_synonym_table = synonym_table_words().count(word) != 0;
+  for (const BlockSpec& block : map.blocks) {
+    if (same_word(block.shape, word)) return true;
+    if (in_synonym_table && (has_upper(block.shape) ? shape_matches(word, lower(block.shape))
+                                                    : shape_matches(word, block.shape)))
       return true;
+  }
   return false;
 }
 
