@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cli_command.hpp"
@@ -21,7 +22,7 @@ namespace {
 const char* const kBenchGroundingUsage =
     "usage: strata bench grounding [--grounder NAME|all] [--corpus DIR] [--queries N]\n"
     "                              [--params k=v,...] [--clock wall|cpu] [--no-cv] [--json]\n"
-    "                              [--slowest N] [--quiet]\n"
+    "                              [--repeat R] [--slowest N] [--quiet]\n"
     "       strata bench grounding --study [--corpus DIR] [--limit N] [--png FILE] [--json]\n"
     "\n"
     "Per grounder (default ibm2): training time on the whole corpus, ground() latency p50 / p99\n"
@@ -29,6 +30,8 @@ const char* const kBenchGroundingUsage =
     "one trial of the paper's 10-fold cross-validation (skip with --no-cv).\n"
     "--clock cpu times each ground() call on the calling thread's CPU clock instead of the wall\n"
     "clock: single-thread latency without the time other processes take the core away.\n"
+    "--repeat R grounds each query R times and keeps its fastest time: on a shared machine,\n"
+    "the latency without the cold caches other processes leave behind (default 1).\n"
     "--slowest N lists the N slowest queries with their time (what the p99 is made of).\n"
     "--study: the paper's planning-time study: the commands Single-RNN grounds correctly under\n"
     "CV, planned with amdp, nh and base on worlds/cleanup.yaml and worlds/cleanup_large.yaml;\n"
@@ -44,7 +47,8 @@ double thread_cpu_ms() {
 
 nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Corpus& corpus,
                          const CvOrder& order, const std::string& params_flag, long long queries,
-                         bool with_cv, bool cpu_clock, long long slowest, bool quiet) {
+                         bool with_cv, bool cpu_clock, long long repeat, long long slowest,
+                         bool quiet) {
   const PluginInfo info = loader->find(PluginKind::kGrounder, name);
   const std::map<std::string, ParameterValue> parameters = parse_parameter_list(info, params_flag);
   PluginPtr<Grounder> grounder =
@@ -69,10 +73,16 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
   for (long long query = 0; query < queries; ++query) {
     const std::string& text =
         data.examples[static_cast<std::size_t>(query) % data.examples.size()].text;
-    const auto start = std::chrono::steady_clock::now();
-    const double cpu_start_ms = thread_cpu_ms();
-    const GroundingResult result = grounder->ground(text, world, 5);
-    latencies_ms.push_back(cpu_clock ? thread_cpu_ms() - cpu_start_ms : milliseconds_since(start));
+    GroundingResult result;
+    double fastest_ms = std::numeric_limits<double>::infinity();
+    for (long long round = 0; round < repeat; ++round) {
+      const auto start = std::chrono::steady_clock::now();
+      const double cpu_start_ms = thread_cpu_ms();
+      result = grounder->ground(text, world, 5);
+      fastest_ms = std::min(fastest_ms,
+                            cpu_clock ? thread_cpu_ms() - cpu_start_ms : milliseconds_since(start));
+    }
+    latencies_ms.push_back(fastest_ms);
     // A refusal is an answer (timed like any other); only an empty answer without one is odd.
     if (result.refused()) {
       if (refused++ == 0) first_refusal = "'" + text + "': " + result.refusal;
@@ -90,6 +100,7 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
                          {"corpus_commands", corpus.size()},
                          {"train_s", train_ms / 1000.0},
                          {"queries", queries},
+                         {"repeat", repeat},
                          {"refused", refused},
                          {"ground_p50_ms", percentile(latencies_ms, 50.0)},
                          {"ground_p99_ms", percentile(latencies_ms, 99.0)},
@@ -129,7 +140,7 @@ nlohmann::json bench_one(PluginLoader* loader, const std::string& name, const Co
 int run_bench_grounding(const std::vector<std::string>& args) {
   const Arguments arguments(args,
                             {"--grounder", "--corpus", "--queries", "--params", "--limit", "--png",
-                             "--clock", "--slowest"},
+                             "--clock", "--repeat", "--slowest"},
                             {"--no-cv", "--json", "--quiet", "--study"});
   if (!arguments.positionals().empty())
     throw UsageError{"unexpected argument '" + arguments.positionals()[0] + "'"};
@@ -151,6 +162,8 @@ int run_bench_grounding(const std::vector<std::string>& args) {
   if (clock != "wall" && clock != "cpu")
     throw UsageError{"--clock must be wall or cpu, not '" + clock + "'"};
   if (queries < 1) throw UsageError{"--queries must be >= 1"};
+  const long long repeat = arguments.integer("--repeat", 1);
+  if (repeat < 1) throw UsageError{"--repeat must be >= 1"};
   const long long slowest = arguments.integer("--slowest", 0);
   if (slowest < 0) throw UsageError{"--slowest must be >= 0"};
   PluginLoader loader;
@@ -160,12 +173,13 @@ int run_bench_grounding(const std::vector<std::string>& args) {
   for (const std::string& name : names) {
     const nlohmann::json result =
         bench_one(&loader, name, corpus, *order, arguments.value("--params"), queries,
-                  !arguments.has("--no-cv"), clock == "cpu", slowest, quiet);
+                  !arguments.has("--no-cv"), clock == "cpu", repeat, slowest, quiet);
     if (!arguments.has("--json")) {
       std::printf(
-          "%-11s train %8.3f s   ground p50 %8.3f ms  p99 %8.3f ms  (%lld queries, %s clock)",
+          "%-11s train %8.3f s   ground p50 %8.3f ms  p99 %8.3f ms  (%lld queries, %s clock%s)",
           name.c_str(), result["train_s"].get<double>(), result["ground_p50_ms"].get<double>(),
-          result["ground_p99_ms"].get<double>(), queries, clock.c_str());
+          result["ground_p99_ms"].get<double>(), queries, clock.c_str(),
+          repeat > 1 ? (", fastest of " + std::to_string(repeat)).c_str() : "");
       if (result.contains("cv_wall_s")) {
         std::printf("   full CV (10 folds) %7.2f s  [level %.2f %%, reward %.2f %%]",
                     result["cv_wall_s"].get<double>(), result["cv_level_accuracy"].get<double>(),

@@ -69,18 +69,19 @@ TEST(BenchGrounding, TimesOnTheThreadsCpuClockWhenAsked) {
   EXPECT_GT(json.at("ground_p99_ms").get<double>(), 0.0);
 }
 
-TEST(BenchGrounding, ListsTheSlowestQueriesSlowestFirst) {
+TEST(BenchGrounding, RepeatsQueriesAndListsTheSlowestSlowestFirst) {
   const char* cli = std::getenv("STRATA_CLI");
   ASSERT_NE(cli, nullptr);
   int status = -1;
   const std::string output =
       run_command(std::string(cli) + " bench grounding --grounder ibm2 --corpus " +
                       (testing::source_dir() / "corpus").string() +
-                      " --queries 50 --slowest 3 --no-cv --json --quiet",
+                      " --queries 50 --repeat 2 --slowest 3 --no-cv --json --quiet",
                   &status);
   ASSERT_EQ(status, 0) << output;
   const nlohmann::json slowest = nlohmann::json::parse(output).at("slowest");
   ASSERT_EQ(slowest.size(), 3u);
+  EXPECT_EQ(nlohmann::json::parse(output).at("repeat"), 2);
   for (std::size_t i = 0; i < slowest.size(); ++i) {
     EXPECT_FALSE(slowest[i].at("text").get<std::string>().empty());
     if (i > 0) EXPECT_GE(slowest[i - 1].at("ms").get<double>(), slowest[i].at("ms").get<double>());
@@ -91,6 +92,10 @@ TEST(BenchGrounding, ListsTheSlowestQueriesSlowestFirst) {
       run_command(std::string(cli) + " bench grounding --slowest -1 2>&1", &status);
   EXPECT_NE(status, 0);
   EXPECT_NE(bad.find("--slowest must be >= 0"), std::string::npos) << bad;
+  const std::string no_rounds =
+      run_command(std::string(cli) + " bench grounding --repeat 0 2>&1", &status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(no_rounds.find("--repeat must be >= 1"), std::string::npos) << no_rounds;
 }
 
 }  // namespace
