@@ -18,7 +18,7 @@ fs::path resolve_corpus_dir(const std::string& flag_value) {
   }
   const fs::path paper = locate_paper_corpus();
   if (!paper.empty() && fs::is_directory(paper)) return paper;
-  for (const fs::path candidate : {fs::path("corpus"), fs::path("../corpus")}) {
+  for (const fs::path& candidate : {fs::path("corpus"), fs::path("../corpus")}) {
     if (fs::exists(candidate / "L2.en")) return candidate;
   }
   if (const char* source = std::getenv("STRATA_SOURCE_DIR"); source != nullptr && *source != '\0') {

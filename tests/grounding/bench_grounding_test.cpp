@@ -84,7 +84,9 @@ TEST(BenchGrounding, RepeatsQueriesAndListsTheSlowestSlowestFirst) {
   EXPECT_EQ(nlohmann::json::parse(output).at("repeat"), 2);
   for (std::size_t i = 0; i < slowest.size(); ++i) {
     EXPECT_FALSE(slowest[i].at("text").get<std::string>().empty());
-    if (i > 0) EXPECT_GE(slowest[i - 1].at("ms").get<double>(), slowest[i].at("ms").get<double>());
+    if (i > 0) {
+      EXPECT_GE(slowest[i - 1].at("ms").get<double>(), slowest[i].at("ms").get<double>());
+    }
   }
   EXPECT_LE(slowest[0].at("ms").get<double>(),
             nlohmann::json::parse(output).at("ground_max_ms").get<double>() + 1e-9);

@@ -9,6 +9,7 @@
 
 #include "grounding_test_support.hpp"
 #include "strata/evaluation/evaluation.hpp"
+#include "strata_testing/run_cli.hpp"
 #include "strata_testing/scratch_file.hpp"
 
 namespace strata {
@@ -125,12 +126,9 @@ TEST(EvalCommand, JsonReportsTheKeys) {
   const std::string command = std::string(cli) + " eval --grounder ibm2 --corpus " +
                               paper_corpus_dir().string() +
                               " --protocol paper --trials 2 --folds 10 --json --quiet";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  ASSERT_EQ(pclose(pipe), 0) << output;
+  const testing::CliResult run = testing::run_command_line(command);
+  const std::string& output = run.out;
+  ASSERT_EQ(run.status, 0) << output;
   const nlohmann::json json = nlohmann::json::parse(output);
   EXPECT_EQ(json.at("grounder"), "ibm2");
   EXPECT_EQ(json.at("trials").size(), 2U);
@@ -146,12 +144,9 @@ TEST(EvalCommand, OwnCorpusWithoutCvOrderUsesASeededShuffle) {
   const std::string command = std::string(cli) + " eval --grounder ibm2 --corpus " +
                               (testing::source_dir() / "corpus").string() +
                               " --trials 1 --json --quiet";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  ASSERT_EQ(pclose(pipe), 0) << output;
+  const testing::CliResult run = testing::run_command_line(command);
+  const std::string& output = run.out;
+  ASSERT_EQ(run.status, 0) << output;
   const nlohmann::json json = nlohmann::json::parse(output);
   EXPECT_NE(json.at("folds_from").get<std::string>().find("seeded shuffle"), std::string::npos);
   // Better than always answering the most common class (about 1 in 10 here).
@@ -165,12 +160,9 @@ TEST(EvalCommand, MistakesFileListsExactlyTheCommandsGradedWrong) {
   const std::string command = std::string(cli) + " eval --grounder ibm2 --corpus " +
                               (testing::source_dir() / "corpus").string() +
                               " --trials 1 --json --quiet --mistakes " + file.string();
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (const std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  ASSERT_EQ(pclose(pipe), 0) << output;
+  const testing::CliResult run = testing::run_command_line(command);
+  const std::string& output = run.out;
+  ASSERT_EQ(run.status, 0) << output;
   const nlohmann::json json = nlohmann::json::parse(output);
   int items = 0;
   for (const auto& fold : json.at("trials")[0].at("folds")) items += fold.at("items").get<int>();

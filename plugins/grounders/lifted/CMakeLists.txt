@@ -1,7 +1,7 @@
 # The "lifted" grounder: world-aware (lifted mentions, the world's goal grammar, refusals).
 strata_add_plugin(lifted
-  SOURCES src/lifted_grounder.cpp src/lifted_decode.cpp src/lifted_network.cpp
-          src/lifted_structure.cpp src/mentions.cpp src/discourse.cpp
+  SOURCES src/lifted_grounder.cpp src/lifted_decode.cpp src/lifted_scoring.cpp
+          src/lifted_network.cpp src/lifted_structure.cpp src/mentions.cpp src/discourse.cpp
   LINK strata::grounder_nn)
 target_include_directories(lifted PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
@@ -19,8 +19,8 @@ endif()
 if(STRATA_WITH_TESTS)
   strata_add_test(lifted_grounder_test
     SOURCES test/lifted_grounder_test.cpp src/lifted_grounder.cpp src/lifted_decode.cpp
-            src/lifted_network.cpp src/lifted_structure.cpp src/mentions.cpp
-            src/discourse.cpp
+            src/lifted_scoring.cpp src/lifted_network.cpp src/lifted_structure.cpp
+            src/mentions.cpp src/discourse.cpp
     LINK strata::grounder_nn
     TIMEOUT 600
     LABELS grounding

@@ -28,10 +28,7 @@ class BridgeProcessTest : public ::testing::Test {
 
   /// Starts `strata serve WORLD` on `domain` and waits for it to listen.
   void serve(const std::string& world, const int domain, std::vector<std::string> extra = {}) {
-    std::vector<std::string> argv{strata_cli(), "serve", test_world(world), "--domain",
-                                  std::to_string(domain)};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    server_ = std::make_unique<ChildProcess>(argv);
+    server_ = start_serve(world, domain, extra);
     ASSERT_TRUE(server_->wait_for_stdout("ready", 60s)) << server_->stderr_text();
   }
 

@@ -151,6 +151,14 @@ std::string test_world(const std::string& name) {
          "/plugins/bridges/dds/test/worlds/" + name;
 }
 
+std::unique_ptr<ChildProcess> start_serve(const std::string& world, const int domain,
+                                          const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{strata_cli(), "serve", test_world(world), "--domain",
+                                std::to_string(domain)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return std::make_unique<ChildProcess>(argv);
+}
+
 std::string binary_dir() {
   const char* binary = std::getenv("STRATA_BINARY_DIR");
   return binary && *binary ? binary : STRATA_DDS_TEST_BINARY_DIR;

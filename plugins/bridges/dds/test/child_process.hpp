@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,5 +49,8 @@ std::string strata_cli();
 std::string binary_dir();
 /// $STRATA_SOURCE_DIR/plugins/bridges/dds/test/worlds/<name>.
 std::string test_world(const std::string& name);
+/// Starts `strata serve <test world> --domain D EXTRA...`; the caller waits for "ready".
+std::unique_ptr<ChildProcess> start_serve(const std::string& world, int domain,
+                                          const std::vector<std::string>& extra = {});
 
 }  // namespace strata::dds::test

@@ -24,7 +24,7 @@ std::vector<GroundingHypothesis> top_k(const LabelSpace& labels,
   for (const int index : order) {
     if (static_cast<int>(result.size()) >= k) break;
     const auto& [level, label] = labels.at(index);
-    result.push_back({level, label, std::clamp(probabilities[index], 0.0, 1.0)});
+    result.push_back({level, label, std::clamp(probabilities[index], 0.0, 1.0), {}});
   }
   return result;
 }

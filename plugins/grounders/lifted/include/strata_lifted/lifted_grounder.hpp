@@ -51,7 +51,7 @@ struct LiftedReading {
   bool literal = false;
   /// Other blocks' goals this goal keeps: (block, region) put there by earlier goals of its
   /// sequence, so a later goal does not undo them.
-  std::vector<std::pair<int, int>> kept;
+  std::vector<std::pair<int, int>> kept = {};
 };
 
 /// What the regions of one column of the network's output mean in a world.
