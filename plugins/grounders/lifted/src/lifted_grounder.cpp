@@ -281,6 +281,13 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
                std::to_string(head_classes[head]));
         targets[head] = static_cast<int>(stored) - 1;
       }
+      // Every structure has a level and a template; its regions follow from the template.
+      const int shape = targets[kTemplateHead];
+      const bool agent = shape == kAgentOnly || shape == kAgentAndBlock;
+      const bool block = shape == kBlockOnly || shape == kAgentAndBlock;
+      if (targets[kLevelHead] < 0 || shape < 0 || (agent && targets[kAgentRegionHead] < 0) ||
+          (block && targets[kBlockRegionHead] < 0))
+        fail("joint structure " + std::to_string(i) + " lacks its level, template or a region");
       if (joint.add(targets) != static_cast<int>(i))
         fail("joint structure " + std::to_string(i) + " is listed twice");
     }

@@ -215,6 +215,7 @@ void LiftedGrounder::mix_joint(const LiftedText& lifted,
     const double p_class = p[kJointHead](c, column);
     if (p_class < 1e-6) continue;  // below what can change a ranking or a threshold
     const auto& [level, shape, agent_class, block_class] = joint_.structures()[c];
+    if (level < 0 || level >= kNumLevels || shape < 0) continue;  // load() refuses these
     if (shape < kAgentOnly) {
       if (level == 0) add({p_class, 0, shape});
       continue;
