@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "served_world_test.hpp"
 #include "strata_dds/bridge_client.hpp"
 #include "strata_dds/messages.hpp"
 
@@ -20,36 +21,13 @@ constexpr const char* kReachGoal = "L2 blockInRegion block0 roomIsGreen";
 /// Already true at the start of bridge_slow.yaml (the agent starts in the blue room).
 constexpr const char* kTrivialGoal = "L2 agentInRegion agent0 roomIsBlue";
 
-class BridgeProcessTest : public ::testing::Test {
+class BridgeProcessTest : public ServedWorldTest {
  protected:
-  void SetUp() override {
-    if (strata_cli().empty()) GTEST_SKIP() << "STRATA_CLI is not set (run through ctest)";
-  }
-
-  /// Starts `strata serve WORLD` on `domain` and waits for it to listen.
-  void serve(const std::string& world, const int domain, std::vector<std::string> extra = {}) {
-    server_ = start_serve(world, domain, extra);
-    ASSERT_TRUE(server_->wait_for_stdout("ready", 60s)) << server_->stderr_text();
-  }
-
-  std::unique_ptr<BridgeClient> client(const int domain,
-                                       std::int64_t max_sample_bytes = 2 * 1024 * 1024) {
-    ClientOptions options;
-    options.network.domain_id = domain;
-    options.network.max_sample_bytes = max_sample_bytes;
-    options.name = "gtest";
-    auto made = std::make_unique<BridgeClient>(options);
-    EXPECT_TRUE(made->wait_for_server(20s)) << "no server on domain " << domain;
-    return made;
-  }
-
   CallOutcome call(BridgeClient& bridge, const std::string& text, const bool is_goal,
                    const bool until_final, const std::chrono::milliseconds timeout = 20s) {
     CommandRequest request{bridge.next_id(), text, is_goal, "", ""};
     return bridge.call(request, until_final, timeout);
   }
-
-  std::unique_ptr<ChildProcess> server_;
 };
 
 TEST_F(BridgeProcessTest, StrataSendRunsAGoalToSuccessAndReportsEveryStatus) {

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "served_world_test.hpp"
 #include "strata_dds/bridge_client.hpp"
 #include "strata_dds/messages.hpp"
 
@@ -53,28 +54,7 @@ std::string joined(const std::vector<std::string>& labels) {
   return text;
 }
 
-class MissedStatusTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (strata_cli().empty()) GTEST_SKIP() << "STRATA_CLI is not set (run through ctest)";
-  }
-
-  void serve(const std::string& world, const int domain, std::vector<std::string> extra = {}) {
-    server_ = start_serve(world, domain, extra);
-    ASSERT_TRUE(server_->wait_for_stdout("ready", 60s)) << server_->stderr_text();
-  }
-
-  static std::unique_ptr<BridgeClient> client(const int domain) {
-    ClientOptions options;
-    options.network.domain_id = domain;
-    options.name = "gtest";
-    auto made = std::make_unique<BridgeClient>(options);
-    EXPECT_TRUE(made->wait_for_server(20s)) << "no server on domain " << domain;
-    return made;
-  }
-
-  std::unique_ptr<ChildProcess> server_;
-};
+using MissedStatusTest = ServedWorldTest;
 
 TEST_F(MissedStatusTest, AClientThatHeardNoneOfACommandsStatusesIsToldEveryOneInOrder) {
   serve("bridge_goals.yaml", 165);
