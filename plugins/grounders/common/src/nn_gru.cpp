@@ -85,8 +85,10 @@ Matrix<Scalar> Gru<Scalar>::backward(const Matrix<Scalar>& d_final, const Cache&
   const Eigen::Index columns = packing.columns();
   Matrix<Scalar> d_projected(3 * h, columns);
   Matrix<Scalar> d_state = d_final;
-  const auto gate_weight = hidden_weight_.value.topRows(2 * h);
-  const auto candidate_weight = hidden_weight_.value.bottomRows(h);
+  // The step weights transposed once per call, so every step's products are plain W x (the
+  // few-column kernels' fast form; the dot-product form of W^T x is three times slower).
+  const Matrix<Scalar> gate_weight_transposed = hidden_weight_.value.topRows(2 * h).transpose();
+  const Matrix<Scalar> candidate_weight_transposed = hidden_weight_.value.bottomRows(h).transpose();
   const Eigen::Index widest = packing.batch();
   Matrix<Scalar> d_reset_hidden_buffer(h, widest);
   Matrix<Scalar> d_previous_buffer(h, widest);
@@ -110,12 +112,12 @@ Matrix<Scalar> Gru<Scalar>::backward(const Matrix<Scalar>& d_final, const Cache&
         (d_next.array() * (previous - candidate) * update * (Scalar(1) - update)).matrix();
     d_candidate_pre =
         (d_next.array() * (Scalar(1) - update) * (Scalar(1) - candidate * candidate)).matrix();
-    multiply_transposed<Scalar>(candidate_weight, d_candidate_pre, d_reset_hidden);
+    multiply<Scalar>(candidate_weight_transposed, d_candidate_pre, d_reset_hidden);
     d_reset_pre = (d_reset_hidden.array() * previous * reset * (Scalar(1) - reset)).matrix();
     // d previous = direct path through u*h + through r*h + through the gate GEMM.
     d_previous = (d_next.array() * update + d_reset_hidden.array() * reset).matrix();
-    multiply_transposed<Scalar>(gate_weight, d_projected.block(0, offset, 2 * h, n),
-                                d_through_gates);
+    multiply<Scalar>(gate_weight_transposed, d_projected.block(0, offset, 2 * h, n),
+                     d_through_gates);
     d_previous += d_through_gates;
     d_next = d_previous;
   }
