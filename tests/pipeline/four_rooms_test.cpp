@@ -85,6 +85,24 @@ TEST_F(FourRooms, TheChairAndTheBasketEachEndInTheirRoom) {
   EXPECT_EQ(session_->hierarchy().room_of(end.blocks[1].x, end.blocks[1].y), std::optional<int>(0));
 }
 
+// The issue's own example: the chair delivered first, then the robot to the green room, as two
+// goals run in order; the chair stays where it was put.
+TEST_F(FourRooms, BringTheChairThenComeBackIsTwoGoalsInOrder) {
+  const char* paper = std::getenv("STRATA_CORPUS");
+  if (paper == nullptr || *paper == '\0')
+    GTEST_SKIP() << "needs the paper's corpus (STRATA_CORPUS) to read \"come back\"";
+  const RunReport report =
+      run("first bring the chair to the blue room and then come back to the green room");
+  ASSERT_TRUE(report.reached()) << report.failure();
+  ASSERT_EQ(report.goals.size(), 2u);
+  const WorldState delivered = report.goals[0].execution.states.back();
+  const WorldState end = report.states().back();
+  EXPECT_EQ(session_->hierarchy().room_of(delivered.blocks[0].x, delivered.blocks[0].y),
+            std::optional<int>(2));
+  EXPECT_EQ(session_->hierarchy().room_of(end.blocks[0].x, end.blocks[0].y), std::optional<int>(2));
+  EXPECT_EQ(agent_room(end), std::optional<int>(1));
+}
+
 TEST_F(FourRooms, PurpleRoomIsRefusedWithExitThreeNamingTheRooms) {
   const std::string command =
       std::string(std::getenv("STRATA_CLI")) + " run '" + four_rooms().string() +

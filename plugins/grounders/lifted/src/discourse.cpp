@@ -44,6 +44,12 @@ void trim_framing(std::vector<std::string>* clause) {
 
 }  // namespace
 
+bool refers_by_pronoun(const std::vector<std::string>& tokens) {
+  static const std::unordered_set<std::string> pronouns = {"it", "them", "its", "itself"};
+  return std::any_of(tokens.begin(), tokens.end(),
+                     [](const std::string& token) { return pronouns.count(token) != 0; });
+}
+
 bool may_have_clauses(std::string_view text, const std::vector<std::string>& tokens) {
   if (text.find_first_of(".;!?") != std::string_view::npos) return true;
   for (std::size_t i = 0; i < tokens.size(); ++i)

@@ -155,15 +155,30 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
   bool moves = false;
   double probability = 1.0;
   int last_block = -1;
+  bool delivered = false;  // an earlier clause put a block somewhere
   for (std::size_t c = 0; c < clauses.size(); ++c) {
-    const std::vector<LiftedReading> scored =
+    std::vector<LiftedReading> scored =
         score(clauses[c], p, static_cast<int>(c) + 1, world, literals, last_block, 1);
+    // A block an earlier clause delivered moves again only when a later clause refers to an
+    // object ("then take it to ..."): "... and then come back to the green room" is about the
+    // robot, though in the corpus "come back" is mostly said of bringing the chair back. The
+    // clause's reading is then the most probable one given that it moves no block.
+    double allowed = 1.0;
+    if (delivered && clauses[c].blocks.empty() && !refers_by_pronoun(words[c])) {
+      const auto moves_a_block = [](const LiftedReading& r) { return r.block >= 0; };
+      for (const LiftedReading& reading : scored)
+        if (moves_a_block(reading)) allowed -= reading.probability;
+      scored.erase(std::remove_if(scored.begin(), scored.end(), moves_a_block), scored.end());
+    }
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
                                        });
-    if (best == scored.end() || best->probability < kClauseConfidence) return {};
+    if (best == scored.end() || allowed <= 1e-6 || best->probability / allowed < kClauseConfidence)
+      return {};
+    best->probability /= allowed;
     probability *= best->probability;
+    delivered = delivered || best->block >= 0;
     const int repeats = best->move >= 0 ? repeats_in(words[c], kMaxRepeats) : 1;
     moves = moves || best->move >= 0;
     if (best->block >= 0) last_block = best->block;

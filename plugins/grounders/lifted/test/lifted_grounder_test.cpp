@@ -147,6 +147,20 @@ TEST(LiftedGrounder, AGoalThenAnotherKeepsTheBlockWhereItWasPut) {
   EXPECT_EQ(goals[1].label, "agentInRegion agent0 roomIsBlue blockInRegion block1 roomIsRed");
 }
 
+TEST(LiftedGrounder, ALaterClauseNamingNoObjectDoesNotMoveTheDeliveredBlockAgain) {
+  const char* paper = std::getenv("STRATA_CORPUS");
+  if (paper == nullptr || *paper == '\0')
+    GTEST_SKIP() << "needs the paper's corpus (STRATA_CORPUS): its \"come back\" commands are "
+                    "what makes the clause read as the chair's goal";
+  const GroundingWorld four_rooms = world("four_rooms");
+  // The issue's own example: the chair to the blue room, then the robot to the green room.
+  const std::vector<GroundedGoal> goals = goals_of(best(
+      "first bring the chair to the blue room and then come back to the green room", four_rooms));
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_EQ(goals[0].label, "blockInRegion block0 roomIsBlue");
+  EXPECT_EQ(goals[1].label, "agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsBlue");
+}
+
 TEST(LiftedGrounder, TwoBlocksAreTwoGoalsAndTheLaterKeepsTheEarlier) {
   const GroundingWorld four_rooms = world("four_rooms");
   // Coordinated in one sentence, and told one after the other: either way the run ends with

@@ -26,6 +26,9 @@ std::vector<std::vector<std::string>> coordinated_parts(const std::vector<std::s
 /// (digits arrive as words), else 1; at most `max_repeats`.
 int repeats_in(const std::vector<std::string>& tokens, int max_repeats);
 
+/// Whether a clause refers to an object by a pronoun ("then take it to ...", "push them ...").
+bool refers_by_pronoun(const std::vector<std::string>& tokens);
+
 /// `tokens` without the repetitions repeats_in() reads ("go north twice" -> "go north").
 std::vector<std::string> without_repetitions(const std::vector<std::string>& tokens);
 
