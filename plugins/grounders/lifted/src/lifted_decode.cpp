@@ -1,6 +1,7 @@
 // The lifted grounder's reading of a command in a world: refusal, the network's lifted
 // structure substituted with the world's rooms and blocks, and goal sequences.
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "strata/goal_grammar.hpp"
@@ -67,6 +68,30 @@ void keep_earlier_blocks(std::vector<LiftedReading>* goals) {
     placed.erase(std::remove_if(placed.begin(), placed.end(), same_block), placed.end());
     placed.emplace_back(goal.block, goal.block_region);
   }
+}
+
+// Drops the readings that move a block and returns the probability they had: what is left is
+// read given that no block moves (the caller divides by what is returned, 1 - that mass).
+double drop_block_readings(std::vector<LiftedReading>* scored) {
+  double dropped = 0.0;
+  const auto moves_a_block = [](const LiftedReading& r) { return r.block >= 0; };
+  for (const LiftedReading& reading : *scored)
+    if (moves_a_block(reading)) dropped += reading.probability;
+  scored->erase(std::remove_if(scored->begin(), scored->end(), moves_a_block), scored->end());
+  return dropped;
+}
+
+// Whether two readings are one goal for two different blocks, equally probable: a command that
+// says "it" or "the object" in a world of several blocks, with nothing to tell them apart.
+bool ties_between_blocks(const LiftedReading& a, const LiftedReading& b) {
+  return a.block >= 0 && b.block >= 0 && a.block != b.block && a.level == b.level &&
+         a.agent_region == b.agent_region && a.block_region == b.block_region &&
+         std::abs(a.probability - b.probability) <= 1e-9 + 1e-6 * a.probability;
+}
+
+// Whether a text refers to no object at all: no object mentioned, no pronoun.
+bool names_no_object(const LiftedText& lifted, const std::vector<std::string>& words) {
+  return lifted.blocks.empty() && !refers_by_pronoun(words);
 }
 
 // Whether the mentions name two different blocks, each unambiguously.
@@ -164,12 +189,8 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     // robot, though in the corpus "come back" is mostly said of bringing the chair back. The
     // clause's reading is then the most probable one given that it moves no block.
     double allowed = 1.0;
-    if (delivered && clauses[c].blocks.empty() && !refers_by_pronoun(words[c])) {
-      const auto moves_a_block = [](const LiftedReading& r) { return r.block >= 0; };
-      for (const LiftedReading& reading : scored)
-        if (moves_a_block(reading)) allowed -= reading.probability;
-      scored.erase(std::remove_if(scored.begin(), scored.end(), moves_a_block), scored.end());
-    }
+    if ((delivered || !literals) && names_no_object(clauses[c], words[c]))
+      allowed -= drop_block_readings(&scored);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
@@ -257,11 +278,26 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     for (const std::vector<int>& sentence : ids) batch.push_back(&sentence);
     const std::array<nn::Matrix<float>, kHeads> p = network_->predict(batch, max_length_);
     std::vector<LiftedReading> scored = score(lifted, p, 0, world, literals, -1, k);
+    // Outside the layout the corpus was told in, a command that refers to no object is not about
+    // a block. (In that layout its narrated routes push the chair without naming it, and the
+    // network has learned those routes.) What is left is read given that no block moves.
+    if (!literals && names_no_object(lifted, tokens)) {
+      const double allowed = 1.0 - drop_block_readings(&scored);
+      if (allowed <= 1e-6) scored.clear();
+      for (LiftedReading& reading : scored) reading.probability /= allowed;
+    }
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
-    std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count),
+    // Two at least, to see whether the best reading ties with the same goal for another block.
+    const std::size_t sorted = std::min(scored.size(), std::max<std::size_t>(count, 2));
+    std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(sorted),
                       scored.end(), [](const LiftedReading& x, const LiftedReading& y) {
                         return x.probability > y.probability;
                       });
+    if (sorted >= 2 && ties_between_blocks(scored[0], scored[1])) {
+      result.refusal =
+          "which object? the command does not say; objects: " + describe_blocks(world.map);
+      return result;
+    }
     for (std::size_t i = 0; i < count; ++i)
       result.hypotheses.push_back(hypothesis_of({scored[i]}, scored[i].probability, world.map));
     if (result.hypotheses.empty()) return result;

@@ -115,6 +115,37 @@ TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
   EXPECT_FALSE(grounder().ground("go to the pink room", paper_grounding_world(), 3).refused());
 }
 
+TEST(LiftedGrounder, AnObjectTheCommandDoesNotTellApartIsAskedFor) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  for (const char* text :
+       {"bring it back to the red room", "push the object into the green room"}) {
+    const GroundingResult result = grounder().ground(text, four_rooms, 1);
+    ASSERT_TRUE(result.refused()) << text << " read as " << result.hypotheses.front().label;
+    EXPECT_EQ(result.refusal,
+              "which object? the command does not say; objects: red chair, yellow basket");
+  }
+  // One object: nothing to ask.
+  EXPECT_EQ(best("bring it back to the red room", paper_grounding_world()).label,
+            "blockInRegion block0 roomIsRed");
+}
+
+TEST(LiftedGrounder, OutsideTheCorpusLayoutACommandNamingNoObjectMovesNoBlock) {
+  const char* paper = std::getenv("STRATA_CORPUS");
+  if (paper == nullptr || *paper == '\0')
+    GTEST_SKIP() << "needs the paper's corpus (STRATA_CORPUS): its \"come back\" commands are "
+                    "what reads as the chair's goal";
+  // In the corpus "come back" and "head back" are mostly said of bringing the chair back.
+  const GroundingWorld four_rooms = world("four_rooms");
+  // The robot's goal, at whichever level (agentInRoom at L0, agentInRegion above).
+  for (const auto& [text, room] : {std::pair{"head back to the red room", "roomIsRed"},
+                                   std::pair{"come back to the green room", "roomIsGreen"}}) {
+    const std::string label = best(text, four_rooms).label;
+    EXPECT_EQ(label.find("block"), std::string::npos) << text << ": " << label;
+    EXPECT_NE(label.find(std::string("agent0 ") + room), std::string::npos)
+        << text << ": " << label;
+  }
+}
+
 TEST(LiftedGrounder, AMoveAfterAGoalIsASequence) {
   const GroundingWorld four_rooms = world("four_rooms");
   const GroundingHypothesis sequence =
@@ -185,7 +216,14 @@ TEST(LiftedGrounder, ARepeatedMoveIsOneGoalPerRepetition) {
 }
 
 TEST(LiftedGrounder, ProbabilitiesAreRankedAndBounded) {
-  const GroundingResult result = grounder().ground("go to the blue room", world("four_rooms"), 50);
+  // A command that names no object has no reading that moves a block outside the corpus's
+  // layout: its 20 readings (the moves, and the agent in each room, or door at L1).
+  const GroundingResult robot = grounder().ground("go to the blue room", world("four_rooms"), 50);
+  ASSERT_EQ(robot.hypotheses.size(), 20u);
+  for (const GroundingHypothesis& hypothesis : robot.hypotheses)
+    EXPECT_EQ(hypothesis.label.find("block"), std::string::npos) << hypothesis.label;
+  const GroundingResult result =
+      grounder().ground("take the chair to the blue room", world("four_rooms"), 50);
   ASSERT_EQ(result.hypotheses.size(), 50u);
   double total = 0.0;
   for (std::size_t i = 0; i < result.hypotheses.size(); ++i) {
