@@ -17,3 +17,11 @@ if(STRATA_WITH_TESTS)
     LINK strata_grounder_nn
     LABELS nn)
 endif()
+
+if(STRATA_WITH_TESTS)
+  # Inference from the projection table and the aligned step weights against the encoder.
+  strata_add_test(nn_gru_inference_test
+    SOURCES test/nn_gru_inference_test.cpp
+    LINK strata_grounder_nn
+    LABELS nn)
+endif()

@@ -42,6 +42,12 @@ void GruEncoder<Scalar>::backward(const Matrix<Scalar>& d_encoding, Cache* cache
 }
 
 template <class Scalar>
+GruInference<Scalar> GruEncoder<Scalar>::inference() const {
+  return GruInference<Scalar>(embedding_.table(), gru_.input_weight(), gru_.hidden_weight(),
+                              gru_.bias());
+}
+
+template <class Scalar>
 ParameterList<Scalar> GruEncoder<Scalar>::parameters() {
   ParameterList<Scalar> all = embedding_.parameters();
   for (Parameter<Scalar>* parameter : gru_.parameters()) all.push_back(parameter);

@@ -32,6 +32,7 @@ class STRATA_EXPORT Embedding {
 
   ParameterList<Scalar> parameters() { return {&table_}; }
   int vocabulary_size() const { return static_cast<int>(table_.value.cols()); }
+  const Matrix<Scalar>& table() const { return table_.value; }
   int dimension() const { return static_cast<int>(table_.value.rows()); }
 
  private:

@@ -42,6 +42,9 @@ class STRATA_EXPORT Gru {
   ParameterList<Scalar> parameters() { return {&input_weight_, &hidden_weight_, &bias_}; }
   int inputs() const { return static_cast<int>(input_weight_.value.cols()); }
   int hidden() const { return static_cast<int>(hidden_weight_.value.cols()); }
+  const Matrix<Scalar>& input_weight() const { return input_weight_.value; }
+  const Matrix<Scalar>& hidden_weight() const { return hidden_weight_.value; }
+  const Matrix<Scalar>& bias() const { return bias_.value; }
 
  private:
   Parameter<Scalar> input_weight_;   // [3H x inputs], row blocks r, u, c

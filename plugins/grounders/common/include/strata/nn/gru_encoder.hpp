@@ -10,6 +10,7 @@
 #include "strata/nn/dropout.hpp"
 #include "strata/nn/embedding.hpp"
 #include "strata/nn/gru.hpp"
+#include "strata/nn/gru_inference.hpp"
 
 namespace strata::nn {
 
@@ -33,6 +34,10 @@ class STRATA_EXPORT GruEncoder {
   Matrix<Scalar> forward(const std::vector<const std::vector<int>*>& sentences, int max_length,
                          Random* random, Cache* cache) const;
   void backward(const Matrix<Scalar>& d_encoding, Cache* cache);
+
+  /// Inference from a snapshot of the weights as they are now (see GruInference): the same
+  /// encodings as forward() without a cache, faster; make it again after the weights change.
+  GruInference<Scalar> inference() const;
 
   ParameterList<Scalar> parameters();
   int hidden_size() const { return gru_.hidden(); }

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// A trained GRU encoder's inference, one sentence at a time. The input projection of every
+/// vocabulary word (W_in e_v + b) is computed once into a table, so a token costs one table
+/// column and the two recurrent products; those read a copy of the recurrent weight whose
+/// columns are padded to whole 32-byte lanes and aligned, so no load splits a cache line.
+/// It is a snapshot of the weights it was made from: make a new one whenever they change.
+
+#include <memory>
+#include <vector>
+
+#include "strata/export.hpp"
+#include "strata/nn/matrix.hpp"
+
+namespace strata::nn {
+
+template <class Scalar>
+class STRATA_EXPORT GruInference {
+ public:
+  GruInference() = default;
+  /// From the embedding table [E x V] and the GRU's input weight [3H x E], recurrent weight
+  /// [3H x H] and bias [3H x 1] (row blocks r, u, c as in Gru). Throws std::invalid_argument
+  /// naming the shapes when they disagree.
+  GruInference(const Matrix<Scalar>& embedding, const Matrix<Scalar>& input_weight,
+               const Matrix<Scalar>& hidden_weight, const Matrix<Scalar>& bias);
+
+  bool empty() const { return hidden_ == 0; }
+  int hidden() const { return hidden_; }
+  int vocabulary() const { return vocabulary_; }
+
+  /// [H x sentences]: column b is sentence b's final state (its ids cut to `max_length`, 0 = no
+  /// cut; an empty sentence gives zeros), as GruEncoder::forward infers it without a cache, to
+  /// float rounding. Throws std::out_of_range for an id outside the vocabulary. Thread-safe.
+  Matrix<Scalar> encode(const std::vector<const std::vector<int>*>& sentences,
+                        int max_length) const;
+
+ private:
+  struct AlignedDelete {
+    void operator()(Scalar* data) const;
+  };
+  using Buffer = std::unique_ptr<Scalar[], AlignedDelete>;
+  static Buffer allocate(std::size_t count);
+  /// One step of one sentence: `state` [padded] becomes the state after the word whose table
+  /// column is `projection`; `scratch` holds 4 * padded values.
+  void step(const Scalar* projection, Scalar* state, Scalar* scratch) const;
+
+  int hidden_ = 0;      // H
+  int padded_ = 0;      // H rounded up to whole lanes: the row stride of each gate block
+  int vocabulary_ = 0;  // V
+  Buffer projection_;   // [3 padded x V]: per word W_in e + b, blocks r, u, c, zero padding
+  Buffer recurrent_;    // [3 padded x H]: the recurrent weight in the same row blocks
+};
+
+extern template class GruInference<float>;
+extern template class GruInference<double>;
+
+}  // namespace strata::nn
