@@ -91,7 +91,7 @@ std::size_t blocks_moved(const std::vector<LiftedReading>& goals) {
 }
 
 GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, double probability,
-                                  const WorldMap& map) {
+                                  const WorldMap& map, const WorldContext& context) {
   std::vector<GroundedGoal> grounded;
   for (const LiftedReading& goal : goals) {
     GroundedGoal out{static_cast<Level>(goal.level), {}};
@@ -99,14 +99,9 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
       out.label = kMoves[goal.move];
     } else {
       // Only the regions this goal names: a whole grammar costs rooms^2 in a big building.
-      GoalGrammar grammar;
-      grammar.level = out.level;
-      grammar.agent = map.agent.name;
-      for (const BlockSpec& block : map.blocks) grammar.blocks.push_back(block.name);
-      const auto region = [&map](int index) {
-        const std::size_t rooms = map.rooms.size();
-        const std::size_t at = static_cast<std::size_t>(index);
-        return at < rooms ? lifted_room_name(map, at) : map.doors.at(at - rooms).name;
+      const GoalGrammar& grammar = context.grammars[goal.level];
+      const auto region = [&context](int index) {
+        return context.region_names.at(static_cast<std::size_t>(index));
       };
       std::vector<std::string> block_regions(map.blocks.size());
       for (const auto& [block, block_region] : goal.kept) {
@@ -150,14 +145,14 @@ std::string LiftedGrounder::refusal(const LiftedText& lifted, const WorldMap& ma
 std::vector<LiftedReading> LiftedGrounder::sequence(
     const std::vector<LiftedText>& clauses, const std::vector<std::vector<std::string>>& words,
     const std::array<nn::Matrix<float>, kHeads>& p, const LiftedReading& whole,
-    const GroundingWorld& world, const bool literals) const {
+    const GroundingWorld& world, const WorldContext& context) const {
   std::vector<LiftedReading> goals;
   bool moves = false;
   double probability = 1.0;
   int last_block = -1;
   for (std::size_t c = 0; c < clauses.size(); ++c) {
     const std::vector<LiftedReading> scored =
-        score(clauses[c], p, static_cast<int>(c) + 1, world, literals, last_block, 1);
+        score(clauses[c], p, static_cast<int>(c) + 1, world, context, last_block, 1);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
@@ -202,7 +197,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const std::vector<std::string> tokens = corrected(
         tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens), world.map, lexicon_, known);
     if (tokens.empty()) return result;
-    const bool literals = layout_signature(world) == training_layout_;
+    const std::shared_ptr<const WorldContext> context = world_context(world);
+    const bool literals = context->literals;
     // The corpus's "N times" are routes to its own rooms; elsewhere the grounder repeats the
     // move itself, and the network reads the move alone.
     const auto readable = [literals](const std::vector<std::string>& words) {
@@ -240,27 +236,30 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     }
     std::vector<const std::vector<int>*> batch;
     for (const std::vector<int>& sentence : ids) batch.push_back(&sentence);
-    const std::array<nn::Matrix<float>, kHeads> p = network_->predict(batch, max_length_);
-    std::vector<LiftedReading> scored = score(lifted, p, 0, world, literals, -1, k);
+    const std::array<nn::Matrix<float>, kHeads> p =
+        network_->predict_encoded(encoder_inference_.encode(batch, max_length_));
+    std::vector<LiftedReading> scored = score(lifted, p, 0, world, *context, -1, k);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count),
                       scored.end(), [](const LiftedReading& x, const LiftedReading& y) {
                         return x.probability > y.probability;
                       });
     for (std::size_t i = 0; i < count; ++i)
-      result.hypotheses.push_back(hypothesis_of({scored[i]}, scored[i].probability, world.map));
+      result.hypotheses.push_back(
+          hypothesis_of({scored[i]}, scored[i].probability, world.map, *context));
     if (result.hypotheses.empty()) return result;
 
     std::vector<LiftedReading> goals;
     if (!clauses.empty())
-      goals = sequence(clause_lifted, clauses, p, scored.front(), world, literals);
+      goals = sequence(clause_lifted, clauses, p, scored.front(), world, *context);
     if (goals.empty() && scored.front().move >= 0) {
       const int repeats = repeats_in(tokens, kMaxRepeats);
       if (repeats > 1) goals.assign(static_cast<std::size_t>(repeats), scored.front());
     }
     if (!goals.empty()) {
-      result.hypotheses.insert(result.hypotheses.begin(),
-                               hypothesis_of(goals, goals.front().probability, world.map));
+      result.hypotheses.insert(
+          result.hypotheses.begin(),
+          hypothesis_of(goals, goals.front().probability, world.map, *context));
       if (static_cast<int>(result.hypotheses.size()) > k)
         result.hypotheses.resize(static_cast<std::size_t>(k));
     }

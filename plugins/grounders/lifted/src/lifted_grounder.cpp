@@ -210,6 +210,28 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   max_length_ = max_length;
   training_layout_ = training_layout;
   network_ = std::move(network);
+  prepare_inference();
+}
+
+void LiftedGrounder::prepare_inference() {
+  encoder_inference_ = network_->encoder().inference();
+  const std::lock_guard<std::mutex> lock(world_context_mutex_);
+  world_context_.reset();
+}
+
+std::shared_ptr<const WorldContext> LiftedGrounder::world_context(
+    const GroundingWorld& world) const {
+  std::shared_ptr<const WorldContext> last;
+  {
+    const std::lock_guard<std::mutex> lock(world_context_mutex_);
+    last = world_context_;
+  }
+  if (last && last->key.matches(world)) return last;
+  auto made =
+      std::make_shared<const WorldContext>(make_world_context(world, regions_, training_layout_));
+  const std::lock_guard<std::mutex> lock(world_context_mutex_);
+  world_context_ = made;
+  return made;
 }
 
 void LiftedGrounder::save(const std::filesystem::path& file) const {
@@ -314,6 +336,7 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
     max_length_ = max_length;
     training_layout_ = std::move(training_layout);
     network_ = std::move(network);
+    prepare_inference();
   } catch (const ModelFileError& error) {
     const std::string message = error.what();
     if (message.rfind(file.string(), 0) == 0) throw;

@@ -86,8 +86,13 @@ Scalar LiftedNetwork<Scalar>::train_step(const std::vector<const std::vector<int
 template <class Scalar>
 std::array<nn::Matrix<Scalar>, kHeads> LiftedNetwork<Scalar>::predict(
     const std::vector<const std::vector<int>*>& sentences, int max_length) const {
-  const nn::Matrix<Scalar> hidden =
-      hidden_.forward(encoder_.forward(sentences, max_length, nullptr, nullptr), nullptr);
+  return predict_encoded(encoder_.forward(sentences, max_length, nullptr, nullptr));
+}
+
+template <class Scalar>
+std::array<nn::Matrix<Scalar>, kHeads> LiftedNetwork<Scalar>::predict_encoded(
+    const nn::Matrix<Scalar>& encoding) const {
+  const nn::Matrix<Scalar> hidden = hidden_.forward(encoding, nullptr);
   std::array<nn::Matrix<Scalar>, kHeads> probabilities;
   for (int head = 0; head < kHeads; ++head)
     probabilities[head] = nn::softmax_columns<Scalar>(heads_[head].forward(hidden, nullptr));

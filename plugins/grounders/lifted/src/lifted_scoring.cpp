@@ -2,9 +2,9 @@
 // the single-goal readings of the factored heads, and the joint head's readings mixed in.
 #include <algorithm>
 #include <cstdint>
-#include <unordered_map>
 
 #include "strata_lifted/lifted_grounder.hpp"
+#include "strata_lifted/reading_index.hpp"
 
 namespace strata::lifted {
 
@@ -19,8 +19,8 @@ std::uint64_t reading_key(const LiftedReading& reading) {
 
 // The doors a door reading means in a world whose door names do not transfer: those joining
 // the most rooms the command names, else those of the robot's room.
-std::vector<int> doors_meant(const LiftedText& lifted, const GroundingWorld& world) {
-  const std::vector<std::vector<int>> joined = door_rooms(world.map);
+std::vector<int> doors_meant(const LiftedText& lifted, const WorldContext& context) {
+  const std::vector<std::vector<int>>& joined = context.door_rooms;
   std::vector<int> touching(joined.size(), 0);
   int most = 0;
   for (std::size_t d = 0; d < joined.size(); ++d) {
@@ -32,14 +32,65 @@ std::vector<int> doors_meant(const LiftedText& lifted, const GroundingWorld& wor
     most = std::max(most, touching[d]);
   }
   std::vector<int> doors;
-  const int here = room_at(world.map, world.state.agent.x, world.state.agent.y);
   for (std::size_t d = 0; d < joined.size(); ++d) {
-    const bool meant = most > 0
-                           ? touching[d] == most
-                           : std::find(joined[d].begin(), joined[d].end(), here) != joined[d].end();
+    const bool meant = most > 0 ? touching[d] == most
+                                : std::find(joined[d].begin(), joined[d].end(),
+                                            context.agent_room) != joined[d].end();
     if (meant) doors.push_back(static_cast<int>(d));
   }
   return doors;
+}
+
+// The world regions one region class means at a level (each `offset` + regions[i]), all with
+// the same share of the class's mass.
+struct ClassRegions {
+  const int* regions = nullptr;
+  std::size_t count = 0;
+  int offset = 0;
+  double share = 1.0;
+};
+
+ClassRegions class_regions(const int region_class, const int level, const LiftedText& lifted,
+                           const WorldContext& context, const RegionMasses& masses,
+                           const int rooms) {
+  ClassRegions meant;
+  if (region_class < 0) return meant;
+  if (region_class < kMaxSlots) {
+    if (region_class < static_cast<int>(lifted.slot_rooms.size()) &&
+        lifted.slot_rooms[region_class] >= 0) {
+      meant.regions = &lifted.slot_rooms[region_class];
+      meant.count = 1;
+    }
+    return meant;
+  }
+  const LiteralMeaning& literal = context.literal_meanings[region_class - kMaxSlots];
+  if (literal.door && level != 1) return meant;
+  if (!context.literals) {
+    if (literal.door && !masses.meant_doors.empty()) {
+      meant.regions = masses.meant_doors.data();
+      meant.count = masses.meant_doors.size();
+      meant.offset = rooms;
+      meant.share = 1.0 / static_cast<double>(masses.meant_doors.size());
+    }
+    return meant;
+  }
+  meant.regions = literal.regions.data();
+  meant.count = literal.regions.size();
+  return meant;
+}
+
+// What mix_joint needs on every call, kept by each thread between calls so that mixing
+// allocates nothing once they have grown.
+struct MixScratch {
+  std::vector<LiftedReading> joint;  // the joint head's readings, merged by key
+  ReadingIndex joint_index;          // key -> position in `joint`
+  ReadingIndex scored_index;         // key -> position in the factored readings
+  std::vector<char> mixed;           // per factored reading: the joint head's share is in
+};
+
+MixScratch& mix_scratch() {
+  thread_local MixScratch scratch;
+  return scratch;
 }
 
 }  // namespace
@@ -47,33 +98,34 @@ std::vector<int> doors_meant(const LiftedText& lifted, const GroundingWorld& wor
 RegionMasses LiftedGrounder::region_masses(const LiftedText& lifted,
                                            const nn::Matrix<float>& agent_head,
                                            const nn::Matrix<float>& block_head, const int column,
-                                           const GroundingWorld& world, const bool literals,
+                                           const GroundingWorld& world, const WorldContext& context,
                                            const int preferred_block) const {
   const WorldMap& map = world.map;
+  const bool literals = context.literals;
   RegionMasses masses;
-  if (!literals) masses.meant_doors = doors_meant(lifted, world);
+  if (!literals) masses.meant_doors = doors_meant(lifted, context);
   // Mass of each world region (rooms in map order, then doors) from slots and literals, and
   // whether more of it came from a literal than from a room the command names.
   const auto region_mass = [&](const nn::Matrix<float>& head, std::vector<double>* mass,
                                std::vector<char>* literal) {
+    mass->reserve(map.rooms.size() + map.doors.size());
+    literal->reserve(map.rooms.size() + map.doors.size());
     for (std::size_t r = 0; r < map.rooms.size(); ++r) {
       double named = 0.0;
       for (std::size_t s = 0; s < lifted.slot_rooms.size() && s < kMaxSlots; ++s)
         if (lifted.slot_rooms[s] == static_cast<int>(r)) named += head(static_cast<int>(s), column);
       double literal_mass = 0.0;
-      if (literals)
-        if (const auto c = regions_.literal_class(map.rooms[r].name))
-          literal_mass = head(*c, column);
+      if (literals && context.room_class[r] >= 0)
+        literal_mass = head(context.room_class[r], column);
       mass->push_back(named + literal_mass);
       literal->push_back(literal_mass > named ? 1 : 0);
     }
     double door_total = 0.0;  // the network's mass on any door, for doors that do not transfer
-    for (const std::string& name : regions_.literals())
-      if (name.rfind("door", 0) == 0) door_total += head(*regions_.literal_class(name), column);
+    for (const int c : context.door_literal_classes) door_total += head(c, column);
     for (std::size_t d = 0; d < map.doors.size(); ++d) {
       double door_mass = 0.0;
       if (literals) {
-        if (const auto c = regions_.literal_class(map.doors[d].name)) door_mass = head(*c, column);
+        if (context.door_class[d] >= 0) door_mass = head(context.door_class[d], column);
       } else if (std::find(masses.meant_doors.begin(), masses.meant_doors.end(),
                            static_cast<int>(d)) != masses.meant_doors.end()) {
         door_mass = door_total / static_cast<double>(masses.meant_doors.size());
@@ -100,11 +152,12 @@ RegionMasses LiftedGrounder::region_masses(const LiftedText& lifted,
 std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
                                                  const std::array<nn::Matrix<float>, kHeads>& p,
                                                  const int column, const GroundingWorld& world,
-                                                 const bool literals, const int preferred_block,
-                                                 const int limit) const {
+                                                 const WorldContext& context,
+                                                 const int preferred_block, const int limit) const {
   const WorldMap& map = world.map;
+  const bool literals = context.literals;
   const RegionMasses masses = region_masses(lifted, p[kAgentRegionHead], p[kBlockRegionHead],
-                                            column, world, literals, preferred_block);
+                                            column, world, context, preferred_block);
   const std::vector<double>& agent_mass = masses.agent;
   const std::vector<double>& block_mass = masses.block;
 
@@ -163,52 +216,28 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
   if (!literals && total > 0.0)
     for (LiftedReading& reading : scored) reading.probability /= total;
   if (options_.joint_weight > 0.0 && joint_.size() > 0)
-    mix_joint(lifted, p, column, world, literals, masses, literals ? 1.0 : total, &scored);
+    mix_joint(lifted, p, column, world, context, masses, literals ? 1.0 : total, &scored);
   return scored;
 }
 
 void LiftedGrounder::mix_joint(const LiftedText& lifted,
                                const std::array<nn::Matrix<float>, kHeads>& p, const int column,
-                               const GroundingWorld& world, const bool literals,
+                               const GroundingWorld& world, const WorldContext& context,
                                const RegionMasses& masses, const double total,
                                std::vector<LiftedReading>* scored) const {
-  const WorldMap& map = world.map;
-  const int rooms = static_cast<int>(map.rooms.size());
-  // The world regions a region class means at `level`, each with its share of the class.
-  const auto class_regions = [&](const int region_class, const int level) {
-    std::vector<std::pair<int, double>> meant;
-    if (region_class < 0) return meant;
-    if (region_class < kMaxSlots) {
-      if (region_class < static_cast<int>(lifted.slot_rooms.size()) &&
-          lifted.slot_rooms[region_class] >= 0)
-        meant.emplace_back(lifted.slot_rooms[region_class], 1.0);
-      return meant;
-    }
-    const std::string& name = regions_.literals()[region_class - kMaxSlots];
-    const bool door = name.rfind("door", 0) == 0;
-    if (door && level != 1) return meant;
-    if (!literals) {
-      for (const int d : masses.meant_doors)
-        if (door)
-          meant.emplace_back(rooms + d, 1.0 / static_cast<double>(masses.meant_doors.size()));
-      return meant;
-    }
-    for (int r = 0; r < rooms; ++r)
-      if (map.rooms[r].name == name) meant.emplace_back(r, 1.0);
-    for (int d = 0; d < static_cast<int>(map.doors.size()); ++d)
-      if (map.doors[d].name == name) meant.emplace_back(rooms + d, 1.0);
-    return meant;
-  };
-  std::vector<LiftedReading> joint;
-  std::unordered_map<std::uint64_t, std::size_t> joint_index;
+  const int rooms = static_cast<int>(world.map.rooms.size());
+  MixScratch& scratch = mix_scratch();
+  std::vector<LiftedReading>& joint = scratch.joint;
+  joint.clear();
+  scratch.joint_index.clear(scored->size());
   double joint_total = 0.0;
   const auto add = [&](const LiftedReading& reading) {
     joint_total += reading.probability;
-    const auto [at, inserted] = joint_index.try_emplace(reading_key(reading), joint.size());
-    if (inserted) {
+    const std::size_t at = scratch.joint_index.find_or_insert(reading_key(reading), joint.size());
+    if (at == joint.size()) {
       joint.push_back(reading);
     } else {
-      joint[at->second].probability += reading.probability;
+      joint[at].probability += reading.probability;
     }
   };
   for (int c = 0; c < joint_.size(); ++c) {
@@ -220,36 +249,41 @@ void LiftedGrounder::mix_joint(const LiftedText& lifted,
       if (level == 0) add({p_class, 0, shape});
       continue;
     }
-    const std::vector<std::pair<int, double>> agents =
-        shape == kBlockOnly ? std::vector<std::pair<int, double>>{{-1, 1.0}}
-                            : class_regions(agent_class, level);
-    const std::vector<std::pair<int, double>> blocks = shape == kAgentOnly
-                                                           ? std::vector<std::pair<int, double>>{}
-                                                           : class_regions(block_class, level);
-    for (const auto& [agent, agent_share] : agents) {
+    // A block-only structure has one agent "region": none.
+    const int no_agent = -1;
+    const ClassRegions agents =
+        shape == kBlockOnly ? ClassRegions{&no_agent, 1, 0, 1.0}
+                            : class_regions(agent_class, level, lifted, context, masses, rooms);
+    const ClassRegions blocks =
+        shape == kAgentOnly ? ClassRegions{}
+                            : class_regions(block_class, level, lifted, context, masses, rooms);
+    for (std::size_t i = 0; i < agents.count; ++i) {
+      const int agent = agents.regions[i] + agents.offset;
       if (shape == kAgentOnly) {
-        add({p_class * agent_share, level, -1, agent});
+        add({p_class * agents.share, level, -1, agent});
         continue;
       }
       for (const int b : masses.candidates)
-        for (const auto& [region, block_share] : blocks)
-          add({p_class * agent_share * block_share * masses.block_share, level, -1, agent, b,
-               region});
+        for (std::size_t j = 0; j < blocks.count; ++j)
+          add({p_class * agents.share * blocks.share * masses.block_share, level, -1, agent, b,
+               blocks.regions[j] + blocks.offset});
     }
   }
   // Where literal places do not transfer, the joint head's lost mass goes as the factored's.
-  const double joint_scale = !literals && joint_total > 0.0 ? 1.0 / joint_total : 1.0;
+  const double joint_scale = !context.literals && joint_total > 0.0 ? 1.0 / joint_total : 1.0;
   const double w = options_.joint_weight;
-  std::unordered_map<std::uint64_t, std::size_t> scored_index;
+  scratch.scored_index.clear(scored->size());
   for (std::size_t i = 0; i < scored->size(); ++i)
-    scored_index.emplace(reading_key((*scored)[i]), i);
-  std::vector<char> mixed(scored->size(), 0);
+    scratch.scored_index.find_or_insert(reading_key((*scored)[i]), i);
+  std::vector<char>& mixed = scratch.mixed;
+  mixed.assign(scored->size(), 0);
   for (const LiftedReading& reading : joint) {
     const double joint_p = reading.probability * joint_scale;
-    if (const auto known = scored_index.find(reading_key(reading)); known != scored_index.end()) {
-      LiftedReading& same = (*scored)[known->second];
+    if (const std::size_t known = scratch.scored_index.find(reading_key(reading));
+        known != ReadingIndex::kAbsent) {
+      LiftedReading& same = (*scored)[known];
       same.probability = (1.0 - w) * same.probability + w * joint_p;
-      mixed[known->second] = 1;
+      mixed[known] = 1;
       continue;
     }
     // A conjunction the factored enumeration left out: its factored probability here.

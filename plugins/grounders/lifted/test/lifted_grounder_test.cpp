@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "strata/evaluation/corpus.hpp"
 #include "strata/model_file.hpp"
@@ -219,6 +222,115 @@ TEST(LiftedGrounder, ModelFileRoundTripsAndCorruptionIsAClearError) {
   }
   EXPECT_FALSE(broken.trained());
   fs::remove(file);
+}
+
+// The readings of `text` in `in`, one line each: labels (and the goals after them) and
+// probabilities.
+std::string readings(const LiftedGrounder& by, const std::string& text, const GroundingWorld& in) {
+  const GroundingResult result = by.ground(text, in, 5);
+  std::ostringstream out;
+  out.precision(12);
+  out << "refusal [" << result.refusal << "]";
+  for (const GroundingHypothesis& hypothesis : result.hypotheses) {
+    out << "\n" << static_cast<int>(hypothesis.level) << " " << hypothesis.label;
+    for (const GroundedGoal& goal : hypothesis.then) out << " ; " << goal.label;
+    out << " p=" << hypothesis.probability;
+  }
+  return out.str();
+}
+
+const std::vector<std::string>& layout_sensitive_commands() {
+  static const std::vector<std::string> texts = {
+      "go to the red room",
+      "go to the door of the blue room",
+      "move the chair to the green room",
+      "go down four left five up two",
+      "go south then go west then go north into the room",
+      "take the chair to the blue room then go to the green room"};
+  return texts;
+}
+
+fs::path saved_model(const std::string& name) {
+  const fs::path file = fs::temp_directory_path() /
+                        ("lifted_test_" + name + "_" + std::to_string(::getpid()) + ".model");
+  grounder().save(file);
+  return file;
+}
+
+// The grounder keeps the context of the last world it grounded in (the layout's literal
+// classes, region names, the doors' rooms): a world that differs in any part of it must get
+// its own, i.e. read as a grounder that never saw the first world reads it.
+TEST(LiftedGrounder, AChangedWorldDoesNotReuseTheLastWorldsContext) {
+  const fs::path file = saved_model("context");
+  LiftedGrounder used;
+  used.load(file);
+  const GroundingWorld base = world("cleanup");
+  std::vector<std::pair<std::string, GroundingWorld>> variants = {
+      {"recoloured rooms", world("cleanup_recoloured")}};
+  GroundingWorld moved = base;
+  moved.state.agent.x = 2;  // from the blue room into the red one
+  moved.state.agent.y = 2;
+  variants.emplace_back("agent in another room", moved);
+  GroundingWorld door_renamed = base;
+  door_renamed.map.doors[0].name = "door7";
+  variants.emplace_back("a door renamed", door_renamed);
+  GroundingWorld doors_swapped = base;
+  std::swap(doors_swapped.map.doors[0].bounds, doors_swapped.map.doors[1].bounds);
+  variants.emplace_back("doors joining other rooms", doors_swapped);
+  GroundingWorld block_renamed = base;
+  block_renamed.map.blocks[0].name = "block9";
+  variants.emplace_back("a block renamed", block_renamed);
+  GroundingWorld agent_renamed = base;
+  agent_renamed.map.agent.name = "agent3";
+  variants.emplace_back("the agent renamed", agent_renamed);
+  for (const auto& [what, variant] : variants) {
+    LiftedGrounder fresh;
+    fresh.load(file);
+    bool any_differs = false;
+    for (const std::string& text : layout_sensitive_commands()) {
+      const std::string in_base = readings(used, text, base);  // the base world's context
+      const std::string in_variant = readings(used, text, variant);
+      EXPECT_EQ(in_variant, readings(fresh, text, variant)) << what << ": " << text;
+      any_differs = any_differs || in_variant != in_base;
+    }
+    EXPECT_TRUE(any_differs) << what << " changes no reading: the test would not notice reuse";
+  }
+  fs::remove(file);
+}
+
+// A grounder that loads another model grounds with that model's weights and worlds, not with
+// the inference table or world context it made for the one before.
+TEST(LiftedGrounder, LoadingAnotherModelReplacesItsInferenceTableAndWorldContext) {
+  const fs::path big = saved_model("big");
+  LiftedGrounder small;
+  small.configure(PluginContext{}, ParameterValues::validate(LiftedGrounder::parameter_schema(),
+                                                             {{"epochs", std::int64_t{3}},
+                                                              {"gru_size", std::int64_t{9}},
+                                                              {"embedding_size", std::int64_t{5}},
+                                                              {"hidden_size", std::int64_t{11}}}));
+  TrainingData data;
+  const Corpus corpus = read_corpus(source_dir() / "corpus");
+  data.examples = corpus.all_examples();
+  data.inventory = corpus.inventory();
+  small.train(data, TrainOptions{});
+  const fs::path small_file = big.string() + ".small";
+  small.save(small_file);
+
+  LiftedGrounder used;
+  used.load(big);
+  const GroundingWorld base = world("cleanup");
+  bool any_differs = false;
+  for (const std::string& text : layout_sensitive_commands()) {
+    const std::string with_big = readings(used, text, base);
+    EXPECT_EQ(readings(small, text, base), readings(small, text, base)) << "deterministic";
+    any_differs = any_differs || with_big != readings(small, text, base);
+  }
+  ASSERT_TRUE(any_differs) << "the two models read every command alike";
+  used.load(small_file);
+  for (const std::string& text : layout_sensitive_commands())
+    EXPECT_EQ(readings(used, text, base), readings(small, text, base)) << text;
+  fs::remove(big);
+  fs::remove(small_file);
 }
 
 // Room and Region predicates name the same task at different levels.

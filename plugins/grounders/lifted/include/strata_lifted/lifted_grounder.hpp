@@ -7,13 +7,16 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "strata/grounder.hpp"
+#include "strata/nn/gru_inference.hpp"
 #include "strata/nn/vocabulary.hpp"
 #include "strata_lifted/lifted_network.hpp"
 #include "strata_lifted/lifted_structure.hpp"
 #include "strata_lifted/mentions.hpp"
+#include "strata_lifted/world_context.hpp"
 
 namespace strata::lifted {
 
@@ -81,32 +84,41 @@ class LiftedGrounder : public Grounder {
 
  private:
   /// Every single-goal reading of column `column` of the network's output `p` for `lifted`,
-  /// unsorted. `literals`: the training world's literal regions mean the same places here.
+  /// unsorted; `context` is the world's (its `literals`: the training world's literal regions
+  /// mean the same places here).
   /// `preferred_block`: the block a clause without a block mention refers to (-1 = any).
   /// Conjunctions are enumerated only as far as the `limit` most probable readings need.
   std::vector<LiftedReading> score(const LiftedText& lifted,
                                    const std::array<nn::Matrix<float>, kHeads>& p, int column,
-                                   const GroundingWorld& world, bool literals, int preferred_block,
-                                   int limit) const;
+                                   const GroundingWorld& world, const WorldContext& context,
+                                   int preferred_block, int limit) const;
   /// The goals of a multi-clause command (clause c lifted, its words, its network output in
   /// column c + 1 of `p`), or empty when it reads better as the one goal `whole`.
   std::vector<LiftedReading> sequence(const std::vector<LiftedText>& clauses,
                                       const std::vector<std::vector<std::string>>& words,
                                       const std::array<nn::Matrix<float>, kHeads>& p,
                                       const LiftedReading& whole, const GroundingWorld& world,
-                                      bool literals) const;
+                                      const WorldContext& context) const;
   RegionMasses region_masses(const LiftedText& lifted, const nn::Matrix<float>& agent_head,
                              const nn::Matrix<float>& block_head, int column,
-                             const GroundingWorld& world, bool literals, int preferred_block) const;
+                             const GroundingWorld& world, const WorldContext& context,
+                             int preferred_block) const;
   /// The joint head's readings of column `column` mixed into the factored `scored` ones (whose
   /// normaliser was `total`): each reading's probability becomes
   /// (1 - joint_weight) factored + joint_weight joint; readings only the joint head names are
   /// added.
   void mix_joint(const LiftedText& lifted, const std::array<nn::Matrix<float>, kHeads>& p,
-                 int column, const GroundingWorld& world, bool literals, const RegionMasses& masses,
-                 double total, std::vector<LiftedReading>* scored) const;
+                 int column, const GroundingWorld& world, const WorldContext& context,
+                 const RegionMasses& masses, double total,
+                 std::vector<LiftedReading>* scored) const;
   /// Why the command cannot be said in this world (an absent room or object), or empty.
   std::string refusal(const LiftedText& lifted, const WorldMap& map) const;
+
+  /// After train() or load() set the model: the encoder's inference snapshot from its weights
+  /// and no world context of an older model.
+  void prepare_inference();
+  /// The context of `world` for this model: the last one made when `world` matches it.
+  std::shared_ptr<const WorldContext> world_context(const GroundingWorld& world) const;
 
   LiftedOptions options_;
   Lexicon lexicon_;
@@ -116,6 +128,9 @@ class LiftedGrounder : public Grounder {
   int max_length_ = 1;
   std::string training_layout_;  ///< layout_signature() of the training world
   std::unique_ptr<LiftedNetwork<float>> network_;
+  nn::GruInference<float> encoder_inference_;  ///< network_'s encoder, made by prepare_inference
+  mutable std::mutex world_context_mutex_;     ///< guards world_context_
+  mutable std::shared_ptr<const WorldContext> world_context_;
 };
 
 }  // namespace strata::lifted

@@ -52,6 +52,11 @@ class LiftedNetwork {
   /// Per head, class probabilities [classes x sentences], no dropout; thread-safe.
   std::array<nn::Matrix<Scalar>, kHeads> predict(
       const std::vector<const std::vector<int>*>& sentences, int max_length) const;
+  /// The same from the sentences' encodings [gru x sentences] (e.g. the encoder's
+  /// GruInference's); thread-safe.
+  std::array<nn::Matrix<Scalar>, kHeads> predict_encoded(const nn::Matrix<Scalar>& encoding) const;
+
+  const nn::GruEncoder<Scalar>& encoder() const { return encoder_; }
 
   nn::ParameterList<Scalar> parameters();
   const LiftedSizes& sizes() const { return sizes_; }
