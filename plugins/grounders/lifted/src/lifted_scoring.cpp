@@ -204,11 +204,12 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
     }
     const double agents = sum(agent_mass, regions);
     const double blocks = sum(block_mass, regions);
-    total += (level == 0 ? p_level * (1.0 - p[kTemplateHead](kAgentOnly, column) -
-                                      p[kTemplateHead](kBlockOnly, column) -
-                                      p[kTemplateHead](kAgentAndBlock, column))
-                         : 0.0) +
-             p_agent * agents +
+    // The moves' mass as their sum: 1 minus the other templates' loses every digit when the
+    // moves are nearly all that transfers (a route told step by step in another building).
+    double moves = 0.0;
+    if (level == 0)
+      for (int move = 0; move < 4; ++move) moves += p[kTemplateHead](move, column);
+    total += p_level * moves + p_agent * agents +
              static_cast<double>(masses.candidates.size()) *
                  (p_block * blocks + p_both * agents * blocks);
   }
