@@ -236,8 +236,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     }
     std::vector<const std::vector<int>*> batch;
     for (const std::vector<int>& sentence : ids) batch.push_back(&sentence);
-    const std::array<nn::Matrix<float>, kHeads> p =
-        network_->predict_encoded(encoder_inference_.encode(batch, max_length_));
+    const std::array<nn::Matrix<float>, kHeads> p = inference_.predict(batch, max_length_);
     std::vector<LiftedReading> scored = score(lifted, p, 0, world, *context, -1, k);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count),

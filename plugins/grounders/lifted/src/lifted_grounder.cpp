@@ -214,7 +214,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
 }
 
 void LiftedGrounder::prepare_inference() {
-  encoder_inference_ = network_->encoder().inference();
+  inference_ = network_->inference();
   const std::lock_guard<std::mutex> lock(world_context_mutex_);
   world_context_.reset();
 }

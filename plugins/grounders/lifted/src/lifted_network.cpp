@@ -2,7 +2,9 @@
 #include "strata_lifted/lifted_network.hpp"
 
 #include <string>
+#include <utility>
 
+#include "strata/nn/small_product.hpp"
 #include "strata/nn/softmax_cross_entropy.hpp"
 
 namespace strata::lifted {
@@ -86,16 +88,48 @@ Scalar LiftedNetwork<Scalar>::train_step(const std::vector<const std::vector<int
 template <class Scalar>
 std::array<nn::Matrix<Scalar>, kHeads> LiftedNetwork<Scalar>::predict(
     const std::vector<const std::vector<int>*>& sentences, int max_length) const {
-  return predict_encoded(encoder_.forward(sentences, max_length, nullptr, nullptr));
-}
-
-template <class Scalar>
-std::array<nn::Matrix<Scalar>, kHeads> LiftedNetwork<Scalar>::predict_encoded(
-    const nn::Matrix<Scalar>& encoding) const {
-  const nn::Matrix<Scalar> hidden = hidden_.forward(encoding, nullptr);
+  const nn::Matrix<Scalar> hidden =
+      hidden_.forward(encoder_.forward(sentences, max_length, nullptr, nullptr), nullptr);
   std::array<nn::Matrix<Scalar>, kHeads> probabilities;
   for (int head = 0; head < kHeads; ++head)
     probabilities[head] = nn::softmax_columns<Scalar>(heads_[head].forward(hidden, nullptr));
+  return probabilities;
+}
+
+template <class Scalar>
+LiftedInference<Scalar> LiftedNetwork<Scalar>::inference() const {
+  return LiftedInference<Scalar>(encoder_.inference(), hidden_, heads_);
+}
+
+template <class Scalar>
+LiftedInference<Scalar>::LiftedInference(nn::GruInference<Scalar> encoder,
+                                         const nn::Dense<Scalar>& hidden,
+                                         const std::array<nn::Dense<Scalar>, kHeads>& heads)
+    : encoder_(std::move(encoder)), hidden_(hidden) {
+  for (int head = 0; head < kHeads; ++head)
+    offsets_[head + 1] = offsets_[head] + heads[head].outputs();
+  head_weights_.resize(offsets_[kHeads], hidden.outputs());
+  head_bias_.resize(offsets_[kHeads], 1);
+  for (int head = 0; head < kHeads; ++head) {
+    head_weights_.middleRows(offsets_[head], heads[head].outputs()) = heads[head].weight();
+    head_bias_.middleRows(offsets_[head], heads[head].outputs()) = heads[head].bias();
+  }
+}
+
+template <class Scalar>
+std::array<nn::Matrix<Scalar>, kHeads> LiftedInference<Scalar>::predict(
+    const std::vector<const std::vector<int>*>& sentences, int max_length) const {
+  const nn::Matrix<Scalar> hidden =
+      hidden_.forward(encoder_.encode(sentences, max_length), nullptr);
+  // One product for all heads: each head alone has too few rows for the few-column kernels.
+  nn::Matrix<Scalar> logits(head_weights_.rows(), hidden.cols());
+  nn::multiply<Scalar>(head_weights_, hidden, logits);
+  logits.colwise() += head_bias_.col(0);
+  std::array<nn::Matrix<Scalar>, kHeads> probabilities;
+  for (int head = 0; head < kHeads; ++head) {
+    probabilities[head] = nn::softmax_columns<Scalar>(
+        logits.middleRows(offsets_[head], offsets_[head + 1] - offsets_[head]));
+  }
   return probabilities;
 }
 
@@ -111,5 +145,7 @@ nn::ParameterList<Scalar> LiftedNetwork<Scalar>::parameters() {
 
 template class LiftedNetwork<float>;
 template class LiftedNetwork<double>;
+template class LiftedInference<float>;
+template class LiftedInference<double>;
 
 }  // namespace strata::lifted

@@ -56,5 +56,51 @@ TEST(LiftedNetwork, PredictionsAreDistributionsPerHead) {
   }
 }
 
+// The inference snapshot (projection table, aligned step weights, stacked heads) against the
+// network's own predict: the same probabilities to rounding, for one sentence and a batch of
+// unequal ones, and none of the network's changes after the snapshot was made.
+template <class Scalar>
+void expect_inference_matches_predict(double tolerance) {
+  LiftedSizes sizes;
+  sizes.vocabulary = 9;
+  sizes.embedding = 7;
+  sizes.gru = 13;
+  sizes.hidden = 11;
+  sizes.classes = {3, 7, 9, 9, 21};
+  LiftedNetwork<Scalar> network(sizes);
+  nn::Random init(4);
+  network.initialize(0.7, 0.4, &init);
+  const std::vector<int> a = {2, 3, 4, 8, 1, 0, 5, 6, 7, 2, 2, 3};
+  const std::vector<int> b = {5};
+  const std::vector<int> c = {8, 7, 6};
+  const LiftedInference<Scalar> inference = network.inference();
+  for (const std::vector<const std::vector<int>*>& batch :
+       {std::vector<const std::vector<int>*>{&a}, {&a, &b, &c}, {&b, &c}}) {
+    const auto direct = network.predict(batch, 10);
+    const auto fast = inference.predict(batch, 10);
+    for (int head = 0; head < kHeads; ++head) {
+      ASSERT_EQ(fast[head].rows(), direct[head].rows());
+      ASSERT_EQ(fast[head].cols(), direct[head].cols());
+      EXPECT_LT((fast[head] - direct[head]).cwiseAbs().maxCoeff(), tolerance) << "head " << head;
+    }
+  }
+  const std::vector<const std::vector<int>*> batch = {&a, &c};
+  const auto before = network.predict(batch, 0);
+  for (nn::Parameter<Scalar>* parameter : network.parameters()) parameter->value *= Scalar(1.3);
+  const auto after = network.predict(batch, 0);
+  EXPECT_GT((after[kJointHead] - before[kJointHead]).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((inference.predict(batch, 0)[kJointHead] - before[kJointHead]).cwiseAbs().maxCoeff(),
+            tolerance)
+      << "a snapshot keeps the weights it was made from";
+}
+
+TEST(LiftedNetwork, InferenceSnapshotPredictsAsTheNetworkInSinglePrecision) {
+  expect_inference_matches_predict<float>(1e-6);
+}
+
+TEST(LiftedNetwork, InferenceSnapshotPredictsAsTheNetworkInDoublePrecision) {
+  expect_inference_matches_predict<double>(1e-12);
+}
+
 }  // namespace
 }  // namespace strata::lifted

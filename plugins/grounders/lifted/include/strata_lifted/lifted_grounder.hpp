@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "strata/grounder.hpp"
-#include "strata/nn/gru_inference.hpp"
 #include "strata/nn/vocabulary.hpp"
 #include "strata_lifted/lifted_network.hpp"
 #include "strata_lifted/lifted_structure.hpp"
@@ -114,8 +113,8 @@ class LiftedGrounder : public Grounder {
   /// Why the command cannot be said in this world (an absent room or object), or empty.
   std::string refusal(const LiftedText& lifted, const WorldMap& map) const;
 
-  /// After train() or load() set the model: the encoder's inference snapshot from its weights
-  /// and no world context of an older model.
+  /// After train() or load() set the model: the inference snapshot of its weights and no world
+  /// context of an older model.
   void prepare_inference();
   /// The context of `world` for this model: the last one made when `world` matches it.
   std::shared_ptr<const WorldContext> world_context(const GroundingWorld& world) const;
@@ -128,8 +127,8 @@ class LiftedGrounder : public Grounder {
   int max_length_ = 1;
   std::string training_layout_;  ///< layout_signature() of the training world
   std::unique_ptr<LiftedNetwork<float>> network_;
-  nn::GruInference<float> encoder_inference_;  ///< network_'s encoder, made by prepare_inference
-  mutable std::mutex world_context_mutex_;     ///< guards world_context_
+  LiftedInference<float> inference_;  ///< network_'s weights for ground(), by prepare_inference
+  mutable std::mutex world_context_mutex_;  ///< guards world_context_
   mutable std::shared_ptr<const WorldContext> world_context_;
 };
 

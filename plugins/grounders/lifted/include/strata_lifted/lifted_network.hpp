@@ -11,6 +11,7 @@
 #include "strata/nn/dense.hpp"
 #include "strata/nn/dropout.hpp"
 #include "strata/nn/gru_encoder.hpp"
+#include "strata/nn/gru_inference.hpp"
 
 namespace strata::lifted {
 
@@ -39,6 +40,9 @@ struct LiftedSizes {
 };
 
 template <class Scalar>
+class LiftedInference;
+
+template <class Scalar>
 class LiftedNetwork {
  public:
   explicit LiftedNetwork(const LiftedSizes& sizes);
@@ -52,11 +56,9 @@ class LiftedNetwork {
   /// Per head, class probabilities [classes x sentences], no dropout; thread-safe.
   std::array<nn::Matrix<Scalar>, kHeads> predict(
       const std::vector<const std::vector<int>*>& sentences, int max_length) const;
-  /// The same from the sentences' encodings [gru x sentences] (e.g. the encoder's
-  /// GruInference's); thread-safe.
-  std::array<nn::Matrix<Scalar>, kHeads> predict_encoded(const nn::Matrix<Scalar>& encoding) const;
 
-  const nn::GruEncoder<Scalar>& encoder() const { return encoder_; }
+  /// A snapshot of the weights as they are now for inference (see LiftedInference).
+  LiftedInference<Scalar> inference() const;
 
   nn::ParameterList<Scalar> parameters();
   const LiftedSizes& sizes() const { return sizes_; }
@@ -69,7 +71,33 @@ class LiftedNetwork {
   std::array<nn::Dense<Scalar>, kHeads> heads_;
 };
 
+/// A trained network's inference: the encoder's GruInference (a per-word projection table and
+/// aligned step weights), the hidden layer, and the five heads stacked into one product. The
+/// same probabilities as LiftedNetwork::predict to rounding; a snapshot of the weights it was
+/// made from, so make it again after they change.
+template <class Scalar>
+class LiftedInference {
+ public:
+  LiftedInference() = default;
+  LiftedInference(nn::GruInference<Scalar> encoder, const nn::Dense<Scalar>& hidden,
+                  const std::array<nn::Dense<Scalar>, kHeads>& heads);
+
+  bool empty() const { return encoder_.empty(); }
+  /// Per head, class probabilities [classes x sentences]; thread-safe.
+  std::array<nn::Matrix<Scalar>, kHeads> predict(
+      const std::vector<const std::vector<int>*>& sentences, int max_length) const;
+
+ private:
+  nn::GruInference<Scalar> encoder_;
+  nn::Dense<Scalar> hidden_;
+  nn::Matrix<Scalar> head_weights_;        // the heads' weights, one above the other
+  nn::Matrix<Scalar> head_bias_;           // [all classes x 1]
+  std::array<int, kHeads + 1> offsets_{};  // head h's rows: [offsets_[h], offsets_[h + 1])
+};
+
 extern template class LiftedNetwork<float>;
 extern template class LiftedNetwork<double>;
+extern template class LiftedInference<float>;
+extern template class LiftedInference<double>;
 
 }  // namespace strata::lifted

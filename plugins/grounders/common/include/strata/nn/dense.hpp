@@ -35,6 +35,8 @@ class STRATA_EXPORT Dense {
   ParameterList<Scalar> parameters() { return {&weight_, &bias_}; }
   int inputs() const { return static_cast<int>(weight_.value.cols()); }
   int outputs() const { return static_cast<int>(weight_.value.rows()); }
+  const Matrix<Scalar>& weight() const { return weight_.value; }
+  const Matrix<Scalar>& bias() const { return bias_.value; }
 
  private:
   Parameter<Scalar> weight_;  // [outputs x inputs]
