@@ -171,23 +171,49 @@ template <class Scalar>
 Matrix<Scalar> GruInference<Scalar>::encode(const std::vector<const std::vector<int>*>& sentences,
                                             int max_length) const {
   const std::size_t p = static_cast<std::size_t>(padded_);
-  Matrix<Scalar> encoding(hidden_, static_cast<Eigen::Index>(sentences.size()));
+  const std::size_t count = sentences.size();
+  Matrix<Scalar> encoding = Matrix<Scalar>::Zero(hidden_, static_cast<Eigen::Index>(count));
   if (empty()) return encoding;
-  const Buffer buffers = allocate(5 * p);  // the state, then the step's scratch
-  Scalar* state = buffers.get();
-  for (std::size_t b = 0; b < sentences.size(); ++b) {
+  std::vector<std::size_t> lengths(count);
+  for (std::size_t b = 0; b < count; ++b) {
     const std::vector<int>& ids = *sentences[b];
-    const std::size_t length =
+    lengths[b] =
         max_length > 0 ? std::min(ids.size(), static_cast<std::size_t>(max_length)) : ids.size();
-    std::fill(state, state + p, Scalar(0));
-    for (std::size_t t = 0; t < length; ++t) {
+    for (std::size_t t = 0; t < lengths[b]; ++t) {
       if (ids[t] < 0 || ids[t] >= vocabulary_) {
         throw std::out_of_range("GruInference: word id " + std::to_string(ids[t]) +
                                 " outside the vocabulary of " + std::to_string(vocabulary_));
       }
-      step(projection_.get() + static_cast<std::size_t>(ids[t]) * 3 * p, state, state + p);
     }
-    for (int i = 0; i < hidden_; ++i) encoding(i, static_cast<Eigen::Index>(b)) = state[i];
+  }
+  // A sentence that begins another (a command's first clause, a repeat) is that one's state at
+  // its length: each is read by the longest sentence it begins (the first of equals), whose
+  // steps are the same operations, so the states are the same.
+  std::vector<std::size_t> reader(count);
+  for (std::size_t b = 0; b < count; ++b) {
+    reader[b] = b;
+    for (std::size_t a = 0; a < count; ++a) {
+      const bool before = lengths[a] > lengths[b] || (lengths[a] == lengths[b] && a < b);
+      const bool longer_reader = reader[b] == b || lengths[a] > lengths[reader[b]];
+      if (before && longer_reader &&
+          std::equal(sentences[b]->begin(), sentences[b]->begin() + lengths[b],
+                     sentences[a]->begin()))
+        reader[b] = a;
+    }
+  }
+  const Buffer buffers = allocate(5 * p);  // the state, then the step's scratch
+  Scalar* state = buffers.get();
+  for (std::size_t a = 0; a < count; ++a) {
+    if (reader[a] != a) continue;
+    const std::vector<int>& ids = *sentences[a];
+    std::fill(state, state + p, Scalar(0));
+    for (std::size_t t = 0; t < lengths[a]; ++t) {
+      step(projection_.get() + static_cast<std::size_t>(ids[t]) * 3 * p, state, state + p);
+      for (std::size_t b = 0; b < count; ++b) {
+        if (reader[b] != a || lengths[b] != t + 1) continue;
+        for (int i = 0; i < hidden_; ++i) encoding(i, static_cast<Eigen::Index>(b)) = state[i];
+      }
+    }
   }
   return encoding;
 }

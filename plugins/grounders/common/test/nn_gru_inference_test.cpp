@@ -23,6 +23,11 @@ std::vector<std::vector<int>> sentences_over(int vocabulary) {
   for (int t = 0; t < 40; ++t) long_one.push_back((t * 7 + 3) % vocabulary);
   sentences.push_back(long_one);
   sentences.push_back({vocabulary - 1, vocabulary - 1, 0, 1, vocabulary - 1});
+  // Beginnings of other sentences and a repeat, which share their steps.
+  sentences.push_back({long_one.begin(), long_one.begin() + 7});
+  sentences.push_back({long_one.front()});
+  sentences.push_back({0, 2, 3});
+  sentences.push_back({0, 2});
   return sentences;
 }
 
