@@ -22,14 +22,14 @@ struct InferenceLane {
 };
 
 template <class Scalar>
-typename InferenceLane<Scalar>::type load(const Scalar* from) {
+typename InferenceLane<Scalar>::type load_inference_lane(const Scalar* from) {
   typename InferenceLane<Scalar>::type lane;
   std::memcpy(&lane, from, sizeof lane);
   return lane;
 }
 
 template <class Scalar>
-void store(Scalar* to, const typename InferenceLane<Scalar>::type& lane) {
+void store_inference_lane(Scalar* to, const typename InferenceLane<Scalar>::type& lane) {
   std::memcpy(to, &lane, sizeof lane);
 }
 
@@ -46,13 +46,15 @@ void lanes_product_add(const Scalar* w, std::size_t stride, int depth, const Sca
     const Vector xk = Vector{} + x[k];
     const Scalar* column = w + static_cast<std::size_t>(k) * stride;
     for (int lane = 0; lane < Lanes; ++lane)
-      sums[lane] += load<Scalar>(column + lane * kWidth) * xk;
+      sums[lane] += load_inference_lane<Scalar>(column + lane * kWidth) * xk;
   }
   for (int lane = 0; lane < Lanes; ++lane)
-    store<Scalar>(out + lane * kWidth, sums[lane] + load<Scalar>(add + lane * kWidth));
+    store_inference_lane<Scalar>(out + lane * kWidth,
+                                 sums[lane] + load_inference_lane<Scalar>(add + lane * kWidth));
 }
 
-constexpr int kMaxLanes = 8;  // accumulators per pass: with x and a weight lane, 10 registers
+constexpr int kMaxInferenceLanes =
+    8;  // accumulators per pass: with x and a weight lane, 10 registers
 
 template <class Scalar>
 void group_product_add(int lanes, const Scalar* w, std::size_t stride, int depth, const Scalar* x,
@@ -65,18 +67,18 @@ void group_product_add(int lanes, const Scalar* w, std::size_t stride, int depth
     case 5: return lanes_product_add<Scalar, 5>(w, stride, depth, x, add, out);
     case 6: return lanes_product_add<Scalar, 6>(w, stride, depth, x, add, out);
     case 7: return lanes_product_add<Scalar, 7>(w, stride, depth, x, add, out);
-    default: return lanes_product_add<Scalar, kMaxLanes>(w, stride, depth, x, add, out);
+    default: return lanes_product_add<Scalar, kMaxInferenceLanes>(w, stride, depth, x, add, out);
   }
 }
 
 // out[0, rows) = W x + add for `rows` a whole number of lanes, the lanes spread evenly over as
-// few passes of at most kMaxLanes accumulators as they need.
+// few passes of at most kMaxInferenceLanes accumulators as they need.
 template <class Scalar>
 void product_add(const Scalar* w, std::size_t stride, int rows, int depth, const Scalar* x,
                  const Scalar* add, Scalar* out) {
   constexpr int kWidth = InferenceLane<Scalar>::kWidth;
   int lanes_left = rows / kWidth;
-  const int passes = (lanes_left + kMaxLanes - 1) / kMaxLanes;
+  const int passes = (lanes_left + kMaxInferenceLanes - 1) / kMaxInferenceLanes;
   int row = 0;
   for (int pass = 0; pass < passes; ++pass) {
     const int pass_lanes = (lanes_left + (passes - pass) - 1) / (passes - pass);
