@@ -116,7 +116,7 @@ std::size_t blocks_moved(const std::vector<LiftedReading>& goals) {
 }
 
 GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, double probability,
-                                  const WorldMap& map) {
+                                  const WorldMap& map, const WorldContext& context) {
   std::vector<GroundedGoal> grounded;
   for (const LiftedReading& goal : goals) {
     GroundedGoal out{static_cast<Level>(goal.level), {}};
@@ -124,14 +124,9 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
       out.label = kMoves[goal.move];
     } else {
       // Only the regions this goal names: a whole grammar costs rooms^2 in a big building.
-      GoalGrammar grammar;
-      grammar.level = out.level;
-      grammar.agent = map.agent.name;
-      for (const BlockSpec& block : map.blocks) grammar.blocks.push_back(block.name);
-      const auto region = [&map](int index) {
-        const std::size_t rooms = map.rooms.size();
-        const std::size_t at = static_cast<std::size_t>(index);
-        return at < rooms ? lifted_room_name(map, at) : map.doors.at(at - rooms).name;
+      const GoalGrammar& grammar = context.grammars[goal.level];
+      const auto region = [&context](int index) {
+        return context.region_names.at(static_cast<std::size_t>(index));
       };
       std::vector<std::string> block_regions(map.blocks.size());
       for (const auto& [block, block_region] : goal.kept) {
@@ -175,7 +170,7 @@ std::string LiftedGrounder::refusal(const LiftedText& lifted, const WorldMap& ma
 std::vector<LiftedReading> LiftedGrounder::sequence(
     const std::vector<LiftedText>& clauses, const std::vector<std::vector<std::string>>& words,
     const std::array<nn::Matrix<float>, kHeads>& p, const LiftedReading& whole,
-    const GroundingWorld& world, const bool literals) const {
+    const GroundingWorld& world, const WorldContext& context) const {
   std::vector<LiftedReading> goals;
   bool moves = false;
   double probability = 1.0;
@@ -183,13 +178,13 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
   bool delivered = false;  // an earlier clause put a block somewhere
   for (std::size_t c = 0; c < clauses.size(); ++c) {
     std::vector<LiftedReading> scored =
-        score(clauses[c], p, static_cast<int>(c) + 1, world, literals, last_block, 1);
+        score(clauses[c], p, static_cast<int>(c) + 1, world, context, last_block, 1);
     // A block an earlier clause delivered moves again only when a later clause refers to an
     // object ("then take it to ..."): "... and then come back to the green room" is about the
     // robot, though in the corpus "come back" is mostly said of bringing the chair back. The
     // clause's reading is then the most probable one given that it moves no block.
     double allowed = 1.0;
-    if ((delivered || !literals) && names_no_object(clauses[c], words[c]))
+    if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
       allowed -= drop_block_readings(&scored);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
@@ -238,7 +233,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const std::vector<std::string> tokens = corrected(
         tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens), world.map, lexicon_, known);
     if (tokens.empty()) return result;
-    const bool literals = layout_signature(world) == training_layout_;
+    const std::shared_ptr<const WorldContext> context = world_context(world);
+    const bool literals = context->literals;
     // The corpus's "N times" are routes to its own rooms; elsewhere the grounder repeats the
     // move itself, and the network reads the move alone.
     const auto readable = [literals](const std::vector<std::string>& words) {
@@ -276,8 +272,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     }
     std::vector<const std::vector<int>*> batch;
     for (const std::vector<int>& sentence : ids) batch.push_back(&sentence);
-    const std::array<nn::Matrix<float>, kHeads> p = network_->predict(batch, max_length_);
-    std::vector<LiftedReading> scored = score(lifted, p, 0, world, literals, -1, k);
+    const std::array<nn::Matrix<float>, kHeads> p = inference_.predict(batch, max_length_);
+    std::vector<LiftedReading> scored = score(lifted, p, 0, world, *context, -1, k);
     // Outside the layout the corpus was told in, a command that refers to no object is not about
     // a block. (In that layout its narrated routes push the chair without naming it, and the
     // network has learned those routes.) What is left is read given that no block moves.
@@ -299,19 +295,21 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
       return result;
     }
     for (std::size_t i = 0; i < count; ++i)
-      result.hypotheses.push_back(hypothesis_of({scored[i]}, scored[i].probability, world.map));
+      result.hypotheses.push_back(
+          hypothesis_of({scored[i]}, scored[i].probability, world.map, *context));
     if (result.hypotheses.empty()) return result;
 
     std::vector<LiftedReading> goals;
     if (!clauses.empty())
-      goals = sequence(clause_lifted, clauses, p, scored.front(), world, literals);
+      goals = sequence(clause_lifted, clauses, p, scored.front(), world, *context);
     if (goals.empty() && scored.front().move >= 0) {
       const int repeats = repeats_in(tokens, kMaxRepeats);
       if (repeats > 1) goals.assign(static_cast<std::size_t>(repeats), scored.front());
     }
     if (!goals.empty()) {
-      result.hypotheses.insert(result.hypotheses.begin(),
-                               hypothesis_of(goals, goals.front().probability, world.map));
+      result.hypotheses.insert(
+          result.hypotheses.begin(),
+          hypothesis_of(goals, goals.front().probability, world.map, *context));
       if (static_cast<int>(result.hypotheses.size()) > k)
         result.hypotheses.resize(static_cast<std::size_t>(k));
     }
