@@ -89,6 +89,13 @@ bool ties_between_blocks(const LiftedReading& a, const LiftedReading& b) {
          std::abs(a.probability - b.probability) <= 1e-9 + 1e-6 * a.probability;
 }
 
+// Whether some mention fits exactly one block of the world (then a tie is not the command's).
+bool names_one_block(const LiftedText& lifted, const WorldMap& map) {
+  return std::any_of(lifted.blocks.begin(), lifted.blocks.end(), [&](const BlockMention& mention) {
+    return blocks_fitting(mention, map).size() == 1;
+  });
+}
+
 // Whether a text refers to no object at all: no object mentioned, no pronoun.
 bool names_no_object(const LiftedText& lifted, const std::vector<std::string>& words) {
   return lifted.blocks.empty() && !refers_by_pronoun(words);
@@ -289,7 +296,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
                       scored.end(), [](const LiftedReading& x, const LiftedReading& y) {
                         return x.probability > y.probability;
                       });
-    if (sorted >= 2 && ties_between_blocks(scored[0], scored[1])) {
+    if (sorted >= 2 && ties_between_blocks(scored[0], scored[1]) &&
+        !names_one_block(lifted, world.map)) {
       result.refusal =
           "which object? the command does not say; objects: " + describe_blocks(world.map);
       return result;
