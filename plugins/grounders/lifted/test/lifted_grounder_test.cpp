@@ -293,10 +293,10 @@ std::string readings(const LiftedGrounder& by, const std::string& text, const Gr
 
 const std::vector<std::string>& layout_sensitive_commands() {
   static const std::vector<std::string> texts = {
-      "go to the red room",
+      "head to the red room now",
       "go to the door of the blue room",
       "move the chair to the green room",
-      "go down four left five up two",
+      "step down three left four up once",
       "go south then go west then go north into the room",
       "take the chair to the blue room then go to the green room"};
   return texts;
