@@ -70,15 +70,17 @@ void keep_earlier_blocks(std::vector<LiftedReading>* goals) {
   }
 }
 
-// Drops the readings that move a block and returns the probability they had: what is left is
-// read given that no block moves (the caller divides by what is returned, 1 - that mass).
-double drop_block_readings(std::vector<LiftedReading>* scored) {
-  double dropped = 0.0;
+// Keeps the readings that move no block, each read given that none moves (divided by the
+// probability they have together); none when that probability is ~0.
+void read_given_no_block_moves(std::vector<LiftedReading>* scored) {
   const auto moves_a_block = [](const LiftedReading& r) { return r.block >= 0; };
+  double dropped = 0.0;
   for (const LiftedReading& reading : *scored)
     if (moves_a_block(reading)) dropped += reading.probability;
   scored->erase(std::remove_if(scored->begin(), scored->end(), moves_a_block), scored->end());
-  return dropped;
+  const double allowed = 1.0 - dropped;
+  if (allowed <= 1e-6) scored->clear();
+  for (LiftedReading& reading : *scored) reading.probability /= allowed;
 }
 
 // Whether two readings are one goal for two different blocks, equally probable: a command that
@@ -190,16 +192,13 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     // object ("then take it to ..."): "... and then come back to the green room" is about the
     // robot, though in the corpus "come back" is mostly said of bringing the chair back. The
     // clause's reading is then the most probable one given that it moves no block.
-    double allowed = 1.0;
     if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
-      allowed -= drop_block_readings(&scored);
+      read_given_no_block_moves(&scored);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
                                        });
-    if (best == scored.end() || allowed <= 1e-6 || best->probability / allowed < kClauseConfidence)
-      return {};
-    best->probability /= allowed;
+    if (best == scored.end() || best->probability < kClauseConfidence) return {};
     probability *= best->probability;
     delivered = delivered || best->block >= 0;
     const int repeats = best->move >= 0 ? repeats_in(words[c], kMaxRepeats) : 1;
@@ -284,11 +283,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // Outside the layout the corpus was told in, a command that refers to no object is not about
     // a block. (In that layout its narrated routes push the chair without naming it, and the
     // network has learned those routes.) What is left is read given that no block moves.
-    if (!literals && names_no_object(lifted, tokens)) {
-      const double allowed = 1.0 - drop_block_readings(&scored);
-      if (allowed <= 1e-6) scored.clear();
-      for (LiftedReading& reading : scored) reading.probability /= allowed;
-    }
+    if (!literals && names_no_object(lifted, tokens)) read_given_no_block_moves(&scored);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     // Two at least, to see whether the best reading ties with the same goal for another block.
     const std::size_t sorted = std::min(scored.size(), std::max<std::size_t>(count, 2));
