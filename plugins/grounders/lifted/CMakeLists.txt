@@ -46,6 +46,14 @@ if(STRATA_WITH_TESTS)
 endif()
 
 if(STRATA_WITH_TESTS)
+  strata_add_test(lifted_mentions_test
+    SOURCES test/mentions_test.cpp src/mentions.cpp
+    LINK strata::grounder_nn
+    LABELS grounding)
+  target_include_directories(lifted_mentions_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endif()
+
+if(STRATA_WITH_TESTS)
   strata_add_test(lifted_reading_index_test
     SOURCES test/reading_index_test.cpp src/reading_index.cpp
     LABELS grounding)

@@ -8,6 +8,7 @@
 #include "strata/nn/label_space.hpp"
 #include "strata/nn/minibatches.hpp"
 #include "strata/nn/multi_level_schedule.hpp"
+#include "strata/nn/parameter_average.hpp"
 #include "strata/nn/parameter_io.hpp"
 #include "strata/nn/random.hpp"
 #include "strata/nn/vocabulary.hpp"
@@ -38,6 +39,28 @@ TEST(Adam, MatchesTensorFlowsUpdateForTwoSteps) {
   EXPECT_EQ(adam.steps_taken(), 2);
   Parameter<double> stranger("x", 1, 1);
   EXPECT_THROW(adam.step({&stranger}), std::logic_error);
+}
+
+TEST(ParameterAverage, IsTheExponentialMovingAverageOfTheValues) {
+  Parameter<double> weight("w", 1, 2);
+  weight.value << 1.0, -2.0;
+  ParameterAverage<double> average({&weight}, 0.5);
+  // Values 3 then 5 after the start 1: 0.5 * 1 + 0.5 * 3 = 2, then 0.5 * 2 + 0.5 * 5 = 3.5.
+  weight.value << 3.0, 0.0;
+  average.update();
+  weight.value << 5.0, 4.0;
+  average.update();
+  average.apply();
+  EXPECT_DOUBLE_EQ(weight.value(0, 0), 3.5);
+  EXPECT_DOUBLE_EQ(weight.value(0, 1), 0.5 * (0.5 * -2.0 + 0.5 * 0.0) + 0.5 * 4.0);
+  // Decay 0 keeps the last value; a decay of 1 or more never moves, so it is refused.
+  ParameterAverage<double> last({&weight}, 0.0);
+  weight.value << 7.0, 7.0;
+  last.update();
+  last.apply();
+  EXPECT_DOUBLE_EQ(weight.value(0, 1), 7.0);
+  EXPECT_THROW(ParameterAverage<double>({&weight}, 1.0), std::invalid_argument);
+  EXPECT_THROW(ParameterAverage<double>({&weight}, -0.1), std::invalid_argument);
 }
 
 TEST(PaperMinibatches, DropTheTailAndTheBatchEndingAtN) {

@@ -262,11 +262,17 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     }
     if (clauses.size() < 2 || clauses.size() > kMaxClauses) clauses.clear();
     std::vector<LiftedText> clause_lifted;
-    std::vector<std::vector<int>> ids = {vocabulary_.ids(lifted.tokens)};
+    // In the layout the model was trained in, a model with place tokens reads which room each
+    // slot is.
+    const bool placed = place_tokens_ && literals;
+    const auto ids_of = [&](const LiftedText& text) {
+      return vocabulary_.ids(placed ? with_place_tokens(text, world.map) : text.tokens);
+    };
+    std::vector<std::vector<int>> ids = {ids_of(lifted)};
     for (std::vector<std::string>& clause : clauses) {
       clause = corrected(clause, world.map, lexicon_, known);
       clause_lifted.push_back(lift(readable(clause), world.map, lexicon_));
-      ids.push_back(vocabulary_.ids(clause_lifted.back().tokens));
+      ids.push_back(ids_of(clause_lifted.back()));
       // Nothing left to read ("the red robot"), or a coordinated part that names no room ("put
       // the box and the bin in the red room"): no sequence.
       if (ids.back().empty() || (coordinated && clause_lifted.back().slot_rooms.empty())) {

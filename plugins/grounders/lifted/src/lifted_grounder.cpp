@@ -9,6 +9,7 @@
 #include "strata/model_file.hpp"
 #include "strata/nn/adam.hpp"
 #include "strata/nn/allocator_tuning.hpp"
+#include "strata/nn/parameter_average.hpp"
 #include "strata/nn/parameter_io.hpp"
 #include "strata/nn/random.hpp"
 #include "strata/text.hpp"
@@ -98,7 +99,15 @@ ParameterSchema LiftedGrounder::parameter_schema() {
           number_spec("joint_weight", T::kDouble,
                       "share of the joint head (structures seen in training) in a reading's "
                       "probability; the rest is the factored heads'",
-                      d.joint_weight, 0.0, 1.0)};
+                      d.joint_weight, 0.0, 1.0),
+          number_spec("average_decay", T::kDouble,
+                      "decay per step of the moving average of the weights the model keeps "
+                      "(0 = the last step's weights)",
+                      d.average_decay, 0.0, 0.999999),
+          number_spec("place_token_rate", T::kDouble,
+                      "share of training commands read with place tokens (which room of the "
+                      "training layout each room slot is); 0 = never",
+                      d.place_token_rate, 0.0, 1.0)};
 }
 
 void LiftedGrounder::configure(const PluginContext& /*context*/,
@@ -114,6 +123,8 @@ void LiftedGrounder::configure(const PluginContext& /*context*/,
   options_.seed = static_cast<std::uint64_t>(parameters.get_int("seed"));
   options_.synthetic_fraction = parameters.get_double("synthetic_fraction");
   options_.joint_weight = parameters.get_double("joint_weight");
+  options_.average_decay = parameters.get_double("average_decay");
+  options_.place_token_rate = parameters.get_double("place_token_rate");
 }
 
 void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_options) {
@@ -143,22 +154,31 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   const std::string training_layout = layout_signature(data.world);
 
   std::vector<std::vector<std::string>> lifted_tokens;
+  std::vector<std::vector<std::string>> placed_tokens;  // the same with place tokens
   std::vector<std::array<int, kHeads>> targets;
   JointClasses joint;
+  const bool place_tokens = options_.place_token_rate > 0.0;
   for (const TrainingExample& example : examples) {
     const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon);
     auto example_targets = targets_of(example, lifted, data.world, regions);
     if (!example_targets || lifted.tokens.empty()) continue;
     (*example_targets)[kJointHead] = joint.add(*example_targets);
     lifted_tokens.push_back(lifted.tokens);
+    if (place_tokens) placed_tokens.push_back(with_place_tokens(lifted, data.world.map));
     targets.push_back(*example_targets);
   }
   if (targets.empty()) throw std::invalid_argument("lifted: no example has a lifted structure");
-  nn::Vocabulary vocabulary = nn::Vocabulary::build(lifted_tokens);
-  std::vector<std::vector<int>> sentences;
+  std::vector<std::vector<std::string>> all_tokens = lifted_tokens;
+  all_tokens.insert(all_tokens.end(), placed_tokens.begin(), placed_tokens.end());
+  nn::Vocabulary vocabulary = nn::Vocabulary::build(all_tokens);
+  std::vector<std::vector<int>> sentences, placed_sentences;
   int max_length = 1;
   for (const auto& tokens : lifted_tokens) {
     sentences.push_back(vocabulary.ids(tokens));
+    max_length = std::max(max_length, static_cast<int>(tokens.size()));
+  }
+  for (const auto& tokens : placed_tokens) {
+    placed_sentences.push_back(vocabulary.ids(tokens));
     max_length = std::max(max_length, static_cast<int>(tokens.size()));
   }
 
@@ -183,6 +203,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
       (static_cast<std::int64_t>(order.size()) + batch - 1) / batch;
   std::vector<const std::vector<int>*> batch_sentences;
   std::array<std::vector<int>, kHeads> batch_targets;
+  nn::ParameterAverage<float> average(parameters, options_.average_decay);
   for (int epoch = 0; epoch < options_.epochs; ++epoch) {
     for (std::size_t i = order.size(); i > 1; --i) {  // seeded Fisher-Yates per epoch
       std::swap(order[i - 1], order[static_cast<std::size_t>(random.uniform() * i) % i]);
@@ -192,17 +213,20 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
       batch_sentences.clear();
       for (auto& head : batch_targets) head.clear();
       for (std::size_t i = begin; i < end; ++i) {
-        batch_sentences.push_back(&sentences[order[i]]);
+        const bool placed = place_tokens && random.uniform() < options_.place_token_rate;
+        batch_sentences.push_back(placed ? &placed_sentences[order[i]] : &sentences[order[i]]);
         for (int head = 0; head < kHeads; ++head)
           batch_targets[head].push_back(targets[order[i]][head]);
       }
       nn::zero_gradients(parameters);
       network->train_step(batch_sentences, batch_targets, max_length, &random);
       adam.step();
+      average.update();
     }
     if (train_options.progress)
       train_options.progress((epoch + 1) * batches_per_epoch, options_.epochs * batches_per_epoch);
   }
+  average.apply();
   lexicon_ = std::move(lexicon);
   regions_ = std::move(regions);
   joint_ = std::move(joint);
@@ -214,6 +238,9 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
 }
 
 void LiftedGrounder::prepare_inference() {
+  place_tokens_ = false;
+  for (int id = 0; id < vocabulary_.size(); ++id)
+    place_tokens_ = place_tokens_ || vocabulary_.word(id).rfind("<@", 0) == 0;
   inference_ = network_->inference();
   const std::lock_guard<std::mutex> lock(world_context_mutex_);
   world_context_.reset();

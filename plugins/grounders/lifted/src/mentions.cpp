@@ -272,7 +272,9 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
   return out;
 }
 
-std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
+namespace {
+
+std::vector<int> rooms_called(const std::string& colour, const WorldMap& map) {
   std::vector<int> rooms;
   for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r) {
     const RoomSpec& room = map.rooms[r];
@@ -280,6 +282,62 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
     for (const std::string& other : room.also_called) named = named || same_word(other, colour);
     if (named) rooms.push_back(r);
   }
+  return rooms;
+}
+
+// Shades people name by a basic colour term: "the violet room" is the purple one when the
+// world has no violet room. Shades between two terms (teal, turquoise) are left out.
+const std::unordered_map<std::string, std::vector<std::string>>& shade_families() {
+  static const std::unordered_map<std::string, std::vector<std::string>> families = {
+      {"violet", {"purple"}},        {"lavender", {"purple"}},     {"lilac", {"purple"}},
+      {"mauve", {"purple"}},         {"crimson", {"red"}},         {"scarlet", {"red"}},
+      {"maroon", {"red"}},           {"navy", {"blue"}},           {"azure", {"blue"}},
+      {"emerald", {"green"}},        {"lime", {"green"}},          {"olive", {"green"}},
+      {"gold", {"yellow"}},          {"golden", {"yellow"}},       {"amber", {"yellow"}},
+      {"peach", {"pink", "orange"}}, {"coral", {"pink", "orange"}}};
+  return families;
+}
+
+// Whether the colour word `word` describes something of colour `colour`: the same colour, or
+// a shade of it ("violet" of purple) when the two differ.
+bool colour_fits(const std::string& word, const std::string& colour) {
+  const std::string basic = lower(colour);
+  if (basic == word) return true;
+  const auto family = shade_families().find(word);
+  return family != shade_families().end() &&
+         std::find(family->second.begin(), family->second.end(), basic) != family->second.end();
+}
+
+// Whether a word after a colour names a thing, not a place ("room", "side"), a direction or
+// a word of the sentence's frame ("the red and then ..."): "dog", "duck", "cone".
+bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldMap& map) {
+  static const WordSet not_things = {
+      "room",    "rooms",    "door", "doors",   "doorway", "one",   "side",    "wall",    "area",
+      "hallway", "hall",     "zone", "square",  "region",  "space", "spaces",  "part",    "corner",
+      "section", "entrance", "exit", "opening", "floor",   "and",   "then",    "the",     "into",
+      "through", "from",     "with", "until",   "till",    "via",   "once",    "twice",   "again",
+      "north",   "south",    "east", "west",    "left",    "right", "up",      "down",    "there",
+      "here",    "too",      "also", "first",   "next",    "other", "colored", "coloured"};
+  if (word.size() < 3 || !std::all_of(word.begin(), word.end(), [](char c) {
+        return std::isalpha(static_cast<unsigned char>(c)) != 0;
+      }))
+    return false;
+  return not_things.count(word) == 0 && agent_nouns().count(word) == 0 &&
+         !lexicon.is_colour(word, map);
+}
+
+}  // namespace
+
+std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
+  std::vector<int> rooms = rooms_called(colour, map);
+  if (!rooms.empty()) return rooms;
+  const auto family = shade_families().find(colour);
+  if (family == shade_families().end()) return rooms;
+  for (const std::string& basic : family->second)
+    for (const int r : rooms_called(basic, map))
+      if (std::find(rooms.begin(), rooms.end(), r) == rooms.end()) rooms.push_back(r);
+  // A shade between two rooms' colours names neither.
+  if (rooms.size() > 1) rooms.clear();
   return rooms;
 }
 
@@ -309,6 +367,15 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
       if (i + 1 < tokens.size() && agent_nouns().count(tokens[i + 1]) != 0) continue;
       const bool door = i + 1 < tokens.size() && tokens[i + 1].rfind("door", 0) == 0;
       const std::vector<int> rooms = rooms_named(word, map);
+      // "the yellow dog": a colour no room has, before a word for a thing, is an object's.
+      if (rooms.empty() && !door && i + 1 < tokens.size() &&
+          names_a_thing(tokens[i + 1], lexicon, map)) {
+        lifted.blocks.push_back(BlockMention{word, {tokens[i + 1]}});
+        lifted.tokens.push_back("<objc>");
+        lifted.tokens.push_back("<obj>");
+        ++i;
+        continue;
+      }
       if (rooms.empty()) {
         if (!door &&
             std::find(lifted.absent.begin(), lifted.absent.end(), word) == lifted.absent.end())
@@ -341,6 +408,23 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
   return lifted;
 }
 
+std::vector<std::string> with_place_tokens(const LiftedText& lifted, const WorldMap& map) {
+  std::vector<std::string> tokens;
+  tokens.reserve(lifted.tokens.size() + lifted.slot_rooms.size());
+  for (const std::string& token : lifted.tokens) {
+    tokens.push_back(token);
+    // "<r1>".."<r6>": the slot's room is slot_rooms[slot] (the last slot is shared).
+    if (token.size() == 4 && token[0] == '<' && token[1] == 'r' && token[3] == '>' &&
+        token[2] >= '1' && token[2] <= '9') {
+      const std::size_t slot = static_cast<std::size_t>(token[2] - '1');
+      if (slot < lifted.slot_rooms.size())
+        tokens.push_back("<@" + map.rooms[static_cast<std::size_t>(lifted.slot_rooms[slot])].name +
+                         ">");
+    }
+  }
+  return tokens;
+}
+
 std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map) {
   std::vector<int> fitting;
   std::vector<std::string> specific;
@@ -360,7 +444,7 @@ std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map
                           std::any_of(specific.begin(), specific.end(), [&](const std::string& w) {
                             return shape_matches(w, shape);
                           });
-    const bool colour_ok = mention.colour.empty() || lower(block.colour) == mention.colour;
+    const bool colour_ok = mention.colour.empty() || colour_fits(mention.colour, block.colour);
     if (shape_ok && colour_ok) fitting.push_back(b);
   }
   // One block: people describe it loosely; only a mention wrong in both shape and colour misses.
@@ -370,7 +454,7 @@ std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map
         !specific.empty() &&
         std::none_of(specific.begin(), specific.end(),
                      [&](const std::string& w) { return shape_matches(w, lower(block.shape)); });
-    const bool colour_wrong = !mention.colour.empty() && lower(block.colour) != mention.colour;
+    const bool colour_wrong = !mention.colour.empty() && !colour_fits(mention.colour, block.colour);
     if (!(shape_wrong && colour_wrong)) fitting.push_back(0);
   }
   return fitting;

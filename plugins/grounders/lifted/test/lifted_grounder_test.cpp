@@ -116,6 +116,17 @@ TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
   EXPECT_EQ(basket.refusal, "no blue basket here; objects: red chair, yellow basket");
   // In the paper's world pink and purple are what its users called the red and blue rooms.
   EXPECT_FALSE(grounder().ground("go to the pink room", paper_grounding_world(), 3).refused());
+  // A colour no room has, before a thing, is an object's: here no object is a purple dog...
+  const GroundingResult dog =
+      grounder().ground("take the purple dog to the red room", four_rooms, 3);
+  ASSERT_TRUE(dog.refused());
+  EXPECT_EQ(dog.refusal, "no purple dog here; objects: red chair, yellow basket");
+  // ...but in the paper's world its users called its one object a "yellow dog" too, and a
+  // violet room is its purple one.
+  EXPECT_EQ(best("push the yellow dog into the green room", paper_grounding_world()).label,
+            "blockInRegion block0 roomIsGreen");
+  EXPECT_EQ(best("go to the violet room", paper_grounding_world()).label,
+            "agentInRegion agent0 roomIsBlue");
 }
 
 TEST(LiftedGrounder, AnObjectTheCommandDoesNotTellApartIsAskedFor) {

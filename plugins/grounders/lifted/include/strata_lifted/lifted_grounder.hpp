@@ -27,9 +27,9 @@ struct LiftedOptions {
   int gru_size = 50;
   int hidden_size = 60;
   double keep_probability = 0.5;
-  int batch_size = 16;
+  int batch_size = 32;
   int epochs = 40;
-  double learning_rate = 2e-3;
+  double learning_rate = 3e-3;
   double init_stddev = 0.3;
   std::uint64_t seed = 1;
   /// Synthetic "X then Y" commands added to training, as a fraction of the corpus.
@@ -37,6 +37,13 @@ struct LiftedOptions {
   /// A reading's probability mixes the joint head's (structures seen in training) with the
   /// factored heads' (any structure of the world's grammar) in this proportion.
   double joint_weight = 0.5;
+  /// The model keeps an exponential moving average of its weights over the training steps,
+  /// with this decay per step (0 = the last step's weights).
+  double average_decay = 0.998;
+  /// In training, the share of commands read with place tokens (each room slot followed by the
+  /// training world's room it names), drawn afresh each epoch; the model then reads commands
+  /// that way in worlds of the training layout. 0 = never.
+  double place_token_rate = 0.5;
 };
 
 /// One single-goal reading in a world: a level and either a move or an agent region and/or one
@@ -126,6 +133,7 @@ class LiftedGrounder : public Grounder {
   nn::Vocabulary vocabulary_;
   int max_length_ = 1;
   std::string training_layout_;  ///< layout_signature() of the training world
+  bool place_tokens_ = false;    ///< the vocabulary has place tokens (see place_token_rate)
   std::unique_ptr<LiftedNetwork<float>> network_;
   LiftedInference<float> inference_;  ///< network_'s weights for ground(), by prepare_inference
   mutable std::mutex world_context_mutex_;  ///< guards world_context_

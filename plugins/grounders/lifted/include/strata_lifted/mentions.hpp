@@ -65,6 +65,10 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
 LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
                 const Lexicon& lexicon);
 
+/// `lifted`'s tokens with, after each room slot, the token of the room it names ("<r1>" ->
+/// "<r1> <@room0>"): in the layout the corpus was told in, which place a slot is.
+std::vector<std::string> with_place_tokens(const LiftedText& lifted, const WorldMap& map);
+
 /// The rooms a colour word names in `map` (its colour or one of its also_called words).
 std::vector<int> rooms_named(const std::string& colour, const WorldMap& map);
 
