@@ -26,7 +26,7 @@ struct LiftedOptions {
   int embedding_size = 30;
   int gru_size = 50;
   int hidden_size = 60;
-  double keep_probability = 0.5;
+  double keep_probability = 0.6;
   int batch_size = 32;
   int epochs = 40;
   double learning_rate = 3e-3;
