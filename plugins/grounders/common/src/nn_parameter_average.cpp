@@ -1,4 +1,5 @@
 // See parameter_average.hpp.
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -9,7 +10,7 @@ namespace strata::nn {
 template <class Scalar>
 ParameterAverage<Scalar>::ParameterAverage(const ParameterList<Scalar>& parameters,
                                            const double decay)
-    : parameters_(parameters), decay_(static_cast<Scalar>(decay)) {
+    : parameters_(parameters), decay_(decay) {
   if (!(decay >= 0.0 && decay < 1.0))
     throw std::invalid_argument("ParameterAverage: decay " + std::to_string(decay) +
                                 " is not in [0, 1)");
@@ -19,11 +20,14 @@ ParameterAverage<Scalar>::ParameterAverage(const ParameterList<Scalar>& paramete
 
 template <class Scalar>
 void ParameterAverage<Scalar>::update() {
+  ++updates_;
+  const double n = static_cast<double>(updates_);
+  const Scalar keep = static_cast<Scalar>(std::min(decay_, (n - 1.0) / n));
   for (std::size_t i = 0; i < parameters_.size(); ++i) {
-    if (decay_ == Scalar(0)) {
-      averages_[i] = parameters_[i]->value;  // exactly the last value, not to rounding
+    if (keep == Scalar(0)) {
+      averages_[i] = parameters_[i]->value;  // exactly the value, not to rounding
     } else {
-      averages_[i] += (Scalar(1) - decay_) * (parameters_[i]->value - averages_[i]);
+      averages_[i] += (Scalar(1) - keep) * (parameters_[i]->value - averages_[i]);
     }
   }
 }

@@ -41,24 +41,28 @@ TEST(Adam, MatchesTensorFlowsUpdateForTwoSteps) {
   EXPECT_THROW(adam.step({&stranger}), std::logic_error);
 }
 
-TEST(ParameterAverage, IsTheExponentialMovingAverageOfTheValues) {
+TEST(ParameterAverage, IsTheMeanOfTheValuesThenTheirExponentialMovingAverage) {
   Parameter<double> weight("w", 1, 2);
-  weight.value << 1.0, -2.0;
-  ParameterAverage<double> average({&weight}, 0.5);
-  // Values 3 then 5 after the start 1: 0.5 * 1 + 0.5 * 3 = 2, then 0.5 * 2 + 0.5 * 5 = 3.5.
-  weight.value << 3.0, 0.0;
-  average.update();
-  weight.value << 5.0, 4.0;
-  average.update();
+  weight.value << 100.0, 100.0;  // the initial weights: not part of the average
+  ParameterAverage<double> average({&weight}, 0.6);
+  const double values[4][2] = {{3.0, 1.0}, {5.0, -1.0}, {10.0, 0.0}, {20.0, 8.0}};
+  for (const auto& value : values) {
+    weight.value << value[0], value[1];
+    average.update();
+  }
   average.apply();
-  EXPECT_DOUBLE_EQ(weight.value(0, 0), 3.5);
-  EXPECT_DOUBLE_EQ(weight.value(0, 1), 0.5 * (0.5 * -2.0 + 0.5 * 0.0) + 0.5 * 4.0);
+  // Updates 1 and 2: the mean (4, 0). Update 3: min(0.6, 2/3) = 0.6 -> 0.6 * 4 + 0.4 * 10 = 6.4;
+  // update 4: 0.6 * 6.4 + 0.4 * 20 = 11.84 (and 0.6 * 0 + 0.4 * 0 = 0, then 3.2).
+  EXPECT_DOUBLE_EQ(weight.value(0, 0), 11.84);
+  EXPECT_DOUBLE_EQ(weight.value(0, 1), 3.2);
   // Decay 0 keeps the last value; a decay of 1 or more never moves, so it is refused.
   ParameterAverage<double> last({&weight}, 0.0);
   weight.value << 7.0, 7.0;
   last.update();
+  weight.value << 9.0, 9.0;
+  last.update();
   last.apply();
-  EXPECT_DOUBLE_EQ(weight.value(0, 1), 7.0);
+  EXPECT_EQ(weight.value(0, 1), 9.0);
   EXPECT_THROW(ParameterAverage<double>({&weight}, 1.0), std::invalid_argument);
   EXPECT_THROW(ParameterAverage<double>({&weight}, -0.1), std::invalid_argument);
 }

@@ -89,6 +89,9 @@ ParameterSchema LiftedGrounder::parameter_schema() {
                       d.keep_probability, 0.01, 1.0),
           number_spec("batch_size", T::kInt, "minibatch size", d.batch_size, 1, 65536),
           number_spec("epochs", T::kInt, "training epochs", d.epochs, 0, 100000),
+          number_spec("min_steps", T::kInt,
+                      "at least this many minibatch steps: more epochs over a small corpus",
+                      d.min_steps, 0, 1e9),
           number_spec("learning_rate", T::kDouble, "Adam step size", d.learning_rate, 1e-7, 1.0),
           number_spec("init_stddev", T::kDouble, "truncated-normal initialiser stddev",
                       d.init_stddev, 1e-6, 10.0),
@@ -118,6 +121,7 @@ void LiftedGrounder::configure(const PluginContext& /*context*/,
   options_.keep_probability = parameters.get_double("keep_probability");
   options_.batch_size = static_cast<int>(parameters.get_int("batch_size"));
   options_.epochs = static_cast<int>(parameters.get_int("epochs"));
+  options_.min_steps = static_cast<int>(parameters.get_int("min_steps"));
   options_.learning_rate = parameters.get_double("learning_rate");
   options_.init_stddev = parameters.get_double("init_stddev");
   options_.seed = static_cast<std::uint64_t>(parameters.get_int("seed"));
@@ -204,7 +208,12 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   std::vector<const std::vector<int>*> batch_sentences;
   std::array<std::vector<int>, kHeads> batch_targets;
   nn::ParameterAverage<float> average(parameters, options_.average_decay);
-  for (int epoch = 0; epoch < options_.epochs; ++epoch) {
+  const std::int64_t epochs =
+      options_.epochs == 0
+          ? 0
+          : std::max<std::int64_t>(
+                options_.epochs, (options_.min_steps + batches_per_epoch - 1) / batches_per_epoch);
+  for (std::int64_t epoch = 0; epoch < epochs; ++epoch) {
     for (std::size_t i = order.size(); i > 1; --i) {  // seeded Fisher-Yates per epoch
       std::swap(order[i - 1], order[static_cast<std::size_t>(random.uniform() * i) % i]);
     }
@@ -224,7 +233,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
       average.update();
     }
     if (train_options.progress)
-      train_options.progress((epoch + 1) * batches_per_epoch, options_.epochs * batches_per_epoch);
+      train_options.progress((epoch + 1) * batches_per_epoch, epochs * batches_per_epoch);
   }
   average.apply();
   lexicon_ = std::move(lexicon);

@@ -29,6 +29,9 @@ struct LiftedOptions {
   double keep_probability = 0.6;
   int batch_size = 32;
   int epochs = 40;
+  /// Training takes at least this many minibatch steps: more epochs over a small corpus (the
+  /// paper's corpus takes ~4,000 steps in 40 epochs).
+  int min_steps = 2000;
   double learning_rate = 3e-3;
   double init_stddev = 0.3;
   std::uint64_t seed = 1;

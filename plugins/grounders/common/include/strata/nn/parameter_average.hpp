@@ -13,11 +13,13 @@ namespace strata::nn {
 template <class Scalar>
 class STRATA_EXPORT ParameterAverage {
  public:
-  /// Starts from the parameters' values now; `decay` in [0, 1) is the weight the average keeps
-  /// at each update (0: the average is the last value). Throws std::invalid_argument outside.
+  /// `decay` in [0, 1) is the weight the average keeps at each update (0: the average is the
+  /// last value). Throws std::invalid_argument outside.
   ParameterAverage(const ParameterList<Scalar>& parameters, double decay);
 
-  /// average = decay * average + (1 - decay) * value, for every parameter.
+  /// average = d * average + (1 - d) * value for every parameter, with d = min(decay, (n - 1) /
+  /// n) at the n-th update: the plain mean of the values until the moving average takes over,
+  /// so a short training does not keep its initial weights.
   void update();
   /// Sets every parameter's value to its average.
   void apply() const;
@@ -25,7 +27,8 @@ class STRATA_EXPORT ParameterAverage {
  private:
   ParameterList<Scalar> parameters_;
   std::vector<Matrix<Scalar>> averages_;
-  Scalar decay_;
+  double decay_;
+  long long updates_ = 0;
 };
 
 extern template class ParameterAverage<float>;
