@@ -2,6 +2,7 @@
 // (see gru_inference.hpp). The step products are register-blocked like small_product's
 // few-column kernels (same summation order), reading whole aligned lanes without a tail.
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <new>
 #include <stdexcept>
@@ -88,8 +89,83 @@ void product_add(const Scalar* w, std::size_t stride, int rows, int depth, const
   }
 }
 
+// The same products for two columns at once (x0 -> out0, x1 -> out1): each weight lane is
+// loaded once for both, and each column's sums run in the same order as lanes_product_add's.
+template <class Scalar, int Lanes>
+void lanes_product_add_pair(const Scalar* w, std::size_t stride, int depth, const Scalar* x0,
+                            const Scalar* x1, const Scalar* add0, const Scalar* add1, Scalar* out0,
+                            Scalar* out1) {
+  using Vector = typename InferenceLane<Scalar>::type;
+  constexpr int kWidth = InferenceLane<Scalar>::kWidth;
+  Vector sums0[Lanes];
+  Vector sums1[Lanes];
+  for (int lane = 0; lane < Lanes; ++lane) sums0[lane] = sums1[lane] = Vector{};
+  for (int k = 0; k < depth; ++k) {
+    const Vector xk0 = Vector{} + x0[k];
+    const Vector xk1 = Vector{} + x1[k];
+    const Scalar* column = w + static_cast<std::size_t>(k) * stride;
+    for (int lane = 0; lane < Lanes; ++lane) {
+      const Vector weights = load_inference_lane<Scalar>(column + lane * kWidth);
+      sums0[lane] += weights * xk0;
+      sums1[lane] += weights * xk1;
+    }
+  }
+  for (int lane = 0; lane < Lanes; ++lane) {
+    store_inference_lane<Scalar>(out0 + lane * kWidth,
+                                 sums0[lane] + load_inference_lane<Scalar>(add0 + lane * kWidth));
+    store_inference_lane<Scalar>(out1 + lane * kWidth,
+                                 sums1[lane] + load_inference_lane<Scalar>(add1 + lane * kWidth));
+  }
+}
+
+// Accumulators per pass of the pair kernel: two columns of 6 lanes, two inputs and a weight
+// lane make 15 of the 16 vector registers.
+constexpr int kMaxPairLanes = 6;
+
+template <class Scalar>
+void group_product_add_pair(int lanes, const Scalar* w, std::size_t stride, int depth,
+                            const Scalar* x0, const Scalar* x1, const Scalar* add0,
+                            const Scalar* add1, Scalar* out0, Scalar* out1) {
+  switch (lanes) {
+    case 1:
+      return lanes_product_add_pair<Scalar, 1>(w, stride, depth, x0, x1, add0, add1, out0, out1);
+    case 2:
+      return lanes_product_add_pair<Scalar, 2>(w, stride, depth, x0, x1, add0, add1, out0, out1);
+    case 3:
+      return lanes_product_add_pair<Scalar, 3>(w, stride, depth, x0, x1, add0, add1, out0, out1);
+    case 4:
+      return lanes_product_add_pair<Scalar, 4>(w, stride, depth, x0, x1, add0, add1, out0, out1);
+    case 5:
+      return lanes_product_add_pair<Scalar, 5>(w, stride, depth, x0, x1, add0, add1, out0, out1);
+    default:
+      return lanes_product_add_pair<Scalar, kMaxPairLanes>(w, stride, depth, x0, x1, add0, add1,
+                                                           out0, out1);
+  }
+}
+
+// product_add for two columns, the lanes spread over passes as product_add spreads them.
+template <class Scalar>
+void product_add_pair(const Scalar* w, std::size_t stride, int rows, int depth, const Scalar* x0,
+                      const Scalar* x1, const Scalar* add0, const Scalar* add1, Scalar* out0,
+                      Scalar* out1) {
+  constexpr int kWidth = InferenceLane<Scalar>::kWidth;
+  int lanes_left = rows / kWidth;
+  const int passes = (lanes_left + kMaxPairLanes - 1) / kMaxPairLanes;
+  int row = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    const int pass_lanes = (lanes_left + (passes - pass) - 1) / (passes - pass);
+    lanes_left -= pass_lanes;
+    group_product_add_pair<Scalar>(pass_lanes, w + row, stride, depth, x0, x1, add0 + row,
+                                   add1 + row, out0 + row, out1 + row);
+    row += pass_lanes * kWidth;
+  }
+}
+
 template <class Scalar>
 using AlignedArray = Eigen::Map<Eigen::Array<Scalar, Eigen::Dynamic, 1>, Eigen::Aligned32>;
+template <class Scalar>
+using ConstAlignedArray =
+    Eigen::Map<const Eigen::Array<Scalar, Eigen::Dynamic, 1>, Eigen::Aligned32>;
 
 }  // namespace
 
@@ -145,6 +221,32 @@ GruInference<Scalar>::GruInference(const Matrix<Scalar>& embedding,
   }
 }
 
+namespace {
+
+// Between a step's two products: the gates [2p] through the logistic, then the reset hidden
+// state r * state.
+template <class Scalar>
+void open_gates(Scalar* gates, const Scalar* state, Scalar* reset_hidden, std::size_t p) {
+  AlignedArray<Scalar> gate_values(gates, static_cast<Eigen::Index>(2 * p));
+  gate_values = gate_values.logistic();
+  const Eigen::Index n = static_cast<Eigen::Index>(p);
+  AlignedArray<Scalar>(reset_hidden, n) =
+      ConstAlignedArray<Scalar>(gates, n) * ConstAlignedArray<Scalar>(state, n);
+}
+
+// After the candidate's product: its tanh, and the state moved towards it by the update gate.
+template <class Scalar>
+void update_state(Scalar* candidate, const Scalar* gates, Scalar* state, std::size_t p) {
+  const Eigen::Index n = static_cast<Eigen::Index>(p);
+  AlignedArray<Scalar> candidate_values(candidate, n);
+  candidate_values = candidate_values.tanh();
+  const ConstAlignedArray<Scalar> update(gates + p, n);
+  AlignedArray<Scalar> previous(state, n);
+  previous = update * previous + (Scalar(1) - update) * candidate_values;
+}
+
+}  // namespace
+
 template <class Scalar>
 void GruInference<Scalar>::step(const Scalar* projection, Scalar* state, Scalar* scratch) const {
   const std::size_t p = static_cast<std::size_t>(padded_);
@@ -156,17 +258,24 @@ void GruInference<Scalar>::step(const Scalar* projection, Scalar* state, Scalar*
   // is u * 0 + (1 - u) * tanh(0).
   product_add<Scalar>(recurrent_.get(), stride, static_cast<int>(2 * p), hidden_, state, projection,
                       gates);
-  AlignedArray<Scalar> gate_values(gates, static_cast<Eigen::Index>(2 * p));
-  gate_values = gate_values.logistic();
-  const Eigen::Index n = static_cast<Eigen::Index>(p);
-  AlignedArray<Scalar> previous(state, n);
-  AlignedArray<Scalar>(reset_hidden, n) = AlignedArray<Scalar>(gates, n) * previous;
+  open_gates(gates, state, reset_hidden, p);
   product_add<Scalar>(recurrent_.get() + 2 * p, stride, static_cast<int>(p), hidden_, reset_hidden,
                       projection + 2 * p, candidate);
-  AlignedArray<Scalar> candidate_values(candidate, n);
-  candidate_values = candidate_values.tanh();
-  const AlignedArray<Scalar> update(gates + p, n);
-  previous = update * previous + (Scalar(1) - update) * candidate_values;
+  update_state(candidate, gates, state, p);
+}
+
+template <class Scalar>
+void GruInference<Scalar>::step_pair(const Scalar* const projection[2], Scalar* const state[2],
+                                     Scalar* const scratch[2]) const {
+  const std::size_t p = static_cast<std::size_t>(padded_);
+  const std::size_t stride = 3 * p;
+  product_add_pair<Scalar>(recurrent_.get(), stride, static_cast<int>(2 * p), hidden_, state[0],
+                           state[1], projection[0], projection[1], scratch[0], scratch[1]);
+  for (int c = 0; c < 2; ++c) open_gates(scratch[c], state[c], scratch[c] + 2 * p, p);
+  product_add_pair<Scalar>(recurrent_.get() + 2 * p, stride, static_cast<int>(p), hidden_,
+                           scratch[0] + 2 * p, scratch[1] + 2 * p, projection[0] + 2 * p,
+                           projection[1] + 2 * p, scratch[0] + 3 * p, scratch[1] + 3 * p);
+  for (int c = 0; c < 2; ++c) update_state(scratch[c] + 3 * p, scratch[c], state[c], p);
 }
 
 template <class Scalar>
@@ -203,17 +312,55 @@ Matrix<Scalar> GruInference<Scalar>::encode(const std::vector<const std::vector<
         reader[b] = a;
     }
   }
-  const Buffer buffers = allocate(5 * p);  // the state, then the step's scratch
-  Scalar* state = buffers.get();
-  for (std::size_t a = 0; a < count; ++a) {
-    if (reader[a] != a) continue;
-    const std::vector<int>& ids = *sentences[a];
-    std::fill(state, state + p, Scalar(0));
-    for (std::size_t t = 0; t < lengths[a]; ++t) {
-      step(projection_.get() + static_cast<std::size_t>(ids[t]) * 3 * p, state, state + p);
+  // The sentences read (each its own reader) in two columns stepped together, so that each
+  // step loads the recurrent weight once for both: the longest in column 0, each other in the
+  // column with fewer steps so far; a column reads its sentences one after another.
+  std::vector<std::size_t> runs;
+  for (std::size_t a = 0; a < count; ++a)
+    if (reader[a] == a && lengths[a] > 0) runs.push_back(a);
+  std::stable_sort(runs.begin(), runs.end(),
+                   [&](std::size_t x, std::size_t y) { return lengths[x] > lengths[y]; });
+  std::array<std::vector<std::size_t>, 2> columns;
+  std::array<std::size_t, 2> steps = {0, 0};
+  for (const std::size_t a : runs) {
+    const int column = steps[0] <= steps[1] ? 0 : 1;
+    columns[column].push_back(a);
+    steps[column] += lengths[a];
+  }
+  const Buffer buffers = allocate(2 * 5 * p);  // per column: the state, then the step's scratch
+  Scalar* const state[2] = {buffers.get(), buffers.get() + 5 * p};
+  Scalar* const scratch[2] = {state[0] + p, state[1] + p};
+  std::array<std::size_t, 2> run = {0, 0};  // per column: which of its sentences
+  std::array<std::size_t, 2> at = {0, 0};   // and how many of its words are read
+  for (;;) {
+    int active[2];
+    int actives = 0;
+    for (int c = 0; c < 2; ++c)
+      if (run[c] < columns[c].size()) active[actives++] = c;
+    if (actives == 0) break;
+    const Scalar* projection[2] = {nullptr, nullptr};
+    for (int i = 0; i < actives; ++i) {
+      const int c = active[i];
+      const std::vector<int>& ids = *sentences[columns[c][run[c]]];
+      if (at[c] == 0) std::fill(state[c], state[c] + p, Scalar(0));
+      projection[i] = projection_.get() + static_cast<std::size_t>(ids[at[c]]) * 3 * p;
+    }
+    if (actives == 2) {
+      step_pair(projection, state, scratch);
+    } else {
+      step(projection[0], state[active[0]], scratch[active[0]]);
+    }
+    for (int i = 0; i < actives; ++i) {
+      const int c = active[i];
+      const std::size_t a = columns[c][run[c]];
+      ++at[c];
       for (std::size_t b = 0; b < count; ++b) {
-        if (reader[b] != a || lengths[b] != t + 1) continue;
-        for (int i = 0; i < hidden_; ++i) encoding(i, static_cast<Eigen::Index>(b)) = state[i];
+        if (reader[b] != a || lengths[b] != at[c]) continue;
+        for (int h = 0; h < hidden_; ++h) encoding(h, static_cast<Eigen::Index>(b)) = state[c][h];
+      }
+      if (at[c] == lengths[a]) {
+        ++run[c];
+        at[c] = 0;
       }
     }
   }

@@ -66,6 +66,39 @@ TEST(GruInference, MatchesTheEncoderInDoublePrecision) {
   expect_inference_matches_the_encoder<double>(1e-12);
 }
 
+// Sentences read two at a time (a weight lane loaded once for both columns) give each the very
+// state it has when read alone: the same operations in the same order.
+template <class Scalar>
+void expect_sentences_read_together_as_alone() {
+  for (const int hidden : {1, 7, 8, 9, 50}) {
+    GruEncoder<Scalar> encoder(11, 6, hidden, 0.5);
+    Random random(static_cast<std::uint64_t>(hidden) * 17 + 3);
+    encoder.initialize(0.8, &random);
+    const GruInference<Scalar> inference = encoder.inference();
+    const std::vector<std::vector<int>> sentences = sentences_over(11);
+    std::vector<const std::vector<int>*> batch;
+    for (const auto& sentence : sentences) batch.push_back(&sentence);
+    // Every pair, and the whole batch (columns refilled as their sentences end).
+    for (std::size_t a = 0; a < sentences.size(); ++a) {
+      for (std::size_t b = 0; b < sentences.size(); ++b) {
+        const Matrix<Scalar> pair = inference.encode({&sentences[a], &sentences[b]}, 0);
+        EXPECT_EQ(pair.col(0), inference.encode({&sentences[a]}, 0).col(0)) << a << ", " << b;
+        EXPECT_EQ(pair.col(1), inference.encode({&sentences[b]}, 0).col(0)) << a << ", " << b;
+      }
+    }
+    const Matrix<Scalar> together = inference.encode(batch, 0);
+    for (std::size_t b = 0; b < sentences.size(); ++b)
+      EXPECT_EQ(together.col(static_cast<Eigen::Index>(b)),
+                inference.encode({&sentences[b]}, 0).col(0))
+          << "hidden " << hidden << ", sentence " << b;
+  }
+}
+
+TEST(GruInference, ReadsSentencesTogetherExactlyAsAlone) {
+  expect_sentences_read_together_as_alone<float>();
+  expect_sentences_read_together_as_alone<double>();
+}
+
 TEST(GruInference, IsASnapshotOfTheWeightsItWasMadeFrom) {
   GruEncoder<float> encoder(9, 4, 10, 1.0);
   Random random(5);

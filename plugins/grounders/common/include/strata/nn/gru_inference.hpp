@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A trained GRU encoder's inference, one sentence at a time. The input projection of every
+/// A trained GRU encoder's inference, two sentences stepped together. The input projection of every
 /// vocabulary word (W_in e_v + b) is computed once into a table, so a token costs one table
 /// column and the two recurrent products; those read a copy of the recurrent weight whose
 /// columns are padded to whole 32-byte lanes and aligned, so no load splits a cache line.
@@ -43,6 +43,10 @@ class STRATA_EXPORT GruInference {
   /// One step of one sentence: `state` [padded] becomes the state after the word whose table
   /// column is `projection`; `scratch` holds 4 * padded values.
   void step(const Scalar* projection, Scalar* state, Scalar* scratch) const;
+  /// The same step for two sentences at once (each its own projection, state and scratch),
+  /// loading the recurrent weight once for both; each state as step() computes it.
+  void step_pair(const Scalar* const projection[2], Scalar* const state[2],
+                 Scalar* const scratch[2]) const;
 
   int hidden_ = 0;      // H
   int padded_ = 0;      // H rounded up to whole lanes: the row stride of each gate block
