@@ -2,7 +2,7 @@
 strata_add_plugin(lifted
   SOURCES src/lifted_grounder.cpp src/lifted_decode.cpp src/lifted_scoring.cpp
           src/lifted_network.cpp src/lifted_structure.cpp src/mentions.cpp src/discourse.cpp
-          src/reading_index.cpp src/world_context.cpp
+          src/reading_index.cpp src/world_context.cpp src/word_table.cpp
   LINK strata::grounder_nn)
 target_include_directories(lifted PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
@@ -21,7 +21,7 @@ if(STRATA_WITH_TESTS)
   strata_add_test(lifted_grounder_test
     SOURCES test/lifted_grounder_test.cpp src/lifted_grounder.cpp src/lifted_decode.cpp
             src/lifted_scoring.cpp src/lifted_network.cpp src/lifted_structure.cpp
-            src/mentions.cpp src/discourse.cpp src/reading_index.cpp src/world_context.cpp
+            src/mentions.cpp src/discourse.cpp src/reading_index.cpp src/world_context.cpp src/word_table.cpp
     LINK strata::grounder_nn
     TIMEOUT 600
     LABELS grounding
@@ -50,4 +50,11 @@ if(STRATA_WITH_TESTS)
     SOURCES test/reading_index_test.cpp src/reading_index.cpp
     LABELS grounding)
   target_include_directories(lifted_reading_index_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endif()
+
+if(STRATA_WITH_TESTS)
+  strata_add_test(lifted_word_table_test
+    SOURCES test/word_table_test.cpp src/word_table.cpp
+    LABELS grounding)
+  target_include_directories(lifted_word_table_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endif()

@@ -37,12 +37,38 @@ bool is_framing_word(const std::string& word) {
   return words.count(word) != 0;
 }
 
-void trim_framing(std::vector<std::string>* clause) {
-  while (!clause->empty() && is_framing_word(clause->front())) clause->erase(clause->begin());
-  while (!clause->empty() && is_framing_word(clause->back())) clause->pop_back();
-}
+// Sentence ends separate clauses too; the tokenizer drops punctuation, so split first.
+constexpr std::string_view kSentenceEnds = ".;!?";
 
 }  // namespace
+
+std::vector<std::pair<std::size_t, std::size_t>> clause_spans(
+    const std::vector<std::string>& tokens) {
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  // The clause so far is [first, last): connectives end it, framing words are trimmed off.
+  const auto close = [&](std::size_t first, std::size_t last) {
+    while (first < last && is_framing_word(tokens[first])) ++first;
+    while (last > first && is_framing_word(tokens[last - 1])) --last;
+    if (first < last) spans.emplace_back(first, last);
+  };
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < tokens.size();) {
+    const std::size_t width = connective_at(tokens, i);
+    if (width == 0) {
+      ++i;
+      continue;
+    }
+    close(first, i);
+    i += width;
+    first = i;
+  }
+  close(first, tokens.size());
+  return spans;
+}
+
+bool is_one_sentence(std::string_view text) {
+  return text.find_first_of(kSentenceEnds) == std::string_view::npos;
+}
 
 bool refers_by_pronoun(const std::vector<std::string>& tokens) {
   static const std::unordered_set<std::string> pronouns = {"it", "them", "its", "itself"};
@@ -51,7 +77,7 @@ bool refers_by_pronoun(const std::vector<std::string>& tokens) {
 }
 
 bool may_have_clauses(std::string_view text, const std::vector<std::string>& tokens) {
-  if (text.find_first_of(".;!?") != std::string_view::npos) return true;
+  if (!is_one_sentence(text)) return true;
   for (std::size_t i = 0; i < tokens.size(); ++i)
     if (connective_at(tokens, i) != 0) return true;
   return false;
@@ -60,28 +86,16 @@ bool may_have_clauses(std::string_view text, const std::vector<std::string>& tok
 std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::size_t max_tokens) {
   std::vector<std::vector<std::string>> clauses;
   std::size_t used = 0;
-  // Sentence ends separate clauses too; the tokenizer drops punctuation, so split first.
   std::size_t begin = 0;
   while (begin <= text.size() && used < max_tokens) {
-    std::size_t end = text.find_first_of(".;!?", begin);
+    std::size_t end = text.find_first_of(kSentenceEnds, begin);
     if (end == std::string_view::npos) end = text.size();
     const std::vector<std::string> tokens =
         tokenize(text.substr(begin, end - begin), TokenizerMode::kNormalized, max_tokens - used);
     used += tokens.size();
-    std::vector<std::string> clause;
-    for (std::size_t i = 0; i < tokens.size();) {
-      const std::size_t width = connective_at(tokens, i);
-      if (width == 0) {
-        clause.push_back(tokens[i++]);
-        continue;
-      }
-      trim_framing(&clause);
-      if (!clause.empty()) clauses.push_back(std::move(clause));
-      clause.clear();
-      i += width;
-    }
-    trim_framing(&clause);
-    if (!clause.empty()) clauses.push_back(std::move(clause));
+    for (const auto& [first, last] : clause_spans(tokens))
+      clauses.emplace_back(tokens.begin() + static_cast<std::ptrdiff_t>(first),
+                           tokens.begin() + static_cast<std::ptrdiff_t>(last));
     begin = end + 1;
   }
   return clauses;

@@ -228,16 +228,30 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
   return goals;
 }
 
+void LiftedGrounder::prepare_word_ids() {
+  word_ids_ = WordTable{};
+  for (int id = 0; id < vocabulary_.size(); ++id) word_ids_.set(vocabulary_.word(id), id);
+}
+
+std::vector<int> LiftedGrounder::word_ids(const std::vector<std::string>& tokens) const {
+  std::vector<int> ids;
+  ids.reserve(tokens.size());
+  for (const std::string& token : tokens)
+    ids.push_back(static_cast<int>(word_ids_.get(token, nn::Vocabulary::kUnknown)));
+  return ids;
+}
+
 GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWorld& world,
                                        int k) const {
   GroundingResult result;
   if (!trained() || k <= 0) return result;
   try {
     const auto known = [this](const std::string& word) {
-      return vocabulary_.id(word) != nn::Vocabulary::kUnknown;
+      return word_ids_.get(word, nn::Vocabulary::kUnknown) != nn::Vocabulary::kUnknown;
     };
-    const std::vector<std::string> tokens = corrected(
-        tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens), world.map, lexicon_, known);
+    const std::vector<std::string> raw =
+        tokenize(text, TokenizerMode::kNormalized, kMaxGroundTokens);
+    const std::vector<std::string> tokens = corrected(raw, world.map, lexicon_, known);
     if (tokens.empty()) return result;
     const std::shared_ptr<const WorldContext> context = world_context(world);
     const bool literals = context->literals;
@@ -252,21 +266,33 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
     // the whole command, column c + 1 clause c).
     std::vector<std::vector<std::string>> clauses;
-    if (tokens.size() <= kMaxSequenceTokens && may_have_clauses(text, tokens))
-      clauses = clauses_of(text, kMaxGroundTokens);
+    // Whether the clauses still need correcting. Correction is word by word, so the clauses of
+    // one sentence are the corrected tokens at the places of the raw clauses.
+    bool clauses_corrected = false;
+    if (tokens.size() <= kMaxSequenceTokens && may_have_clauses(text, tokens)) {
+      if (is_one_sentence(text)) {
+        for (const auto& [first, last] : clause_spans(raw))
+          clauses.emplace_back(tokens.begin() + static_cast<std::ptrdiff_t>(first),
+                               tokens.begin() + static_cast<std::ptrdiff_t>(last));
+        clauses_corrected = true;
+      } else {
+        clauses = clauses_of(text, kMaxGroundTokens);
+      }
+    }
     bool coordinated = false;  // "the box to the red room and the bin to the blue room"
     if (clauses.size() < 2 && tokens.size() <= kMaxSequenceTokens &&
         names_several_blocks(lifted, world.map)) {
       clauses = coordinated_parts(tokens);
       coordinated = true;
+      clauses_corrected = false;
     }
     if (clauses.size() < 2 || clauses.size() > kMaxClauses) clauses.clear();
     std::vector<LiftedText> clause_lifted;
-    std::vector<std::vector<int>> ids = {vocabulary_.ids(lifted.tokens)};
+    std::vector<std::vector<int>> ids = {word_ids(lifted.tokens)};
     for (std::vector<std::string>& clause : clauses) {
-      clause = corrected(clause, world.map, lexicon_, known);
+      if (!clauses_corrected) clause = corrected(clause, world.map, lexicon_, known);
       clause_lifted.push_back(lift(readable(clause), world.map, lexicon_));
-      ids.push_back(vocabulary_.ids(clause_lifted.back().tokens));
+      ids.push_back(word_ids(clause_lifted.back().tokens));
       // Nothing left to read ("the red robot"), or a coordinated part that names no room ("put
       // the box and the bin in the red room"): no sequence.
       if (ids.back().empty() || (coordinated && clause_lifted.back().slot_rooms.empty())) {

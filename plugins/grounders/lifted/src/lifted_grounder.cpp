@@ -215,6 +215,7 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
 
 void LiftedGrounder::prepare_inference() {
   inference_ = network_->inference();
+  prepare_word_ids();
   const std::lock_guard<std::mutex> lock(world_context_mutex_);
   world_context_.reset();
 }

@@ -155,11 +155,28 @@ void Lexicon::learn(const std::vector<std::vector<std::string>>& commands,
     object_nouns_.insert(shape);
     object_nouns_.insert(synonyms.begin(), synonyms.end());
   }
-  object_noun_lookup_ = {object_nouns_.begin(), object_nouns_.end()};
+  index_word_classes();
+}
+
+namespace {
+
+// The bits of Lexicon::word_classes_.
+constexpr std::uint32_t kGeneralColour = 1;
+constexpr std::uint32_t kObjectNoun = 2;
+constexpr std::uint32_t kSynonymTableWord = 4;
+
+}  // namespace
+
+void Lexicon::index_word_classes() {
+  word_classes_ = WordTable{};
+  for (const std::string& word : colour_lexicon()) word_classes_.add_bits(word, kGeneralColour);
+  for (const std::string& word : object_nouns_) word_classes_.add_bits(word, kObjectNoun);
+  for (const std::string& word : synonym_table_words())
+    word_classes_.add_bits(word, kSynonymTableWord);
 }
 
 bool Lexicon::is_colour(const std::string& word, const WorldMap& map) const {
-  if (colour_lexicon().count(word) != 0) return true;
+  if ((word_classes_.get(word, 0) & kGeneralColour) != 0) return true;
   for (const RoomSpec& room : map.rooms) {
     if (same_word(room.colour, word)) return true;
     for (const std::string& other : room.also_called)
@@ -171,9 +188,10 @@ bool Lexicon::is_colour(const std::string& word, const WorldMap& map) const {
 }
 
 bool Lexicon::is_object_noun(const std::string& word, const WorldMap& map) const {
-  if (object_noun_lookup_.count(word) != 0) return true;
+  const std::uint32_t classes = word_classes_.get(word, 0);
+  if ((classes & kObjectNoun) != 0) return true;
   // Most words are no shape word at all: one lookup instead of two per block.
-  const bool in_synonym_table = synonym_table_words().count(word) != 0;
+  const bool in_synonym_table = (classes & kSynonymTableWord) != 0;
   for (const BlockSpec& block : map.blocks) {
     if (same_word(block.shape, word)) return true;
     if (in_synonym_table && (has_upper(block.shape) ? shape_matches(word, lower(block.shape))
@@ -194,7 +212,7 @@ void Lexicon::read(BinaryReader* reader) {
     throw ModelFileError("implausible object noun count " + std::to_string(count));
   object_nouns_.clear();
   for (std::uint64_t i = 0; i < count; ++i) object_nouns_.insert(reader->str());
-  object_noun_lookup_ = {object_nouns_.begin(), object_nouns_.end()};
+  index_word_classes();
 }
 
 namespace {

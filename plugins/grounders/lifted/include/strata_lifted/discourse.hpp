@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace strata::lifted {
@@ -14,6 +15,15 @@ namespace strata::lifted {
 /// them), without the connectives and without leading markers such as "first" or "and".
 /// A text without connectives is one clause.
 std::vector<std::vector<std::string>> clauses_of(std::string_view text, std::size_t max_tokens);
+
+/// The clauses of one sentence's tokens (no sentence end inside) as [first, last) positions
+/// in `tokens`: what clauses_of() gives for the text of those tokens, without tokenising again.
+std::vector<std::pair<std::size_t, std::size_t>> clause_spans(
+    const std::vector<std::string>& tokens);
+
+/// Whether clauses_of(`text`) reads `text` as one sentence (no sentence end in it), so that
+/// clause_spans() of its tokens are its clauses.
+bool is_one_sentence(std::string_view text);
 
 /// Cheap test before clauses_of(): false when `text` (tokenised as `tokens`) surely is one clause.
 bool may_have_clauses(std::string_view text, const std::vector<std::string>& tokens);

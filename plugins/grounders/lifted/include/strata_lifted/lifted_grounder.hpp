@@ -15,6 +15,7 @@
 #include "strata_lifted/lifted_network.hpp"
 #include "strata_lifted/lifted_structure.hpp"
 #include "strata_lifted/mentions.hpp"
+#include "strata_lifted/word_table.hpp"
 #include "strata_lifted/world_context.hpp"
 
 namespace strata::lifted {
@@ -113,9 +114,12 @@ class LiftedGrounder : public Grounder {
   /// Why the command cannot be said in this world (an absent room or object), or empty.
   std::string refusal(const LiftedText& lifted, const WorldMap& map) const;
 
-  /// After train() or load() set the model: the inference snapshot of its weights and no world
-  /// context of an older model.
+  /// After train() or load() set the model: the inference snapshot of its weights, the word ids'
+  /// table and no world context of an older model.
   void prepare_inference();
+  void prepare_word_ids();
+  /// vocabulary_'s id of each token (kUnknown for a word it lacks).
+  std::vector<int> word_ids(const std::vector<std::string>& tokens) const;
   /// The context of `world` for this model: the last one made when `world` matches it.
   std::shared_ptr<const WorldContext> world_context(const GroundingWorld& world) const;
 
@@ -124,6 +128,8 @@ class LiftedGrounder : public Grounder {
   RegionClasses regions_;
   JointClasses joint_;
   nn::Vocabulary vocabulary_;
+  WordTable
+      word_ids_;  ///< vocabulary_'s ids for ground()'s per-token lookups, by prepare_inference
   int max_length_ = 1;
   std::string training_layout_;  ///< layout_signature() of the training world
   std::unique_ptr<LiftedNetwork<float>> network_;

@@ -7,11 +7,11 @@
 #include <map>
 #include <set>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 #include "strata/model_file.hpp"
 #include "strata/world.hpp"
+#include "strata_lifted/word_table.hpp"
 
 namespace strata::lifted {
 
@@ -36,6 +36,8 @@ struct LiftedText {
 /// colour words are a general lexicon plus the world's own colours.
 class Lexicon {
  public:
+  /// No object nouns yet; the general colour and shape words are known.
+  Lexicon() { index_word_classes(); }
   /// Learns the object nouns from tokenised commands and whether each one's goal moves a block.
   void learn(const std::vector<std::vector<std::string>>& commands,
              const std::vector<bool>& about_block);
@@ -48,8 +50,13 @@ class Lexicon {
   void read(BinaryReader* reader);
 
  private:
-  std::set<std::string> object_nouns_;                  // sorted, as the model file has them
-  std::unordered_set<std::string> object_noun_lookup_;  // the same words, for lookups
+  /// After the object nouns are set: the word classes below for every lexicon word.
+  void index_word_classes();
+
+  std::set<std::string> object_nouns_;  // sorted, as the model file has them
+  // Per word, which of the lexicons (general colours, object nouns, shape synonym table) it is
+  // in: one lookup per token instead of one per lexicon.
+  WordTable word_classes_;
 };
 
 /// `tokens` with each word the grounder does not know (`known` false, not a colour or object
