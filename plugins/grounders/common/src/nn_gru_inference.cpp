@@ -199,25 +199,27 @@ GruInference<Scalar>::GruInference(const Matrix<Scalar>& embedding,
         "; expected 3H x E, 3H x H and 3H x 1)");
   }
   constexpr int kWidth = InferenceLane<Scalar>::kWidth;
+  const auto whole_lanes = [](int count) { return (count + kWidth - 1) / kWidth * kWidth; };
   hidden_ = static_cast<int>(h);
-  padded_ = (hidden_ + kWidth - 1) / kWidth * kWidth;
+  padded_ = whole_lanes(hidden_);
+  rows_ = whole_lanes(3 * hidden_);
+  gate_rows_ = whole_lanes(2 * hidden_);
+  candidate_first_ = 2 * hidden_ / kWidth * kWidth;
   vocabulary_ = static_cast<int>(embedding.cols());
-  const std::size_t rows = 3 * static_cast<std::size_t>(padded_);
+  const std::size_t rows = static_cast<std::size_t>(rows_);
   // Every word's projection as Gru::forward computes it for a column: W_in e, then + b.
   Matrix<Scalar> projected(3 * h, embedding.cols());
   multiply<Scalar>(input_weight, embedding, projected);
   projected.colwise() += bias.col(0);
   projection_ = allocate(rows * static_cast<std::size_t>(vocabulary_));
   recurrent_ = allocate(rows * static_cast<std::size_t>(hidden_));
-  for (int block = 0; block < 3; ++block) {
+  for (Eigen::Index i = 0; i < 3 * h; ++i) {
     for (Eigen::Index v = 0; v < embedding.cols(); ++v)
-      for (Eigen::Index i = 0; i < h; ++i)
-        projection_[static_cast<std::size_t>(v) * rows + block * padded_ + i] =
-            projected(block * h + i, v);
+      projection_[static_cast<std::size_t>(v) * rows + static_cast<std::size_t>(i)] =
+          projected(i, v);
     for (Eigen::Index k = 0; k < h; ++k)
-      for (Eigen::Index i = 0; i < h; ++i)
-        recurrent_[static_cast<std::size_t>(k) * rows + block * padded_ + i] =
-            hidden_weight(block * h + i, k);
+      recurrent_[static_cast<std::size_t>(k) * rows + static_cast<std::size_t>(i)] =
+          hidden_weight(i, k);
   }
 }
 
@@ -247,20 +249,35 @@ void update_state(Scalar* candidate, const Scalar* gates, Scalar* state, std::si
 
 }  // namespace
 
+namespace {
+
+// `count` values into a lane-padded block of `padded`, the rest zero (as a padded row gives).
+template <class Scalar>
+void unpack(const Scalar* from, int count, int padded, Scalar* to) {
+  std::copy(from, from + count, to);
+  std::fill(to + count, to + padded, Scalar(0));
+}
+
+}  // namespace
+
 template <class Scalar>
 void GruInference<Scalar>::step(const Scalar* projection, Scalar* state, Scalar* scratch) const {
   const std::size_t p = static_cast<std::size_t>(padded_);
-  const std::size_t stride = 3 * p;
+  const std::size_t stride = static_cast<std::size_t>(rows_);
   Scalar* gates = scratch;                 // [2p]: r, u
   Scalar* reset_hidden = scratch + 2 * p;  // [p]
   Scalar* candidate = scratch + 3 * p;     // [p]
-  // The padding rows stay zero: their weights and projections are zero, so the state's padding
-  // is u * 0 + (1 - u) * tanh(0).
-  product_add<Scalar>(recurrent_.get(), stride, static_cast<int>(2 * p), hidden_, state, projection,
-                      gates);
+  Scalar* raw = scratch + 4 * p;           // [rows]: a product's output rows
+  // The gate blocks are packed (r, u, c one after the other, padded once at the end) so that
+  // the weight is as small as whole lanes allow; each block is then unpacked into its own
+  // padded, aligned block, whose padding stays zero: u * 0 + (1 - u) * tanh(0).
+  product_add<Scalar>(recurrent_.get(), stride, gate_rows_, hidden_, state, projection, raw);
+  unpack(raw, hidden_, padded_, gates);
+  unpack(raw + hidden_, hidden_, padded_, gates + p);
   open_gates(gates, state, reset_hidden, p);
-  product_add<Scalar>(recurrent_.get() + 2 * p, stride, static_cast<int>(p), hidden_, reset_hidden,
-                      projection + 2 * p, candidate);
+  product_add<Scalar>(recurrent_.get() + candidate_first_, stride, rows_ - candidate_first_,
+                      hidden_, reset_hidden, projection + candidate_first_, raw);
+  unpack(raw + (2 * hidden_ - candidate_first_), hidden_, padded_, candidate);
   update_state(candidate, gates, state, p);
 }
 
@@ -268,14 +285,23 @@ template <class Scalar>
 void GruInference<Scalar>::step_pair(const Scalar* const projection[2], Scalar* const state[2],
                                      Scalar* const scratch[2]) const {
   const std::size_t p = static_cast<std::size_t>(padded_);
-  const std::size_t stride = 3 * p;
-  product_add_pair<Scalar>(recurrent_.get(), stride, static_cast<int>(2 * p), hidden_, state[0],
-                           state[1], projection[0], projection[1], scratch[0], scratch[1]);
-  for (int c = 0; c < 2; ++c) open_gates(scratch[c], state[c], scratch[c] + 2 * p, p);
-  product_add_pair<Scalar>(recurrent_.get() + 2 * p, stride, static_cast<int>(p), hidden_,
-                           scratch[0] + 2 * p, scratch[1] + 2 * p, projection[0] + 2 * p,
-                           projection[1] + 2 * p, scratch[0] + 3 * p, scratch[1] + 3 * p);
-  for (int c = 0; c < 2; ++c) update_state(scratch[c] + 3 * p, scratch[c], state[c], p);
+  const std::size_t stride = static_cast<std::size_t>(rows_);
+  Scalar* const raw[2] = {scratch[0] + 4 * p, scratch[1] + 4 * p};
+  product_add_pair<Scalar>(recurrent_.get(), stride, gate_rows_, hidden_, state[0], state[1],
+                           projection[0], projection[1], raw[0], raw[1]);
+  for (int c = 0; c < 2; ++c) {
+    unpack(raw[c], hidden_, padded_, scratch[c]);
+    unpack(raw[c] + hidden_, hidden_, padded_, scratch[c] + p);
+    open_gates(scratch[c], state[c], scratch[c] + 2 * p, p);
+  }
+  product_add_pair<Scalar>(recurrent_.get() + candidate_first_, stride, rows_ - candidate_first_,
+                           hidden_, scratch[0] + 2 * p, scratch[1] + 2 * p,
+                           projection[0] + candidate_first_, projection[1] + candidate_first_,
+                           raw[0], raw[1]);
+  for (int c = 0; c < 2; ++c) {
+    unpack(raw[c] + (2 * hidden_ - candidate_first_), hidden_, padded_, scratch[c] + 3 * p);
+    update_state(scratch[c] + 3 * p, scratch[c], state[c], p);
+  }
 }
 
 template <class Scalar>
@@ -327,8 +353,10 @@ Matrix<Scalar> GruInference<Scalar>::encode(const std::vector<const std::vector<
     columns[column].push_back(a);
     steps[column] += lengths[a];
   }
-  const Buffer buffers = allocate(2 * 5 * p);  // per column: the state, then the step's scratch
-  Scalar* const state[2] = {buffers.get(), buffers.get() + 5 * p};
+  // Per column: the state, then the step's scratch.
+  const std::size_t column_size = 5 * p + static_cast<std::size_t>(rows_);
+  const Buffer buffers = allocate(2 * column_size);
+  Scalar* const state[2] = {buffers.get(), buffers.get() + column_size};
   Scalar* const scratch[2] = {state[0] + p, state[1] + p};
   std::array<std::size_t, 2> run = {0, 0};  // per column: which of its sentences
   std::array<std::size_t, 2> at = {0, 0};   // and how many of its words are read
@@ -343,7 +371,8 @@ Matrix<Scalar> GruInference<Scalar>::encode(const std::vector<const std::vector<
       const int c = active[i];
       const std::vector<int>& ids = *sentences[columns[c][run[c]]];
       if (at[c] == 0) std::fill(state[c], state[c] + p, Scalar(0));
-      projection[i] = projection_.get() + static_cast<std::size_t>(ids[at[c]]) * 3 * p;
+      projection[i] = projection_.get() +
+                      static_cast<std::size_t>(ids[at[c]]) * static_cast<std::size_t>(rows_);
     }
     if (actives == 2) {
       step_pair(projection, state, scratch);

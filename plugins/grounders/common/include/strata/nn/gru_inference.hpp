@@ -3,7 +3,8 @@
 /// A trained GRU encoder's inference, two sentences stepped together. The input projection of every
 /// vocabulary word (W_in e_v + b) is computed once into a table, so a token costs one table
 /// column and the two recurrent products; those read a copy of the recurrent weight whose
-/// columns are padded to whole 32-byte lanes and aligned, so no load splits a cache line.
+/// columns are padded to whole 32-byte lanes (once, after the three gate blocks: 30 KB for
+/// H = 50, inside a 32 KB L1 cache) and aligned, so no load splits a cache line.
 /// It is a snapshot of the weights it was made from: make a new one whenever they change.
 
 #include <memory>
@@ -41,18 +42,21 @@ class STRATA_EXPORT GruInference {
   using Buffer = std::unique_ptr<Scalar[], AlignedDelete>;
   static Buffer allocate(std::size_t count);
   /// One step of one sentence: `state` [padded] becomes the state after the word whose table
-  /// column is `projection`; `scratch` holds 4 * padded values.
+  /// column is `projection`; `scratch` holds 4 * padded + rows values.
   void step(const Scalar* projection, Scalar* state, Scalar* scratch) const;
   /// The same step for two sentences at once (each its own projection, state and scratch),
   /// loading the recurrent weight once for both; each state as step() computes it.
   void step_pair(const Scalar* const projection[2], Scalar* const state[2],
                  Scalar* const scratch[2]) const;
 
-  int hidden_ = 0;      // H
-  int padded_ = 0;      // H rounded up to whole lanes: the row stride of each gate block
-  int vocabulary_ = 0;  // V
-  Buffer projection_;   // [3 padded x V]: per word W_in e + b, blocks r, u, c, zero padding
-  Buffer recurrent_;    // [3 padded x H]: the recurrent weight in the same row blocks
+  int hidden_ = 0;           // H
+  int padded_ = 0;           // H rounded up to whole lanes: a gate block in the step's scratch
+  int rows_ = 0;             // 3H rounded up to whole lanes: the row stride of the tables
+  int gate_rows_ = 0;        // 2H rounded up: the rows of the r, u product
+  int candidate_first_ = 0;  // 2H rounded down: the first row of the candidate's product
+  int vocabulary_ = 0;       // V
+  Buffer projection_;        // [rows x V]: per word W_in e + b (blocks r, u, c), zero padding
+  Buffer recurrent_;         // [rows x H]: the recurrent weight in the same rows
 };
 
 extern template class GruInference<float>;
