@@ -40,7 +40,7 @@ endif()
 
 if(STRATA_WITH_TESTS)
   strata_add_test(lifted_discourse_test
-    SOURCES test/discourse_test.cpp src/discourse.cpp
+    SOURCES test/discourse_test.cpp src/discourse.cpp src/word_table.cpp
     LABELS grounding)
   target_include_directories(lifted_discourse_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endif()

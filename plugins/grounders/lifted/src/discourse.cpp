@@ -4,12 +4,37 @@
 #include <algorithm>
 #include <map>
 #include <set>
-#include <unordered_set>
 
 #include "strata/text.hpp"
+#include "strata_lifted/word_table.hpp"
 
 namespace strata::lifted {
 namespace {
+
+// The discourse words, each with its classes: one table lookup per token (these run for every
+// token of every command, twice).
+constexpr std::uint32_t kConnective = 1;  // a connective of succession by itself
+constexpr std::uint32_t kFraming = 2;     // only frames a clause ("first go ...", "... and")
+constexpr std::uint32_t kPronoun = 4;     // refers to an object ("then take it to ...")
+
+const WordTable& discourse_words() {
+  static const WordTable table = [] {
+    WordTable words;
+    for (const char* word :
+         {"then", "afterwards", "afterward", "finally", "lastly", "subsequently"})
+      words.add_bits(word, kConnective);
+    for (const char* word :
+         {"first", "firstly", "and", "please", "now", "next", "also", "so", "second", "secondly"})
+      words.add_bits(word, kFraming);
+    for (const char* word : {"it", "them", "its", "itself"}) words.add_bits(word, kPronoun);
+    return words;
+  }();
+  return table;
+}
+
+bool is_discourse_word(const std::string& word, std::uint32_t classes) {
+  return (discourse_words().get(word, 0) & classes) != 0;
+}
 
 // Width of the connective of succession starting at tokens[i], 0 when there is none.
 std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i) {
@@ -17,10 +42,7 @@ std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i)
     static const std::string none;
     return at < tokens.size() ? tokens[at] : none;
   };
-  // A hash set: this runs for every token of every command.
-  static const std::unordered_set<std::string> single = {"then",    "afterwards", "afterward",
-                                                         "finally", "lastly",     "subsequently"};
-  if (single.count(word(i)) != 0) return 1;
+  if (is_discourse_word(word(i), kConnective)) return 1;
   if (word(i) == "after" && (word(i + 1) == "that" || word(i + 1) == "this" ||
                              word(i + 1) == "which" || word(i + 1) == "it"))
     return 2;
@@ -32,9 +54,7 @@ std::size_t connective_at(const std::vector<std::string>& tokens, std::size_t i)
 
 // Words that only frame a clause ("first go ...", "... and", "please ...").
 bool is_framing_word(const std::string& word) {
-  static const std::unordered_set<std::string> words = {
-      "first", "firstly", "and", "please", "now", "next", "also", "so", "second", "secondly"};
-  return words.count(word) != 0;
+  return is_discourse_word(word, kFraming);
 }
 
 // Sentence ends separate clauses too; the tokenizer drops punctuation, so split first.
@@ -71,9 +91,8 @@ bool is_one_sentence(std::string_view text) {
 }
 
 bool refers_by_pronoun(const std::vector<std::string>& tokens) {
-  static const std::unordered_set<std::string> pronouns = {"it", "them", "its", "itself"};
   return std::any_of(tokens.begin(), tokens.end(),
-                     [](const std::string& token) { return pronouns.count(token) != 0; });
+                     [](const std::string& token) { return is_discourse_word(token, kPronoun); });
 }
 
 bool may_have_clauses(std::string_view text, const std::vector<std::string>& tokens) {
