@@ -251,6 +251,7 @@ void LiftedGrounder::prepare_inference() {
   for (int id = 0; id < vocabulary_.size(); ++id)
     place_tokens_ = place_tokens_ || vocabulary_.word(id).rfind("<@", 0) == 0;
   inference_ = network_->inference();
+  prepare_word_ids();
   const std::lock_guard<std::mutex> lock(world_context_mutex_);
   world_context_.reset();
 }
