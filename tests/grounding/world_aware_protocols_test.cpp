@@ -37,7 +37,7 @@ TEST(WorldAwareProtocols, LiftedNamesGoalsItNeverSawAndClosedSetGroundersCannot)
   ASSERT_EQ(lifted.unseen_goal_accuracy.size(), 3u);
   EXPECT_GE(lifted.unseen_goal_accuracy[2], 0.60);  // the floor over L2 goals
   EXPECT_GE(lifted.unseen_goal_accuracy[1],
-            0.30);  // regression floor: 36 % measured (L1 has door goals)
+            0.30);  // regression floor: 31 % measured with place tokens (L1 has door goals)
   int l2_goals = 0;
   for (const FoldResult& fold : lifted.trials[0].folds) {
     if (fold.eval_level == 2) ++l2_goals;
