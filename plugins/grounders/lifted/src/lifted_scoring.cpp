@@ -179,14 +179,6 @@ std::vector<LiftedReading> LiftedGrounder::score(const LiftedText& lifted,
   };
   double total = 0.0;  // of every reading, the conjunctions not enumerated included
   std::vector<LiftedReading> scored;
-  // All the readings enumerated below, and some the joint head adds: no regrowth on the way.
-  std::size_t readings = 4 + 16;
-  for (int level = 0; level < kNumLevels; ++level) {
-    const std::size_t regions = map.rooms.size() + (level == 1 ? map.doors.size() : 0);
-    const std::size_t top = std::min(regions, static_cast<std::size_t>(std::max(1, limit)));
-    readings += regions + masses.candidates.size() * (regions + top * top);
-  }
-  scored.reserve(readings);
   const auto add = [&](double probability, int level, int agent, int block, int block_region) {
     const bool literal = (agent >= 0 && masses.agent_literal[agent] != 0) ||
                          (block >= 0 && masses.block_literal[block_region] != 0);

@@ -329,18 +329,18 @@ bool colour_fits(const std::string& word, const std::string& colour) {
 // Whether a word after a colour names a thing, not a place ("room", "side"), a direction or
 // a word of the sentence's frame ("the red and then ..."): "dog", "duck", "cone".
 bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldMap& map) {
+  // Beyond the place words the lexicon learns with: more places, directions and frame words.
   static const WordSet not_things = {
-      "room",    "rooms",    "door", "doors",   "doorway", "one",   "side",    "wall",    "area",
-      "hallway", "hall",     "zone", "square",  "region",  "space", "spaces",  "part",    "corner",
-      "section", "entrance", "exit", "opening", "floor",   "and",   "then",    "the",     "into",
-      "through", "from",     "with", "until",   "till",    "via",   "once",    "twice",   "again",
-      "north",   "south",    "east", "west",    "left",    "right", "up",      "down",    "there",
-      "here",    "too",      "also", "first",   "next",    "other", "colored", "coloured"};
+      "hall",     "zone", "square",  "region", "space", "spaces",  "part",    "corner", "section",
+      "entrance", "exit", "opening", "floor",  "and",   "then",    "the",     "into",   "through",
+      "from",     "with", "until",   "till",   "via",   "once",    "twice",   "again",  "north",
+      "south",    "east", "west",    "left",   "right", "up",      "down",    "there",  "here",
+      "too",      "also", "first",   "next",   "other", "colored", "coloured"};
   if (word.size() < 3 || !std::all_of(word.begin(), word.end(), [](char c) {
         return std::isalpha(static_cast<unsigned char>(c)) != 0;
       }))
     return false;
-  return not_things.count(word) == 0 && agent_nouns().count(word) == 0 &&
+  return !is_place_word(word) && not_things.count(word) == 0 && agent_nouns().count(word) == 0 &&
          !lexicon.is_colour(word, map);
 }
 
