@@ -56,15 +56,22 @@ GoalGrammar goal_grammar(const WorldMap& map, Level level) {
 std::string conjunction_label(const GoalGrammar& grammar, const std::string& agent_region,
                               const std::vector<std::string>& block_regions) {
   const bool l0 = grammar.level == Level::kL0;
+  // Appended in place: grounders label every hypothesis they return with this.
   std::string label;
-  if (!agent_region.empty()) {
-    label =
-        std::string(l0 ? "agentInRoom " : "agentInRegion ") + grammar.agent + " " + agent_region;
-  }
+  label.reserve(64);
+  const auto atom = [&label](const char* predicate, const std::string& subject,
+                             const std::string& region) {
+    if (!label.empty()) label += ' ';
+    label += predicate;
+    label += subject;
+    label += ' ';
+    label += region;
+  };
+  if (!agent_region.empty())
+    atom(l0 ? "agentInRoom " : "agentInRegion ", grammar.agent, agent_region);
   for (std::size_t i = 0; i < block_regions.size() && i < grammar.blocks.size(); ++i) {
     if (block_regions[i].empty()) continue;
-    label += std::string(label.empty() ? "" : " ") + (l0 ? "blockInRoom " : "blockInRegion ") +
-             grammar.blocks[i] + " " + block_regions[i];
+    atom(l0 ? "blockInRoom " : "blockInRegion ", grammar.blocks[i], block_regions[i]);
   }
   return label;
 }

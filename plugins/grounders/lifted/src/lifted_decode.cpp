@@ -134,7 +134,7 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
     } else {
       // Only the regions this goal names: a whole grammar costs rooms^2 in a big building.
       const GoalGrammar& grammar = context.grammars[goal.level];
-      const auto region = [&context](int index) {
+      const auto region = [&context](int index) -> const std::string& {
         return context.region_names.at(static_cast<std::size_t>(index));
       };
       std::vector<std::string> block_regions(map.blocks.size());
@@ -144,8 +144,9 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
           block_regions[block] = region(block_region);
       }
       if (goal.block >= 0) block_regions[goal.block] = region(goal.block_region);
+      static const std::string kNoAtom;
       out.label = conjunction_label(
-          grammar, goal.agent_region >= 0 ? region(goal.agent_region) : "", block_regions);
+          grammar, goal.agent_region >= 0 ? region(goal.agent_region) : kNoAtom, block_regions);
     }
     grounded.push_back(std::move(out));
   }
@@ -233,11 +234,19 @@ void LiftedGrounder::prepare_word_ids() {
   for (int id = 0; id < vocabulary_.size(); ++id) word_ids_.set(vocabulary_.word(id), id);
 }
 
-std::vector<int> LiftedGrounder::word_ids(const std::vector<std::string>& tokens) const {
+std::vector<int> LiftedGrounder::word_ids(const LiftedText& lifted,
+                                          const WorldContext* placed) const {
   std::vector<int> ids;
-  ids.reserve(tokens.size());
-  for (const std::string& token : tokens)
-    ids.push_back(static_cast<int>(word_ids_.get(token, nn::Vocabulary::kUnknown)));
+  ids.reserve(lifted.tokens.size() + (placed ? lifted.slot_rooms.size() : 0));
+  const auto id_of = [this](const std::string& token) {
+    return static_cast<int>(word_ids_.get(token, nn::Vocabulary::kUnknown));
+  };
+  for (const std::string& token : lifted.tokens) {
+    ids.push_back(id_of(token));
+    if (!placed) continue;
+    const int room = slot_room_of(token, lifted);
+    if (room >= 0) ids.push_back(id_of(placed->place_tokens[static_cast<std::size_t>(room)]));
+  }
   return ids;
 }
 
@@ -292,7 +301,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // slot is.
     const bool placed = place_tokens_ && literals;
     const auto ids_of = [&](const LiftedText& text) {
-      return word_ids(placed ? with_place_tokens(text, world.map) : text.tokens);
+      return word_ids(text, placed ? context.get() : nullptr);
     };
     std::vector<std::vector<int>> ids = {ids_of(lifted)};
     for (std::vector<std::string>& clause : clauses) {

@@ -426,19 +426,26 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
   return lifted;
 }
 
+std::string place_token(const RoomSpec& room) {
+  return "<@" + room.name + ">";
+}
+
+int slot_room_of(const std::string& token, const LiftedText& lifted) {
+  // "<r1>".."<r6>": the slot's room is slot_rooms[slot] (the last slot is shared).
+  if (token.size() != 4 || token[0] != '<' || token[1] != 'r' || token[3] != '>' ||
+      token[2] < '1' || token[2] > '9')
+    return -1;
+  const std::size_t slot = static_cast<std::size_t>(token[2] - '1');
+  return slot < lifted.slot_rooms.size() ? lifted.slot_rooms[slot] : -1;
+}
+
 std::vector<std::string> with_place_tokens(const LiftedText& lifted, const WorldMap& map) {
   std::vector<std::string> tokens;
   tokens.reserve(lifted.tokens.size() + lifted.slot_rooms.size());
   for (const std::string& token : lifted.tokens) {
     tokens.push_back(token);
-    // "<r1>".."<r6>": the slot's room is slot_rooms[slot] (the last slot is shared).
-    if (token.size() == 4 && token[0] == '<' && token[1] == 'r' && token[3] == '>' &&
-        token[2] >= '1' && token[2] <= '9') {
-      const std::size_t slot = static_cast<std::size_t>(token[2] - '1');
-      if (slot < lifted.slot_rooms.size())
-        tokens.push_back("<@" + map.rooms[static_cast<std::size_t>(lifted.slot_rooms[slot])].name +
-                         ">");
-    }
+    const int room = slot_room_of(token, lifted);
+    if (room >= 0) tokens.push_back(place_token(map.rooms[static_cast<std::size_t>(room)]));
   }
   return tokens;
 }

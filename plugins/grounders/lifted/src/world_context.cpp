@@ -1,6 +1,8 @@
 // A world's layout as the lifted grounder reads it, computed once (see world_context.hpp).
 #include "strata_lifted/world_context.hpp"
 
+#include "strata_lifted/mentions.hpp"
+
 namespace strata::lifted {
 
 WorldLayoutKey WorldLayoutKey::of(const GroundingWorld& world) {
@@ -88,6 +90,7 @@ WorldContext make_world_context(const GroundingWorld& world, const RegionClasses
   for (std::size_t r = 0; r < map.rooms.size(); ++r)
     context.region_names.push_back(lifted_room_name(map, r));
   for (const DoorSpec& door : map.doors) context.region_names.push_back(door.name);
+  for (const RoomSpec& room : map.rooms) context.place_tokens.push_back(place_token(room));
   for (int level = 0; level < kNumLevels; ++level) {
     GoalGrammar& grammar = context.grammars[level];
     grammar.level = static_cast<Level>(level);

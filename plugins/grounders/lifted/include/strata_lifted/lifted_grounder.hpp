@@ -128,8 +128,10 @@ class LiftedGrounder : public Grounder {
   /// table and no world context of an older model.
   void prepare_inference();
   void prepare_word_ids();
-  /// vocabulary_'s id of each token (kUnknown for a word it lacks).
-  std::vector<int> word_ids(const std::vector<std::string>& tokens) const;
+  /// vocabulary_'s id of each of `lifted`'s tokens (kUnknown for a word it lacks); with
+  /// `placed`, each room slot followed by its room's place token in that context (as
+  /// with_place_tokens writes them, without making the strings).
+  std::vector<int> word_ids(const LiftedText& lifted, const WorldContext* placed) const;
   /// The context of `world` for this model: the last one made when `world` matches it.
   std::shared_ptr<const WorldContext> world_context(const GroundingWorld& world) const;
 

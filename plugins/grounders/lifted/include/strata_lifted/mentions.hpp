@@ -76,6 +76,12 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
 /// "<r1> <@room0>"): in the layout the corpus was told in, which place a slot is.
 std::vector<std::string> with_place_tokens(const LiftedText& lifted, const WorldMap& map);
 
+/// The place token of a room: "<@room0>".
+std::string place_token(const RoomSpec& room);
+
+/// The room `token` names when it is a room slot of `lifted` ("<r1>" -> slot_rooms[0]), else -1.
+int slot_room_of(const std::string& token, const LiftedText& lifted);
+
 /// The rooms a colour word names in `map` (its colour or one of its also_called words).
 std::vector<int> rooms_named(const std::string& colour, const WorldMap& map);
 

@@ -59,6 +59,7 @@ struct WorldContext {
   std::vector<int> door_literal_classes;         ///< the classes of the training world's doors
   std::vector<LiteralMeaning> literal_meanings;  ///< per literal class (class - kMaxSlots)
   std::vector<std::string> region_names;         ///< lifted names: rooms in map order, then doors
+  std::vector<std::string> place_tokens;         ///< per room, its place token ("<@room0>")
   std::array<GoalGrammar, kNumLevels> grammars;  ///< agent and block names, no regions
 };
 
