@@ -269,7 +269,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const auto readable = [literals](const std::vector<std::string>& words) {
       return literals ? words : without_repetitions(words);
     };
-    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_);
+    const std::vector<int> block_rooms = rooms_of_blocks(world.map, world.state.blocks);
+    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms);
     result.refusal = refusal(lifted, world.map);
     if (result.refused()) return result;
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
@@ -306,7 +307,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     std::vector<std::vector<int>> ids = {ids_of(lifted)};
     for (std::vector<std::string>& clause : clauses) {
       if (!clauses_corrected) clause = corrected(clause, world.map, lexicon_, known);
-      clause_lifted.push_back(lift(readable(clause), world.map, lexicon_));
+      clause_lifted.push_back(lift(readable(clause), world.map, lexicon_, block_rooms));
       ids.push_back(ids_of(clause_lifted.back()));
       // Nothing left to read ("the red robot"), or a coordinated part that names no room ("put
       // the box and the bin in the red room"): no sequence.

@@ -162,8 +162,9 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   std::vector<std::array<int, kHeads>> targets;
   JointClasses joint;
   const bool place_tokens = options_.place_token_rate > 0.0;
+  const std::vector<int> block_rooms = rooms_of_blocks(data.world.map, data.world.state.blocks);
   for (const TrainingExample& example : examples) {
-    const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon);
+    const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon, block_rooms);
     auto example_targets = targets_of(example, lifted, data.world, regions);
     if (!example_targets || lifted.tokens.empty()) continue;
     (*example_targets)[kJointHead] = joint.add(*example_targets);

@@ -344,7 +344,72 @@ bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldM
          !lexicon.is_colour(word, map);
 }
 
+// Words that tie a room to what is in it: "the room with / containing / where ...".
+bool is_room_relation(const std::string& word) {
+  static const WordSet words = {"with", "containing", "holding", "where", "that", "which"};
+  return words.count(word) != 0;
+}
+
+// After "that" / "which": the verb of having ("the room that has the chair").
+bool is_having_verb(const std::string& word) {
+  static const WordSet words = {"has", "holds", "contains", "have"};
+  return words.count(word) != 0;
+}
+
+// After "where the chair": the verb of being there ("is", "sits").
+bool is_being_verb(const std::string& word) {
+  static const WordSet words = {"is", "sits", "was", "stands", "lies", "are"};
+  return words.count(word) != 0;
+}
+
+// A room told by a block in it, starting at the room word tokens[at]: the room, and the first
+// token after the phrase; -1 when tokens[at] does not start one, or the blocks the mention fits
+// are not all in one room.
+std::pair<int, std::size_t> room_holding(const std::vector<std::string>& tokens, std::size_t at,
+                                         const std::vector<char>& noun, const WorldMap& map,
+                                         const Lexicon& lexicon,
+                                         const std::vector<int>& block_rooms) {
+  const std::pair<int, std::size_t> none = {-1, at};
+  // "the room with ...": not "the next room with the chair", which says what to bring along.
+  if (block_rooms.size() != map.blocks.size() || tokens[at] != "room" || at == 0 ||
+      !is_determiner(tokens[at - 1]) || at + 1 >= tokens.size())
+    return none;
+  std::size_t i = at + 1;
+  const std::string& relation = tokens[i];
+  if (!is_room_relation(relation)) return none;
+  ++i;
+  if (relation == "that" || relation == "which") {
+    if (i >= tokens.size() || !is_having_verb(tokens[i])) return none;
+    ++i;
+  }
+  if (i < tokens.size() && is_determiner(tokens[i])) ++i;
+  BlockMention mention;
+  if (i + 1 < tokens.size() && noun[i + 1] != 0 && lexicon.is_colour(tokens[i], map))
+    mention.colour = tokens[i++];
+  while (i < tokens.size() && noun[i] != 0) mention.shapes.push_back(tokens[i++]);
+  if (mention.shapes.empty()) return none;
+  if (relation == "where" && i < tokens.size() && is_being_verb(tokens[i])) ++i;
+  const std::vector<int> fitting = blocks_fitting(mention, map);
+  if (fitting.empty()) return none;
+  const int room = block_rooms[static_cast<std::size_t>(fitting.front())];
+  for (const int b : fitting)
+    if (block_rooms[static_cast<std::size_t>(b)] != room) return none;
+  if (room < 0) return none;
+  return {room, i};
+}
+
 }  // namespace
+
+std::vector<int> rooms_of_blocks(const WorldMap& map, const std::vector<BlockState>& blocks) {
+  std::vector<int> rooms(map.blocks.size(), -1);
+  for (std::size_t b = 0; b < map.blocks.size() && b < blocks.size(); ++b) {
+    for (int r = 0; r < static_cast<int>(map.rooms.size()) && rooms[b] < 0; ++r)
+      if (map.rooms[r].bounds.strictly_contains(blocks[b].x, blocks[b].y)) rooms[b] = r;
+    for (int r = 0; r < static_cast<int>(map.rooms.size()) && rooms[b] < 0; ++r)
+      if (map.rooms[r].bounds.contains(blocks[b].x, blocks[b].y)) rooms[b] = r;
+  }
+  return rooms;
+}
 
 std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
   std::vector<int> rooms = rooms_called(colour, map);
@@ -359,8 +424,8 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
   return rooms;
 }
 
-LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
-                const Lexicon& lexicon) {
+LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, const Lexicon& lexicon,
+                const std::vector<int>& block_rooms) {
   static const std::array<std::string, kMaxSlots> kSlotTokens = [] {
     std::array<std::string, kMaxSlots> names;
     for (int slot = 0; slot < kMaxSlots; ++slot)
@@ -374,8 +439,29 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
   for (std::size_t i = 0; i < tokens.size(); ++i)
     noun[i] = lexicon.is_object_noun(tokens[i], map) ? 1 : 0;
   const auto noun_at = [&](std::size_t i) { return i < tokens.size() && noun[i] != 0; };
+  // The slot token of a room: its slot when named before, else the next one.
+  const auto slot_token = [&](const int room) -> const std::string& {
+    const auto known = std::find(lifted.slot_rooms.begin(), lifted.slot_rooms.end(), room);
+    int slot = static_cast<int>(known - lifted.slot_rooms.begin());
+    if (known == lifted.slot_rooms.end()) {
+      lifted.slot_rooms.push_back(room);
+      slot = static_cast<int>(lifted.slot_rooms.size()) - 1;
+    }
+    return kSlotTokens[std::min(slot, kMaxSlots - 1)];
+  };
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& word = tokens[i];
+    const bool room_named = !lifted.tokens.empty() && lifted.tokens.back().rfind("<r", 0) == 0;
+    if (!block_rooms.empty() && !room_named) {
+      // "the room with the basket": the basket's room, as if its colour were said.
+      const auto [room, after] = room_holding(tokens, i, noun, map, lexicon, block_rooms);
+      if (room >= 0) {
+        lifted.tokens.push_back(slot_token(room));
+        lifted.tokens.push_back(word);
+        i = after - 1;
+        continue;
+      }
+    }
     if (lexicon.is_colour(word, map)) {
       if (noun_at(i + 1)) {  // "the yellow basket": a block's colour
         lifted.blocks.push_back(BlockMention{word, {}});
@@ -401,13 +487,7 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
         lifted.tokens.push_back("<r?>");
         continue;
       }
-      const auto known = std::find(lifted.slot_rooms.begin(), lifted.slot_rooms.end(), rooms[0]);
-      int slot = static_cast<int>(known - lifted.slot_rooms.begin());
-      if (known == lifted.slot_rooms.end()) {
-        lifted.slot_rooms.push_back(rooms[0]);
-        slot = static_cast<int>(lifted.slot_rooms.size()) - 1;
-      }
-      lifted.tokens.push_back(kSlotTokens[std::min(slot, kMaxSlots - 1)]);
+      lifted.tokens.push_back(slot_token(rooms[0]));
       continue;
     }
     if (noun[i] != 0) {

@@ -105,6 +105,19 @@ TEST(LiftedGrounder, PicksTheBlockByShapeAndColour) {
             "blockInRegion block1 roomIsRed");
 }
 
+TEST(LiftedGrounder, ARoomToldByTheObjectInItIsWhereThatObjectIsNow) {
+  GroundingWorld four_rooms = world("four_rooms");
+  // The basket starts in the blue room, the chair in the red one.
+  EXPECT_EQ(best("head over to the room with the basket", four_rooms).label,
+            "agentInRegion agent0 roomIsBlue");
+  EXPECT_EQ(best("take the basket to the room where the chair is", four_rooms).label,
+            "blockInRegion block1 roomIsRed");
+  // Once the chair is in the yellow room, that is the room with the chair.
+  four_rooms.state.blocks[0] = {7, 3};
+  EXPECT_EQ(best("take the basket to the room where the chair is", four_rooms).label,
+            "blockInRegion block1 roomIsYellow");
+}
+
 TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
   const GroundingWorld four_rooms = world("four_rooms");
   const GroundingResult purple = grounder().ground("go to the purple room", four_rooms, 3);

@@ -94,5 +94,56 @@ TEST(Mentions, AColourNoRoomHasBeforeAThingIsAnObjects) {
   EXPECT_EQ(red.slot_rooms, std::vector<int>{0});
 }
 
+// The paper's map with a yellow basket in the blue room (room2) beside its red chair (room0).
+WorldMap with_basket() {
+  WorldMap map = paper_grounding_world().map;
+  const Rect& blue = map.rooms[2].bounds;
+  map.blocks.push_back(
+      {"block1", "basket", "yellow", (blue.left + blue.right) / 2, (blue.bottom + blue.top) / 2});
+  return map;
+}
+
+TEST(Mentions, ARoomToldByWhatItHoldsIsThatRoomNow) {
+  const WorldMap map = with_basket();
+  std::vector<BlockState> blocks;
+  for (const BlockSpec& block : map.blocks) blocks.push_back({block.x, block.y});
+  const std::vector<int> rooms = rooms_of_blocks(map, blocks);
+  ASSERT_EQ(rooms, (std::vector<int>{0, 2}));
+  const LiftedText basket =
+      lift(words("take the chair to the room with the basket"), map, Lexicon{}, rooms);
+  EXPECT_EQ(joined(basket.tokens), "take the <obj> to the <r1> room");
+  EXPECT_EQ(basket.slot_rooms, std::vector<int>{2});
+  // The basket told the room: the chair is the only block the command moves.
+  ASSERT_EQ(basket.blocks.size(), 1u);
+  EXPECT_EQ(basket.blocks[0].shapes, std::vector<std::string>{"chair"});
+  for (const char* text :
+       {"go to the room where the red chair is", "enter the room that has the chair",
+        "go into the room containing the chair"}) {
+    const LiftedText lifted = lift(words(text), map, Lexicon{}, rooms);
+    EXPECT_EQ(lifted.slot_rooms, std::vector<int>{0}) << text;
+    EXPECT_TRUE(lifted.blocks.empty()) << text;
+  }
+  // Where the chair is now, not where the map started it.
+  blocks[0] = blocks[1];
+  const LiftedText moved =
+      lift(words("go to the room with the chair"), map, Lexicon{}, rooms_of_blocks(map, blocks));
+  EXPECT_EQ(moved.slot_rooms, std::vector<int>{2});
+}
+
+TEST(Mentions, ARoomIsNotToldByAnObjectItMayNotHold) {
+  const WorldMap map = with_basket();
+  const std::vector<int> rooms = {0, 2};
+  // "with" after a room that is already named, or not "the room", says what to bring along.
+  for (const char* text :
+       {"enter the next room with the chair", "go to the red room with the chair"}) {
+    const LiftedText lifted = lift(words(text), map, Lexicon{}, rooms);
+    EXPECT_EQ(lifted.blocks.size(), 1u) << text;
+  }
+  // Objects in two rooms tell no room; nor does an unknown state.
+  EXPECT_TRUE(
+      lift(words("go to the room with the object"), map, Lexicon{}, rooms).slot_rooms.empty());
+  EXPECT_TRUE(lift(words("go to the room with the basket"), map, Lexicon{}).slot_rooms.empty());
+}
+
 }  // namespace
 }  // namespace strata::lifted

@@ -68,9 +68,15 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
                                    const Lexicon& lexicon,
                                    const std::function<bool(const std::string&)>& known);
 
-/// Finds the mentions of `tokens` in `map` and lifts them.
-LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map,
-                const Lexicon& lexicon);
+/// Finds the mentions of `tokens` in `map` and lifts them. `block_rooms` (per block of `map`,
+/// the room it is in now, -1 for none; empty = unknown) resolves a room told by what it holds:
+/// "the room with the basket", "the room where the red chair is" becomes that room's slot
+/// ("the <r1> room") when every block the mention fits is in one room.
+LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, const Lexicon& lexicon,
+                const std::vector<int>& block_rooms = {});
+
+/// Per block of `map`, the room (index into map.rooms) its cell in `blocks` is in, or -1.
+std::vector<int> rooms_of_blocks(const WorldMap& map, const std::vector<BlockState>& blocks);
 
 /// `lifted`'s tokens with, after each room slot, the token of the room it names ("<r1>" ->
 /// "<r1> <@room0>"): in the layout the corpus was told in, which place a slot is.
