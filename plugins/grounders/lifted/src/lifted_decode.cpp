@@ -7,6 +7,7 @@
 #include "strata/goal_grammar.hpp"
 #include "strata/text.hpp"
 #include "strata_lifted/discourse.hpp"
+#include "strata_lifted/door_destination.hpp"
 #include "strata_lifted/lifted_grounder.hpp"
 
 namespace strata::lifted {
@@ -81,6 +82,35 @@ void read_given_no_block_moves(std::vector<LiftedReading>* scored) {
   const double allowed = 1.0 - dropped;
   if (allowed <= 1e-6) scored->clear();
   for (LiftedReading& reading : *scored) reading.probability /= allowed;
+}
+
+// Outside the corpus's layout, a text that ends in a door as its destination ("go to the door
+// between the red and the yellow room") is read as that door, at L1 (doors are L1 regions): the
+// mass of readings that move a block goes to that block in the door, the rest to the robot in
+// it. (The corpus has no door goals, so the network never reads one; in the corpus's layout its
+// "go to the door" means the rooms the network learned.)
+void read_door_destination(const LiftedText& lifted, const std::vector<std::string>& words,
+                           const GroundingWorld& world, const WorldContext& context,
+                           std::vector<LiftedReading>* scored) {
+  const int door = door_destination(lifted, context, world);
+  if (door < 0 || scored->empty()) return;
+  const int region = static_cast<int>(world.map.rooms.size()) + door;
+  const bool object_named = !lifted.blocks.empty() || refers_by_pronoun(words);
+  std::vector<double> block_mass(world.map.blocks.size(), 0.0);
+  double total = 0.0;
+  for (const LiftedReading& reading : *scored) {
+    total += reading.probability;
+    if (object_named && reading.block >= 0)
+      block_mass[static_cast<std::size_t>(reading.block)] += reading.probability;
+  }
+  double agent_mass = total;
+  scored->clear();
+  for (std::size_t b = 0; b < block_mass.size(); ++b) {
+    if (block_mass[b] <= 0.0) continue;
+    agent_mass -= block_mass[b];
+    scored->push_back({block_mass[b], 1, -1, -1, static_cast<int>(b), region});
+  }
+  if (agent_mass > 0.0) scored->push_back({agent_mass, 1, -1, region});
 }
 
 // Whether two readings are one goal for two different blocks, equally probable: a command that
@@ -195,6 +225,7 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     // clause's reading is then the most probable one given that it moves no block.
     if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
       read_given_no_block_moves(&scored);
+    if (!context.literals) read_door_destination(clauses[c], words[c], world, context, &scored);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
@@ -272,6 +303,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const std::vector<int> block_rooms = rooms_of_blocks(world.map, world.state.blocks);
     const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms);
     result.refusal = refusal(lifted, world.map);
+    if (!literals && !result.refused() && door_destination(lifted, *context, world) == kNoSuchDoor)
+      result.refusal = describe_missing_door(lifted, *context, world.map);
     if (result.refused()) return result;
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
     // the whole command, column c + 1 clause c).
@@ -326,6 +359,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // a block. (In that layout its narrated routes push the chair without naming it, and the
     // network has learned those routes.) What is left is read given that no block moves.
     if (!literals && names_no_object(lifted, tokens)) read_given_no_block_moves(&scored);
+    if (!literals) read_door_destination(lifted, tokens, world, *context, &scored);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     // Two at least, to see whether the best reading ties with the same goal for another block.
     const std::size_t sorted = std::min(scored.size(), std::max<std::size_t>(count, 2));

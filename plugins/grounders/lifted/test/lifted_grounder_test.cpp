@@ -118,6 +118,35 @@ TEST(LiftedGrounder, ARoomToldByTheObjectInItIsWhereThatObjectIsNow) {
             "blockInRegion block1 roomIsYellow");
 }
 
+TEST(LiftedGrounder, ADoorAsTheDestinationIsThatDoorAtL1) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  // door0 joins red and green, door2 blue and yellow, door3 red and yellow.
+  const auto door_goal = [&](const std::string& text) {
+    const GroundingHypothesis hypothesis = best(text, four_rooms);
+    return to_string(hypothesis.level) + " " + hypothesis.label;
+  };
+  EXPECT_EQ(door_goal("go to the door between the red and the yellow room"),
+            "L1 agentInRegion agent0 door3");
+  EXPECT_EQ(door_goal("Walk to the doorway connecting the blue and yellow rooms and wait there."),
+            "L1 agentInRegion agent0 door2");
+  EXPECT_EQ(door_goal("stand in the door of the green room that leads to the red room"),
+            "L1 agentInRegion agent0 door0");
+  EXPECT_EQ(door_goal("push the chair to the door of the green room"),
+            "L1 blockInRegion block0 door0");
+  // Through a door is into the room beyond it.
+  EXPECT_EQ(door_goal("go through the door into the green room"),
+            "L1 agentInRegion agent0 roomIsGreen");
+  // No door joins the red and the blue room: refused, with the doors there are.
+  const GroundingResult none =
+      grounder().ground("go to the door between the red and the blue room", four_rooms, 3);
+  EXPECT_TRUE(none.refused());
+  EXPECT_NE(none.refusal.find("no door between the red and blue rooms"), std::string::npos)
+      << none.refusal;
+  EXPECT_NE(none.refusal.find("door3 (red-yellow)"), std::string::npos) << none.refusal;
+  // In the corpus's own layout "go to the door" means what its commands meant: a room.
+  EXPECT_EQ(best("go to the door", paper_grounding_world()).label.find("door"), std::string::npos);
+}
+
 TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
   const GroundingWorld four_rooms = world("four_rooms");
   const GroundingResult purple = grounder().ground("go to the purple room", four_rooms, 3);
