@@ -21,8 +21,16 @@ bool is_slot(const std::string& token) {
 
 // Words that say where to, just before the door phrase.
 bool is_destination_word(const std::string& word) {
-  static const WordSet words = {"to", "at", "in", "into", "towards", "toward", "by", "beside"};
+  static const WordSet words = {"to", "at", "in", "into", "towards", "toward"};
   return words.count(word) != 0;
+}
+
+// "by" / "beside" / "next to" say where to only after a verb of staying ("stand by the door");
+// elsewhere they place something else ("the green room by the door").
+bool is_staying_near(const std::vector<std::string>& tokens, std::size_t at) {
+  static const WordSet near = {"by", "beside", "near"};
+  static const WordSet staying = {"stand", "stay", "wait", "stop", "park", "sit", "be", "remain"};
+  return at > 0 && near.count(tokens[at]) != 0 && staying.count(tokens[at - 1]) != 0;
 }
 
 // Words between the destination word and "door": "the", "the nearest", "the red and green".
@@ -62,11 +70,19 @@ int door_destination(const LiftedText& lifted, const WorldContext& context,
   }
   std::size_t before = door;
   while (before > 0 && is_door_modifier(tokens[before - 1])) name_slot(tokens[--before]);
-  if (before == 0 || !is_destination_word(tokens[before - 1])) return -1;
+  if (before == 0 ||
+      !(is_destination_word(tokens[before - 1]) || is_staying_near(tokens, before - 1)))
+    return -1;
 
+  // "go into the green room and stop at the door": a door of the room the text went to last.
+  std::vector<int> preferred = named;
+  for (std::size_t i = before; preferred.empty() && i > 0; --i) {
+    const int room = slot_room_of(tokens[i - 1], lifted);
+    if (room >= 0) preferred.push_back(room);
+  }
   const std::vector<std::vector<int>>& joined = context.door_rooms;
   const auto touching = [&](std::size_t d) {
-    return static_cast<int>(std::count_if(named.begin(), named.end(), [&](int room) {
+    return static_cast<int>(std::count_if(preferred.begin(), preferred.end(), [&](int room) {
       return std::find(joined[d].begin(), joined[d].end(), room) != joined[d].end();
     }));
   };
