@@ -70,14 +70,6 @@ std::vector<std::vector<int>> door_rooms(const WorldMap& map) {
   return joined;
 }
 
-int room_at(const WorldMap& map, int x, int y) {
-  for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r)
-    if (map.rooms[r].bounds.strictly_contains(x, y)) return r;
-  for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r)
-    if (map.rooms[r].bounds.contains(x, y)) return r;
-  return -1;
-}
-
 std::string layout_signature(const GroundingWorld& world) {
   const WorldMap& map = world.map;
   std::string signature = "rooms";

@@ -400,14 +400,18 @@ std::pair<int, std::size_t> room_holding(const std::vector<std::string>& tokens,
 
 }  // namespace
 
+int room_at(const WorldMap& map, int x, int y) {
+  for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r)
+    if (map.rooms[r].bounds.strictly_contains(x, y)) return r;
+  for (int r = 0; r < static_cast<int>(map.rooms.size()); ++r)
+    if (map.rooms[r].bounds.contains(x, y)) return r;
+  return -1;
+}
+
 std::vector<int> rooms_of_blocks(const WorldMap& map, const std::vector<BlockState>& blocks) {
   std::vector<int> rooms(map.blocks.size(), -1);
-  for (std::size_t b = 0; b < map.blocks.size() && b < blocks.size(); ++b) {
-    for (int r = 0; r < static_cast<int>(map.rooms.size()) && rooms[b] < 0; ++r)
-      if (map.rooms[r].bounds.strictly_contains(blocks[b].x, blocks[b].y)) rooms[b] = r;
-    for (int r = 0; r < static_cast<int>(map.rooms.size()) && rooms[b] < 0; ++r)
-      if (map.rooms[r].bounds.contains(blocks[b].x, blocks[b].y)) rooms[b] = r;
-  }
+  for (std::size_t b = 0; b < map.blocks.size() && b < blocks.size(); ++b)
+    rooms[b] = room_at(map, blocks[b].x, blocks[b].y);
   return rooms;
 }
 

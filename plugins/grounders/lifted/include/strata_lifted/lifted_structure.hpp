@@ -64,8 +64,6 @@ std::optional<std::array<int, kHeads>> targets_of(const TrainingExample& example
 /// The rooms (indices into map.rooms) each door of `map` joins, in map order.
 std::vector<std::vector<int>> door_rooms(const WorldMap& map);
 
-/// The room the cell is inside (a door cell counts for the first room holding it), or -1.
-int room_at(const WorldMap& map, int x, int y);
 
 /// What a literal region of the training world ("room0", "door1": where a route told without
 /// naming a room led) depends on: the room names, the rooms each door joins and the room the

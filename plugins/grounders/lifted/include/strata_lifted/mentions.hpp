@@ -75,6 +75,9 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
 LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, const Lexicon& lexicon,
                 const std::vector<int>& block_rooms = {});
 
+/// The room the cell is inside (a door cell counts for the first room holding it), or -1.
+int room_at(const WorldMap& map, int x, int y);
+
 /// Per block of `map`, the room (index into map.rooms) its cell in `blocks` is in, or -1.
 std::vector<int> rooms_of_blocks(const WorldMap& map, const std::vector<BlockState>& blocks);
 
