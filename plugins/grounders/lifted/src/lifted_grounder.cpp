@@ -162,9 +162,10 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   std::vector<std::array<int, kHeads>> targets;
   JointClasses joint;
   const bool place_tokens = options_.place_token_rate > 0.0;
-  const std::vector<int> block_rooms = rooms_of_blocks(data.world.map, data.world.state.blocks);
+  // Training lifts without the blocks' rooms: a room told by what it holds is read as "the <r1>
+  // room", which the corpus says often enough in those words.
   for (const TrainingExample& example : examples) {
-    const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon, block_rooms);
+    const LiftedText lifted = lift(tokens_of(example.text), data.world.map, lexicon);
     auto example_targets = targets_of(example, lifted, data.world, regions);
     if (!example_targets || lifted.tokens.empty()) continue;
     (*example_targets)[kJointHead] = joint.add(*example_targets);
