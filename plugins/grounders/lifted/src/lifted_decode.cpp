@@ -1,6 +1,7 @@
 // The lifted grounder's reading of a command in a world: refusal, the network's lifted
 // structure substituted with the world's rooms and blocks, and goal sequences.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -111,6 +112,42 @@ void read_door_destination(const LiftedText& lifted, const std::vector<std::stri
     scored->push_back({block_mass[b], 1, -1, -1, static_cast<int>(b), region});
   }
   if (agent_mass > 0.0) scored->push_back({agent_mass, 1, -1, region});
+}
+
+// Whether a text ends by asking the robot to stay where it delivered something: "... and wait
+// there", "... and stay with it".
+bool ends_staying(const std::vector<std::string>& words) {
+  const auto last_and = std::find(words.rbegin(), words.rend(), "and");
+  if (last_and == words.rend() || last_and == words.rbegin()) return false;
+  const auto first = last_and.base();  // the word after that "and"
+  static const std::array<const char*, 3> staying = {"stay", "wait", "remain"};
+  if (std::none_of(staying.begin(), staying.end(),
+                   [&](const char* verb) { return *first == verb; }))
+    return false;
+  static const std::array<const char*, 7> rest = {"there", "with", "it", "them",
+                                                  "<obj>", "the",  "too"};
+  return std::all_of(first + 1, words.end(), [&](const std::string& word) {
+    return std::any_of(rest.begin(), rest.end(), [&](const char* w) { return word == w; });
+  });
+}
+
+// Outside the corpus's layout, "take the box to the white room and wait there": the robot ends
+// where the block does, so a reading that moves only the block also puts the robot there.
+void read_staying_with_the_block(const LiftedText& lifted, std::vector<LiftedReading>* scored) {
+  if (!ends_staying(lifted.tokens)) return;
+  std::vector<LiftedReading> read;
+  for (LiftedReading reading : *scored) {
+    if (reading.block >= 0 && reading.agent_region < 0) reading.agent_region = reading.block_region;
+    const auto same = std::find_if(read.begin(), read.end(), [&](const LiftedReading& other) {
+      return same_goal(other, reading) && other.level == reading.level;
+    });
+    if (same == read.end()) {
+      read.push_back(reading);
+    } else {
+      same->probability += reading.probability;
+    }
+  }
+  *scored = std::move(read);
 }
 
 // Whether two readings are one goal for two different blocks, equally probable: a command that
@@ -225,7 +262,10 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     // clause's reading is then the most probable one given that it moves no block.
     if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
       read_given_no_block_moves(&scored);
-    if (!context.literals) read_door_destination(clauses[c], words[c], world, context, &scored);
+    if (!context.literals) {
+      read_door_destination(clauses[c], words[c], world, context, &scored);
+      read_staying_with_the_block(clauses[c], &scored);
+    }
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
@@ -359,7 +399,10 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // a block. (In that layout its narrated routes push the chair without naming it, and the
     // network has learned those routes.) What is left is read given that no block moves.
     if (!literals && names_no_object(lifted, tokens)) read_given_no_block_moves(&scored);
-    if (!literals) read_door_destination(lifted, tokens, world, *context, &scored);
+    if (!literals) {
+      read_door_destination(lifted, tokens, world, *context, &scored);
+      read_staying_with_the_block(lifted, &scored);
+    }
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     // Two at least, to see whether the best reading ties with the same goal for another block.
     const std::size_t sorted = std::min(scored.size(), std::max<std::size_t>(count, 2));

@@ -147,6 +147,17 @@ TEST(LiftedGrounder, ADoorAsTheDestinationIsThatDoorAtL1) {
   EXPECT_EQ(best("go to the door", paper_grounding_world()).label.find("door"), std::string::npos);
 }
 
+TEST(LiftedGrounder, StayingWithADeliveredBlockPutsTheRobotThereToo) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  EXPECT_EQ(best("move the basket to the red room and wait there", four_rooms).label,
+            "agentInRegion agent0 roomIsRed blockInRegion block1 roomIsRed");
+  EXPECT_EQ(best("bring the chair into the green room and stay with it", four_rooms).label,
+            "agentInRegion agent0 roomIsGreen blockInRegion block0 roomIsGreen");
+  // Without it the robot may end anywhere.
+  EXPECT_EQ(best("take the chair to the blue room", four_rooms).label,
+            "blockInRegion block0 roomIsBlue");
+}
+
 TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
   const GroundingWorld four_rooms = world("four_rooms");
   const GroundingResult purple = grounder().ground("go to the purple room", four_rooms, 3);
