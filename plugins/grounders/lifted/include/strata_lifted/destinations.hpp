@@ -1,0 +1,46 @@
+#pragma once
+// Where a command's last words put the robot, beyond what the network reads: a door ("go to the
+// door between the red and the yellow room", "push the chair to the door of the green room"),
+// or the room it delivered a block to ("... and wait there"). The paper's corpus has no door
+// goals and never asks the robot to stay with the chair, so the network never reads either;
+// outside the corpus's layout the grounder reads them from the words and the world.
+
+#include <string>
+#include <vector>
+
+#include "strata/grounder.hpp"
+#include "strata_lifted/lifted_grounder.hpp"
+#include "strata_lifted/mentions.hpp"
+#include "strata_lifted/world_context.hpp"
+
+namespace strata::lifted {
+
+/// door_destination() when the text ends in a door between rooms no door of the world joins.
+inline constexpr int kNoSuchDoor = -2;
+
+/// The door (index into the world's doors) that `lifted`'s last words name as the destination,
+/// -1 when they do not end in one, kNoSuchDoor when no door joins the rooms they name. The door
+/// phrase must follow a word of destination ("to", "at", "in", ...) and end the text, its rooms
+/// (the doors' rooms by colour, "of", "between", "joining" ...) naming one door best: the door
+/// joining most of them, then one of the robot's room, then the nearest to the robot.
+int door_destination(const LiftedText& lifted, const WorldContext& context,
+                     const GroundingWorld& world);
+
+/// "no door between the red and blue rooms here; doors: red-green, green-blue" for a text
+/// door_destination() gives kNoSuchDoor.
+std::string describe_missing_door(const LiftedText& lifted, const WorldContext& context,
+                                  const WorldMap& map);
+
+/// The readings of a text that ends in a door destination, at L1 (doors are L1 regions): the
+/// mass of readings that move a block goes to that block in the door, the rest to the robot in
+/// it. Unchanged when the text does not end in a door. `words` are the text's tokens.
+void read_door_destination(const LiftedText& lifted, const std::vector<std::string>& words,
+                           const GroundingWorld& world, const WorldContext& context,
+                           std::vector<LiftedReading>* scored);
+
+/// "take the box to the white room and wait there" / "... and stay with it": each reading that
+/// moves only a block also puts the robot where the block goes (readings that become one goal
+/// are merged). Unchanged when the text does not end so.
+void read_staying_with_the_block(const LiftedText& lifted, std::vector<LiftedReading>* scored);
+
+}  // namespace strata::lifted
