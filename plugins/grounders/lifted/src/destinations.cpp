@@ -28,7 +28,7 @@ bool is_destination_word(const std::string& word) {
   return words.count(word) != 0;
 }
 
-// "by" / "beside" / "next to" say where to only after a verb of staying ("stand by the door");
+// "by" / "beside" / "near" say where to only after a verb of staying ("stand by the door");
 // elsewhere they place something else ("the green room by the door").
 bool is_staying_near(const std::vector<std::string>& tokens, std::size_t at) {
   static const WordSet near = {"by", "beside", "near"};
