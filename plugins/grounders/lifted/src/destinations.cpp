@@ -154,8 +154,8 @@ std::string describe_missing_door(const LiftedText& lifted, const WorldContext& 
 // Outside the corpus's layout, a text that ends in a door as its destination ("go to the door
 // between the red and the yellow room") is read as that door, at L1 (doors are L1 regions): the
 // mass of readings that move a block goes to that block in the door, the rest to the robot in
-// it. (The corpus has no door goals, so the network never reads one; in the corpus's layout its
-// "go to the door" means the rooms the network learned.)
+// it. (The corpus has no door goals, so the network never reads one; in the corpus's layout
+// a door destination means the rooms the network learned.)
 void read_door_destination(const LiftedText& lifted, const std::vector<std::string>& words,
                            const GroundingWorld& world, const WorldContext& context,
                            std::vector<LiftedReading>* scored) {
