@@ -70,6 +70,53 @@ bool ends_staying(const std::vector<std::string>& words) {
   });
 }
 
+// Outside the corpus's layout, a text that ends in a door as its destination ("go to the door
+// between the red and the yellow room") is read as that door, at L1 (doors are L1 regions): the
+// mass of readings that move a block goes to that block in the door, the rest to the robot in
+// it. (The corpus has no door goals, so the network never reads one; in the corpus's layout
+// a door destination means the rooms the network learned.)
+void read_door_destination(const LiftedText& lifted, const std::vector<std::string>& words,
+                           const int door, const WorldMap& map,
+                           std::vector<LiftedReading>* scored) {
+  if (door < 0 || scored->empty()) return;
+  const int region = static_cast<int>(map.rooms.size()) + door;
+  const bool object_named = !lifted.blocks.empty() || refers_by_pronoun(words);
+  std::vector<double> block_mass(map.blocks.size(), 0.0);
+  double total = 0.0;
+  for (const LiftedReading& reading : *scored) {
+    total += reading.probability;
+    if (object_named && reading.block >= 0)
+      block_mass[static_cast<std::size_t>(reading.block)] += reading.probability;
+  }
+  double agent_mass = total;
+  scored->clear();
+  for (std::size_t b = 0; b < block_mass.size(); ++b) {
+    if (block_mass[b] <= 0.0) continue;
+    agent_mass -= block_mass[b];
+    scored->push_back({block_mass[b], 1, -1, -1, static_cast<int>(b), region});
+  }
+  if (agent_mass > 0.0) scored->push_back({agent_mass, 1, -1, region});
+}
+
+// Outside the corpus's layout, "take the box to the white room and wait there": the robot ends
+// where the block does, so a reading that moves only the block also puts the robot there.
+void read_staying_with_the_block(const LiftedText& lifted, std::vector<LiftedReading>* scored) {
+  if (!ends_staying(lifted.tokens)) return;
+  std::vector<LiftedReading> read;
+  for (LiftedReading reading : *scored) {
+    if (reading.block >= 0 && reading.agent_region < 0) reading.agent_region = reading.block_region;
+    const auto same = std::find_if(read.begin(), read.end(), [&](const LiftedReading& other) {
+      return other.level == reading.level && same_goal(other, reading);
+    });
+    if (same == read.end()) {
+      read.push_back(reading);
+    } else {
+      same->probability += reading.probability;
+    }
+  }
+  *scored = std::move(read);
+}
+
 }  // namespace
 
 int door_destination(const LiftedText& lifted, const WorldContext& context,
@@ -151,54 +198,10 @@ std::string describe_missing_door(const LiftedText& lifted, const WorldContext& 
   return "no door between the " + named + " rooms here; doors: " + doors;
 }
 
-// Outside the corpus's layout, a text that ends in a door as its destination ("go to the door
-// between the red and the yellow room") is read as that door, at L1 (doors are L1 regions): the
-// mass of readings that move a block goes to that block in the door, the rest to the robot in
-// it. (The corpus has no door goals, so the network never reads one; in the corpus's layout
-// a door destination means the rooms the network learned.)
-void read_door_destination(const LiftedText& lifted, const std::vector<std::string>& words,
-                           const GroundingWorld& world, const WorldContext& context,
-                           std::vector<LiftedReading>* scored) {
-  const int door = door_destination(lifted, context, world);
-  if (door < 0 || scored->empty()) return;
-  const int region = static_cast<int>(world.map.rooms.size()) + door;
-  const bool object_named = !lifted.blocks.empty() || refers_by_pronoun(words);
-  std::vector<double> block_mass(world.map.blocks.size(), 0.0);
-  double total = 0.0;
-  for (const LiftedReading& reading : *scored) {
-    total += reading.probability;
-    if (object_named && reading.block >= 0)
-      block_mass[static_cast<std::size_t>(reading.block)] += reading.probability;
-  }
-  double agent_mass = total;
-  scored->clear();
-  for (std::size_t b = 0; b < block_mass.size(); ++b) {
-    if (block_mass[b] <= 0.0) continue;
-    agent_mass -= block_mass[b];
-    scored->push_back({block_mass[b], 1, -1, -1, static_cast<int>(b), region});
-  }
-  if (agent_mass > 0.0) scored->push_back({agent_mass, 1, -1, region});
-}
-
-// Outside the corpus's layout, "take the box to the white room and wait there": the robot ends
-// where the block does, so a reading that moves only the block also puts the robot there.
-void read_staying_with_the_block(const LiftedText& lifted, std::vector<LiftedReading>* scored) {
-  if (!ends_staying(lifted.tokens)) return;
-  std::vector<LiftedReading> read;
-  for (LiftedReading reading : *scored) {
-    if (reading.block >= 0 && reading.agent_region < 0) reading.agent_region = reading.block_region;
-    const auto same = std::find_if(read.begin(), read.end(), [&](const LiftedReading& other) {
-      return other.level == reading.level && other.move == reading.move &&
-             other.agent_region == reading.agent_region && other.block == reading.block &&
-             other.block_region == reading.block_region;
-    });
-    if (same == read.end()) {
-      read.push_back(reading);
-    } else {
-      same->probability += reading.probability;
-    }
-  }
-  *scored = std::move(read);
+void read_destinations(const LiftedText& lifted, const std::vector<std::string>& words,
+                       const int door, const WorldMap& map, std::vector<LiftedReading>* scored) {
+  read_door_destination(lifted, words, door, map, scored);
+  read_staying_with_the_block(lifted, scored);
 }
 
 }  // namespace strata::lifted

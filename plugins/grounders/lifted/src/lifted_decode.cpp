@@ -27,11 +27,6 @@ constexpr std::size_t kMaxSequenceTokens = 30;
 
 const char* const kMoves[4] = {"goNorth", "goSouth", "goEast", "goWest"};
 
-bool same_goal(const LiftedReading& a, const LiftedReading& b) {
-  return a.move == b.move && a.agent_region == b.agent_region && a.block == b.block &&
-         (a.block < 0 || a.block_region == b.block_region);
-}
-
 // The one goal a sequence ends in, as the corpus labels its multi-step commands: a block goal
 // replaces the agent goals before it (the agent moves on to do it) and an agent goal after a
 // block goal keeps the block where it was put. Nothing when it ends with a move or moves two
@@ -197,10 +192,9 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     // clause's reading is then the most probable one given that it moves no block.
     if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
       read_given_no_block_moves(&scored);
-    if (!context.literals) {
-      read_door_destination(clauses[c], words[c], world, context, &scored);
-      read_staying_with_the_block(clauses[c], &scored);
-    }
+    if (!context.literals)
+      read_destinations(clauses[c], words[c], door_destination(clauses[c], context, world),
+                        world.map, &scored);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
@@ -278,7 +272,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const std::vector<int> block_rooms = rooms_of_blocks(world.map, world.state.blocks);
     const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms);
     result.refusal = refusal(lifted, world.map);
-    if (!literals && !result.refused() && door_destination(lifted, *context, world) == kNoSuchDoor)
+    const int door = literals ? -1 : door_destination(lifted, *context, world);
+    if (!result.refused() && door == kNoSuchDoor)
       result.refusal = describe_missing_door(lifted, *context, world.map);
     if (result.refused()) return result;
     // The whole command and, when it has several clauses, each clause: one batch (column 0 is
@@ -334,10 +329,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // a block. (In that layout its narrated routes push the chair without naming it, and the
     // network has learned those routes.) What is left is read given that no block moves.
     if (!literals && names_no_object(lifted, tokens)) read_given_no_block_moves(&scored);
-    if (!literals) {
-      read_door_destination(lifted, tokens, world, *context, &scored);
-      read_staying_with_the_block(lifted, &scored);
-    }
+    if (!literals) read_destinations(lifted, tokens, door, world.map, &scored);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     // Two at least, to see whether the best reading ties with the same goal for another block.
     const std::size_t sorted = std::min(scored.size(), std::max<std::size_t>(count, 2));

@@ -455,8 +455,10 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, con
   };
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const std::string& word = tokens[i];
-    const bool room_named = !lifted.tokens.empty() && lifted.tokens.back().rfind("<r", 0) == 0;
-    if (!block_rooms.empty() && !room_named) {
+    const auto room_named = [&] {
+      return !lifted.tokens.empty() && lifted.tokens.back().rfind("<r", 0) == 0;
+    };
+    if (!block_rooms.empty() && word == "room" && !room_named()) {
       // "the room with the basket": the basket's room, as if its colour were said.
       const auto [room, after] = room_holding(tokens, i, noun, map, lexicon, block_rooms);
       if (room >= 0) {

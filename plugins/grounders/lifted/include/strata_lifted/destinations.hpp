@@ -31,16 +31,13 @@ int door_destination(const LiftedText& lifted, const WorldContext& context,
 std::string describe_missing_door(const LiftedText& lifted, const WorldContext& context,
                                   const WorldMap& map);
 
-/// The readings of a text that ends in a door destination, at L1 (doors are L1 regions): the
-/// mass of readings that move a block goes to that block in the door, the rest to the robot in
-/// it. Unchanged when the text does not end in a door. `words` are the text's tokens.
-void read_door_destination(const LiftedText& lifted, const std::vector<std::string>& words,
-                           const GroundingWorld& world, const WorldContext& context,
-                           std::vector<LiftedReading>* scored);
-
-/// "take the box to the white room and wait there" / "... and stay with it": each reading that
+/// Outside the corpus's layout, the destinations the network cannot read, applied to a text's
+/// readings: a door destination (`door` = door_destination() of the text, used when >= 0) at
+/// L1, the mass of readings that move a block going to that block in the door and the rest to
+/// the robot in it; then "... and wait there" / "... and stay with it", where each reading that
 /// moves only a block also puts the robot where the block goes (readings that become one goal
-/// are merged). Unchanged when the text does not end so.
-void read_staying_with_the_block(const LiftedText& lifted, std::vector<LiftedReading>* scored);
+/// are merged). `words` are the text's tokens.
+void read_destinations(const LiftedText& lifted, const std::vector<std::string>& words, int door,
+                       const WorldMap& map, std::vector<LiftedReading>* scored);
 
 }  // namespace strata::lifted

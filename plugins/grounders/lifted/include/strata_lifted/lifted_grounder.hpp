@@ -67,6 +67,13 @@ struct LiftedReading {
   std::vector<std::pair<int, int>> kept = {};
 };
 
+/// Whether two readings are one goal (their levels aside): the same move, or the same agent
+/// region and block in the same region.
+inline bool same_goal(const LiftedReading& a, const LiftedReading& b) {
+  return a.move == b.move && a.agent_region == b.agent_region && a.block == b.block &&
+         (a.block < 0 || a.block_region == b.block_region);
+}
+
 /// What the regions of one column of the network's output mean in a world.
 struct RegionMasses {
   std::vector<double> agent, block;  ///< per world region: rooms in map order, then doors
