@@ -55,16 +55,18 @@ inline std::vector<std::string> installed_grounders(PluginLoader* loader) {
   return names;
 }
 
-/// Settings for a quick model of `name` (3 epochs where it trains in epochs), for tests of
-/// behaviour that does not depend on how well the model learned: odd text, determinism. Full
-/// training takes minutes under the sanitizers.
+/// Settings for a quick model of `name` (3 epochs where it trains in epochs, and no floor on
+/// its steps where it has one), for tests of behaviour that does not depend on how well the
+/// model learned: odd text, determinism. Full training takes minutes under the sanitizers.
 inline std::map<std::string, ParameterValue> quick_training(PluginLoader* loader,
                                                             const std::string& name) {
   const PluginInfo info = loader->find(PluginKind::kGrounder, name);
+  std::map<std::string, ParameterValue> settings;
   for (const ParameterSpec& spec : info.schema) {
-    if (spec.name == "epochs") return {{"epochs", std::int64_t{3}}};
+    if (spec.name == "epochs") settings["epochs"] = std::int64_t{3};
+    if (spec.name == "min_steps") settings["min_steps"] = std::int64_t{0};
   }
-  return {};
+  return settings;
 }
 
 inline bool grounder_is_built(PluginLoader* loader, const std::string& name) {

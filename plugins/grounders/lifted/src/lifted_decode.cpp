@@ -10,6 +10,7 @@
 #include "strata_lifted/destinations.hpp"
 #include "strata_lifted/discourse.hpp"
 #include "strata_lifted/lifted_grounder.hpp"
+#include "strata_lifted/unknown_nouns.hpp"
 
 namespace strata::lifted {
 
@@ -272,6 +273,17 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     const std::vector<int> block_rooms = rooms_of_blocks(world.map, world.state.blocks);
     const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms);
     result.refusal = refusal(lifted, world.map);
+    if (!result.refused()) {
+      const auto near_known = [this](const std::string& word) {
+        for (int id = 0; id < vocabulary_.size(); ++id)
+          if (vocabulary_.word(id).size() > 3 && one_edit_apart(word, vocabulary_.word(id)))
+            return true;
+        return false;
+      };
+      const std::vector<UnknownNoun> unknown =
+          unknown_nouns(tokens, world.map, lexicon_, known, near_known);
+      if (!unknown.empty()) result.refusal = refuse_unknown_nouns(unknown, world.map);
+    }
     const int door = literals ? -1 : door_destination(lifted, *context, world);
     if (!result.refused() && door == kNoSuchDoor)
       result.refusal = describe_missing_door(lifted, *context, world.map);

@@ -215,9 +215,6 @@ void Lexicon::read(BinaryReader* reader) {
   index_word_classes();
 }
 
-namespace {
-
-// Optimal string alignment distance of at most one edit.
 bool one_edit_apart(const std::string& a, const std::string& b) {
   if (a == b) return false;
   const std::size_t n = a.size();
@@ -236,8 +233,6 @@ bool one_edit_apart(const std::string& a, const std::string& b) {
   while (first < shorter.size() && shorter[first] == longer[first]) ++first;
   return shorter.compare(first, std::string::npos, longer, first + 1, std::string::npos) == 0;
 }
-
-}  // namespace
 
 std::vector<std::string> corrected(const std::vector<std::string>& tokens, const WorldMap& map,
                                    const Lexicon& lexicon,
@@ -326,8 +321,8 @@ bool colour_fits(const std::string& word, const std::string& colour) {
          std::find(family->second.begin(), family->second.end(), basic) != family->second.end();
 }
 
-// Whether a word after a colour names a thing, not a place ("room", "side"), a direction or
-// a word of the sentence's frame ("the red and then ..."): "dog", "duck", "cone".
+}  // namespace
+
 bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldMap& map) {
   // Beyond the place words the lexicon learns with: more places, directions and frame words.
   static const WordSet not_things = {
@@ -343,6 +338,8 @@ bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldM
   return !is_place_word(word) && not_things.count(word) == 0 && agent_nouns().count(word) == 0 &&
          !lexicon.is_colour(word, map);
 }
+
+namespace {
 
 // Words that tie a room to what is in it: "the room with / containing / where ...".
 bool is_room_relation(const std::string& word) {

@@ -40,15 +40,26 @@ fs::path cached_model_file(const bool with_paper_corpus) {
           std::to_string(stamp) + ".model");
 }
 
-// Trained once: on the paper's corpus and the project's when STRATA_CORPUS is set, else on the
+// Whether the model is trained on the paper's corpus too: where STRATA_CORPUS is set, except in
+// the sanitizer build (ten minutes of training there; the normal build checks what the paper's
+// commands teach, the sanitizer build the memory of the same code on the project's corpus).
+bool trained_with_paper_corpus() {
+#if defined(__SANITIZE_ADDRESS__)
+  return false;
+#else
+  const char* paper = std::getenv("STRATA_CORPUS");
+  return paper != nullptr && *paper != '\0';
+#endif
+}
+
+// Trained once: on the paper's corpus and the project's (trained_with_paper_corpus), else on the
 // project's corpus alone; later test processes load the saved model.
 const LiftedGrounder& grounder() {
   static const std::unique_ptr<LiftedGrounder> trained = [] {
     TrainingData data;
     std::vector<fs::path> corpora = {source_dir() / "corpus"};
-    const char* paper = std::getenv("STRATA_CORPUS");
-    const bool with_paper = paper != nullptr && *paper != '\0';
-    if (with_paper) corpora.push_back(paper);
+    const bool with_paper = trained_with_paper_corpus();
+    if (with_paper) corpora.push_back(std::getenv("STRATA_CORPUS"));
     auto made = std::make_unique<LiftedGrounder>();
     made->configure(PluginContext{},
                     ParameterValues::validate(LiftedGrounder::parameter_schema(), {}));
@@ -144,8 +155,7 @@ TEST(LiftedGrounder, ADoorAsTheDestinationIsThatDoorAtL1) {
       << none.refusal;
   EXPECT_NE(none.refusal.find("door3 (red-yellow)"), std::string::npos) << none.refusal;
   // In the paper corpus's own layout a door destination means what its commands meant: a room.
-  const char* paper = std::getenv("STRATA_CORPUS");
-  if (paper != nullptr && *paper != '\0') {
+  if (trained_with_paper_corpus()) {
     EXPECT_EQ(best("walk over to the door", paper_grounding_world()).label.find("door"),
               std::string::npos);
   }
@@ -186,6 +196,26 @@ TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
             "agentInRegion agent0 roomIsBlue");
 }
 
+TEST(LiftedGrounder, AThingNoWordOfTrainingNamesIsRefusedNotReadAsTheRestOfTheCommand) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  // Without the refusal "bring the lamp to the red room" sent the robot to the red room.
+  const GroundingResult lamp = grounder().ground("Bring the lamp to the red room.", four_rooms, 3);
+  ASSERT_TRUE(lamp.refused()) << lamp.hypotheses.front().label;
+  EXPECT_EQ(lamp.refusal, "no lamp here; objects: red chair, yellow basket");
+  const GroundingResult kitchen = grounder().ground("go to the kitchen", four_rooms, 3);
+  ASSERT_TRUE(kitchen.refused());
+  EXPECT_EQ(kitchen.refusal,
+            "no kitchen here; rooms: red, green, blue, yellow; objects: red chair, yellow basket");
+  // Idioms, places and typos of known words are read as before.
+  EXPECT_EQ(best("go to the green room in a hurry", four_rooms).label,
+            "agentInRegion agent0 roomIsGreen");
+  EXPECT_EQ(best("take the chiar to the blue room", four_rooms).label,
+            "blockInRegion block0 roomIsBlue");
+  // With one object, a thing to carry is that object, however it is called.
+  EXPECT_EQ(best("push the lamp into the green room", world("cleanup")).label,
+            "blockInRegion block0 roomIsGreen");
+}
+
 TEST(LiftedGrounder, AnObjectTheCommandDoesNotTellApartIsAskedFor) {
   const GroundingWorld four_rooms = world("four_rooms");
   for (const char* text :
@@ -201,9 +231,9 @@ TEST(LiftedGrounder, AnObjectTheCommandDoesNotTellApartIsAskedFor) {
 }
 
 TEST(LiftedGrounder, OutsideTheCorpusLayoutACommandNamingNoObjectMovesNoBlock) {
-  const char* paper = std::getenv("STRATA_CORPUS");
-  if (paper == nullptr || *paper == '\0')
-    GTEST_SKIP() << "needs the paper's corpus (STRATA_CORPUS): its \"come back\" commands are "
+  if (!trained_with_paper_corpus())
+    GTEST_SKIP() << "needs a model of the paper's corpus (STRATA_CORPUS, normal build): its \"come "
+                    "back\" commands are "
                     "what reads as the chair's goal";
   // In the corpus "come back" and "head back" are mostly said of bringing the chair back.
   const GroundingWorld four_rooms = world("four_rooms");
@@ -229,8 +259,7 @@ TEST(LiftedGrounder, AMoveAfterAGoalIsASequence) {
   // Two room goals: a sequence when each clause reads confidently alone, else the one goal
   // the whole command reads as; either way it ends in the chair's goal. (The project's corpus
   // alone is too small to read the whole command right.)
-  const char* paper = std::getenv("STRATA_CORPUS");
-  if (paper == nullptr || *paper == '\0') return;
+  if (!trained_with_paper_corpus()) return;
   const std::vector<GroundedGoal> fetch =
       goals_of(best("go to the red room then push the chair to the blue room", four_rooms));
   ASSERT_LE(fetch.size(), 2u);
@@ -250,9 +279,9 @@ TEST(LiftedGrounder, AGoalThenAnotherKeepsTheBlockWhereItWasPut) {
 }
 
 TEST(LiftedGrounder, ALaterClauseNamingNoObjectDoesNotMoveTheDeliveredBlockAgain) {
-  const char* paper = std::getenv("STRATA_CORPUS");
-  if (paper == nullptr || *paper == '\0')
-    GTEST_SKIP() << "needs the paper's corpus (STRATA_CORPUS): its \"come back\" commands are "
+  if (!trained_with_paper_corpus())
+    GTEST_SKIP() << "needs a model of the paper's corpus (STRATA_CORPUS, normal build): its \"come "
+                    "back\" commands are "
                     "what makes the clause read as the chair's goal";
   const GroundingWorld four_rooms = world("four_rooms");
   // The issue's own example: the chair to the blue room, then the robot to the green room.
@@ -425,6 +454,7 @@ TEST(LiftedGrounder, LoadingAnotherModelReplacesItsInferenceTableAndWorldContext
   LiftedGrounder small;
   small.configure(PluginContext{}, ParameterValues::validate(LiftedGrounder::parameter_schema(),
                                                              {{"epochs", std::int64_t{3}},
+                                                              {"min_steps", std::int64_t{0}},
                                                               {"gru_size", std::int64_t{9}},
                                                               {"embedding_size", std::int64_t{5}},
                                                               {"hidden_size", std::int64_t{11}}}));

@@ -99,6 +99,15 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map);
 /// in both shape and colour (people call the paper's one chair "the yellow object").
 std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map);
 
+/// Whether two words are one edit apart (insertion, deletion, substitution or swap of
+/// neighbours); false for equal words.
+bool one_edit_apart(const std::string& a, const std::string& b);
+
+/// Whether a word may name a thing: alphabetic, three letters or more, and no place ("room",
+/// "side"), direction, word of the sentence's frame ("and", "then"), word for the robot or
+/// colour. "dog", "duck", "cone", "lamp".
+bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldMap& map);
+
 /// Whether a word is in the shape lexicon (chair, bin, trash, basket, ...).
 bool is_known_shape_word(const std::string& word);
 
