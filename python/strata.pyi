@@ -65,8 +65,9 @@ class World:
     def ground(self, text: str, k: int = 5) -> list[Hypothesis]:
         """The grounder's top k readings of text in the current state, best first."""
     def grounding(self, text: str, k: int = 5) -> dict[str, Any]:
-        """The whole reading: goal, grounded, probability, accepted, refused, message,
-        alternatives, ground_ms."""
+        """The whole reading: goal, grounded, goals (the chosen reading's goals in order),
+        probability, accepted, refused, message, alternatives (a sequence's later goals in
+        'then'), ground_ms."""
     def run(
         self,
         *,

@@ -181,8 +181,10 @@ void bind_hypothesis(py::module_& module) {
           "goal", [](const GroundingHypothesis& h) { return to_string(h.level) + " " + h.label; },
           "The first goal as `strata run --goal` takes it: 'L2 blockInRegion ...'.")
       .def("__repr__", [](const GroundingHypothesis& h) {
-        return "Hypothesis(" + to_string(h.level) + " " + h.label +
-               ", p=" + std::to_string(h.probability) + ")";
+        std::string goals = to_string(h.level) + " " + h.label;
+        for (const GroundedGoal& goal : h.then)
+          goals += " ; " + to_string(goal.level) + " " + goal.label;
+        return "Hypothesis(" + goals + ", p=" + std::to_string(h.probability) + ")";
       });
 }
 
@@ -204,8 +206,9 @@ void bind_world(py::module_& module) {
            "The grounder's top k readings of text in this world's current state, best first.")
       .def("grounding", &World::grounding, "text"_a, "k"_a = 5,
            "The whole reading as `strata run --json` reports it ('grounding'): the chosen goal "
-           "bound to this world, its probability, accepted, refused, message, alternatives, "
-           "and ground_ms (the C++ grounder call).")
+           "bound to this world, goals (every goal of the chosen reading in order), its "
+           "probability, accepted, refused, message, alternatives (a sequence's later goals "
+           "in 'then'), and ground_ms (the C++ grounder call).")
       .def("run", &World::run, py::kw_only(), "command"_a = py::none(), "goal"_a = py::none(),
            "planner"_a = "", "min_confidence"_a = py::none(),
            "Grounds (a command) or parses (a goal), plans and executes it on the body; returns "

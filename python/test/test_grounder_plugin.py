@@ -49,6 +49,21 @@ def test_strata_run_executes_a_command_with_the_python_grounder(bow_world):
     assert report["goal"]["grounded"] == "blockInRegion block0 room2"
 
 
+def test_a_sequence_reading_shows_every_goal_in_the_grounding(tmp_path):
+    world = strata.World(str(user_grounder(tmp_path, '''\
+        return [{"level": "L2", "label": "agentInRegion agent0 roomIsRed", "probability": 0.9,
+                 "then": [("L0", "goNorth"), ("L0", "goNorth")]},
+                ("L2", "agentInRegion agent0 roomIsRed", 0.1)]
+        ''')))
+    reading = world.grounding("go to the red room, then go north twice", k=2)
+    goals = [(goal["level"], goal["lifted"]) for goal in reading["goals"]]
+    assert goals == [("L2", "agentInRegion agent0 roomIsRed"), ("L0", "goNorth"), ("L0", "goNorth")]
+    assert reading["alternatives"][0]["then"] == [{"level": "L0", "lifted": "goNorth"}] * 2
+    assert "then" not in reading["alternatives"][1]
+    best = world.ground("go to the red room, then go north twice", k=1)[0]
+    assert best.then == [("L0", "goNorth")] * 2 and repr(best).count("goNorth") == 2
+
+
 def test_strata_train_writes_a_model_the_world_then_loads(tmp_path):
     model = tmp_path / "trained.model"
     run_cli("train", "--grounder", "python", "--params", EXAMPLE_PARAMS, "--out", model, "--quiet")

@@ -36,13 +36,25 @@ double percent(double fraction) {
 nlohmann::json grounding_report_json(const GroundingReport& grounding) {
   nlohmann::json alternatives = nlohmann::json::array();
   for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
-    alternatives.push_back({{"level", to_string(hypothesis.level)},
-                            {"lifted", hypothesis.label},
-                            {"probability", hypothesis.probability}});
+    nlohmann::json alternative = {{"level", to_string(hypothesis.level)},
+                                  {"lifted", hypothesis.label},
+                                  {"probability", hypothesis.probability}};
+    // A sequence's later goals, so a reader sees the whole reading, not its first goal alone.
+    if (!hypothesis.then.empty()) {
+      nlohmann::json then = nlohmann::json::array();
+      for (const GroundedGoal& goal : hypothesis.then)
+        then.push_back({{"level", to_string(goal.level)}, {"lifted", goal.label}});
+      alternative["then"] = then;
+    }
+    alternatives.push_back(alternative);
   }
+  nlohmann::json goals = nlohmann::json::array();
+  for (const Goal& goal : grounding.goals)
+    goals.push_back({{"level", to_string(goal.level)}, {"lifted", label_of(goal)}});
   nlohmann::json json = {{"level", to_string(grounding.lifted.level)},
                          {"lifted", label_of(grounding.lifted)},
                          {"grounded", label_of(grounding.grounded)},
+                         {"goals", goals},
                          {"probability", grounding.probability},
                          {"accepted", grounding.accepted},
                          {"alternatives", alternatives}};

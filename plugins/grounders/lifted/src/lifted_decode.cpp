@@ -81,6 +81,17 @@ void read_given_no_block_moves(std::vector<LiftedReading>* scored) {
   for (LiftedReading& reading : *scored) reading.probability /= allowed;
 }
 
+// Keeps the move readings, each read given that the goal is a move; none when that is ~0.
+void read_given_a_move(std::vector<LiftedReading>* scored) {
+  const auto no_move = [](const LiftedReading& r) { return r.move < 0; };
+  double moves = 0.0;
+  for (const LiftedReading& reading : *scored)
+    if (!no_move(reading)) moves += reading.probability;
+  scored->erase(std::remove_if(scored->begin(), scored->end(), no_move), scored->end());
+  if (moves <= 1e-6) scored->clear();
+  for (LiftedReading& reading : *scored) reading.probability /= moves;
+}
+
 // Whether two readings are one goal for two different blocks, equally probable: a command that
 // says "it" or "the object" in a world of several blocks, with nothing to tell them apart.
 bool ties_between_blocks(const LiftedReading& a, const LiftedReading& b) {
@@ -193,6 +204,12 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     // clause's reading is then the most probable one given that it moves no block.
     if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
       read_given_no_block_moves(&scored);
+    // In the corpus's layout a clause naming no room or object reads as where the corpus's
+    // routes led from its start ("go south": the red room); a later clause starts elsewhere, so
+    // it is the move it says.
+    if (c > 0 && context.literals && clauses[c].slot_rooms.empty() &&
+        names_no_object(clauses[c], words[c]))
+      read_given_a_move(&scored);
     if (!context.literals)
       read_destinations(clauses[c], words[c], door_destination(clauses[c], context, world),
                         world.map, &scored);
@@ -322,7 +339,11 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     std::vector<std::vector<int>> ids = {ids_of(lifted)};
     for (std::vector<std::string>& clause : clauses) {
       if (!clauses_corrected) clause = corrected(clause, world.map, lexicon_, known);
-      clause_lifted.push_back(lift(readable(clause), world.map, lexicon_, block_rooms));
+      // A later clause starts where the one before it ended, not where the corpus's routes
+      // started: its repetitions are the grounder's to repeat, as outside that layout.
+      const bool later = !clause_lifted.empty();
+      clause_lifted.push_back(lift(later ? without_repetitions(clause) : readable(clause),
+                                   world.map, lexicon_, block_rooms));
       ids.push_back(ids_of(clause_lifted.back()));
       // Nothing left to read ("the red robot"), or a coordinated part that names no room ("put
       // the box and the bin in the red room"): no sequence.

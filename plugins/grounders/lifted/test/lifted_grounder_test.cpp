@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -267,6 +268,24 @@ TEST(LiftedGrounder, AMoveAfterAGoalIsASequence) {
     EXPECT_EQ(fetch[0].label, "agentInRegion agent0 roomIsRed");
   }
   EXPECT_EQ(fetch.back().label, "blockInRegion block0 roomIsBlue");
+}
+
+TEST(LiftedGrounder, InTheCorpusLayoutALaterClauseIsTheMoveItSays) {
+  // In the paper's world "go south" alone reads as the corpus's route from its start (the red
+  // room); after another goal the robot is elsewhere, so the clause is the move, repeated.
+  if (!trained_with_paper_corpus())
+    GTEST_SKIP() << "needs a model of the paper's corpus (STRATA_CORPUS, normal build): its "
+                    "\"go south\" commands are what reads as a route";
+  for (const auto& [text, room, move] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"go to the green room, then go south twice", "roomIsGreen", "goSouth"},
+           {"go to the red room and then go north twice", "roomIsRed", "goNorth"}}) {
+    const std::vector<GroundedGoal> goals = goals_of(best(text, paper_grounding_world()));
+    ASSERT_EQ(goals.size(), 3u) << text;
+    EXPECT_EQ(goals[0].label, "agentInRegion agent0 " + room) << text;
+    EXPECT_EQ(goals[1], (GroundedGoal{Level::kL0, move})) << text;
+    EXPECT_EQ(goals[2], (GroundedGoal{Level::kL0, move})) << text;
+  }
 }
 
 TEST(LiftedGrounder, AGoalThenAnotherKeepsTheBlockWhereItWasPut) {
