@@ -118,10 +118,14 @@ std::vector<UnknownNoun> unknown_nouns(const std::vector<std::string>& tokens, c
   return found;
 }
 
-std::string refuse_unknown_nouns(const std::vector<UnknownNoun>& nouns, const WorldMap& map) {
+std::string refuse_unknown_nouns(const std::vector<UnknownNoun>& found, const WorldMap& map) {
+  // With one object, a thing to carry is that object loosely named.
+  std::vector<UnknownNoun> nouns;
+  for (const UnknownNoun& noun : found)
+    if (!noun.carried || map.blocks.size() != 1) nouns.push_back(noun);
+  if (nouns.empty()) return {};
   bool all_carried = true;
   for (const UnknownNoun& noun : nouns) all_carried = all_carried && noun.carried;
-  if (all_carried && map.blocks.size() == 1) return {};
   std::string named;
   for (std::size_t i = 0; i < nouns.size(); ++i)
     named += (i == 0 ? "" : i + 1 == nouns.size() ? " or " : ", ") + nouns[i].phrase;

@@ -105,6 +105,10 @@ TEST(UnknownNouns, TheRefusalSaysWhatExists) {
   EXPECT_EQ(refusal("bring the lamp to the red room", paper), "");
   EXPECT_EQ(refusal("go to the kitchen", paper),
             "no kitchen here; rooms: red, green, blue; objects: red chair");
+  EXPECT_EQ(refusal("bring the lamp to the kitchen", paper),
+            "no kitchen here; rooms: red, green, blue; objects: red chair");
+  EXPECT_EQ(refusal("bring the lamp to the kitchen", map),
+            "no lamp or kitchen here; rooms: red, green, blue; objects: red chair, yellow basket");
 }
 
 }  // namespace

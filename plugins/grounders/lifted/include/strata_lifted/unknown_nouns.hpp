@@ -32,10 +32,11 @@ std::vector<UnknownNoun> unknown_nouns(const std::vector<std::string>& tokens, c
                                        const std::function<bool(const std::string&)>& known,
                                        const std::function<bool(const std::string&)>& near_known);
 
-/// The refusal for a command naming `nouns` (not empty) in `map`: "no lamp here; objects: red
-/// chair, yellow basket", with the rooms too when a phrase may name a place ("no kitchen here;
-/// rooms: red, green; objects: ..."). Empty when every phrase is carried and the world has one
-/// block: people name the one object loosely (the paper's chair is "the doll", "the duck").
-std::string refuse_unknown_nouns(const std::vector<UnknownNoun>& nouns, const WorldMap& map);
+/// The refusal for a command naming `found` in `map`: "no lamp here; objects: red chair, yellow
+/// basket", with the rooms too when a phrase may name a place ("no kitchen here; rooms: red,
+/// green; objects: ..."). In a world of one block a carried phrase is that block (people name
+/// the one object loosely: the paper's chair is "the doll", "the duck") and is left out; empty
+/// when nothing is left.
+std::string refuse_unknown_nouns(const std::vector<UnknownNoun>& found, const WorldMap& map);
 
 }  // namespace strata::lifted
