@@ -113,6 +113,15 @@ strata_add_model_fuzzer(lifted strata_lifted/lifted_grounder.hpp strata::lifted:
 strata_add_model_fuzzer(ibm2 strata_ibm2/ibm2_grounder.hpp strata::ibm2::Ibm2Grounder strata::ibm2
                         "STRATA_FUZZ_GROUNDER_HEADER2=\"strata_ibm2/ibm2_model_file.hpp\"")
 
+# The lifted grounder reading any text in worlds of one and two blocks (its sources compiled in).
+set(strata_lifted_dir "${PROJECT_SOURCE_DIR}/plugins/grounders/lifted")
+file(GLOB strata_lifted_sources "${strata_lifted_dir}/src/*.cpp")
+add_executable(fuzz_lifted_ground fuzz_lifted_ground.cpp ${strata_lifted_sources})
+target_include_directories(fuzz_lifted_ground PRIVATE ${strata_lifted_dir}/include)
+target_compile_options(fuzz_lifted_ground PRIVATE ${strata_fuzz_flags})
+target_link_options(fuzz_lifted_ground PRIVATE ${strata_fuzz_flags})
+target_link_libraries(fuzz_lifted_ground PRIVATE strata_fuzz_nn)
+
 # Smoke runs: each from seeds it writes itself with the real train() and save() (model files)
 # or from the shipped robot descriptions.
 if(STRATA_WITH_TESTS)
@@ -122,6 +131,10 @@ if(STRATA_WITH_TESTS)
              COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && STRATA_FUZZ_SEED_DIR='${work}' exec '$<TARGET_FILE:fuzz_model_${name}>' -runs=5000 '${work}'")
     set_tests_properties(fuzz_model_${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
   endforeach()
+  set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_lifted_ground")
+  add_test(NAME fuzz_lifted_ground_smoke
+           COMMAND sh -c "rm -rf '${work}' && cp -r '${CMAKE_CURRENT_SOURCE_DIR}/seeds/lifted_ground' '${work}' && exec '$<TARGET_FILE:fuzz_lifted_ground>' -runs=5000 '${work}'")
+  set_tests_properties(fuzz_lifted_ground_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
   if(TARGET fuzz_urdf)
     set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_urdf")
     add_test(NAME fuzz_urdf_smoke
