@@ -38,7 +38,7 @@ const strata::lifted::LiftedGrounder& grounder() {
         {"walk to the door of the red room", Level::kL1, "agentInRegion agent0 door0"},
         {"take the chair to the blue room", Level::kL2, "blockInRegion block0 roomIsBlue"},
         {"push the chair into the green room", Level::kL2, "blockInRegion block0 roomIsGreen"},
-        {"go to the green room", Level::kL2, "agentInRegion agent0 roomIsGreen"},
+        {"travel to the green room", Level::kL2, "agentInRegion agent0 roomIsGreen"},
         {"go to the red room then bring the chair to the blue room", Level::kL2,
          "agentInRegion agent0 roomIsRed blockInRegion block0 roomIsBlue"}};
     for (const strata::TrainingExample& example : data.examples)

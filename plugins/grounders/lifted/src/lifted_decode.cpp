@@ -205,7 +205,7 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
       read_given_no_block_moves(&scored);
     // In the corpus's layout a clause naming no room or object reads as where the corpus's
-    // routes led from its start ("go south": the red room); a later clause starts elsewhere, so
+    // routes led from its start (south alone: the red room); a later clause starts elsewhere, so
     // it is the move it says.
     if (c > 0 && context.literals && clauses[c].slot_rooms.empty() &&
         names_no_object(clauses[c], words[c]))

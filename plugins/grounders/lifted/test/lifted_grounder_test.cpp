@@ -271,7 +271,7 @@ TEST(LiftedGrounder, AMoveAfterAGoalIsASequence) {
 }
 
 TEST(LiftedGrounder, InTheCorpusLayoutALaterClauseIsTheMoveItSays) {
-  // In the paper's world "go south" alone reads as the corpus's route from its start (the red
+  // In the paper's world a move south alone reads as the corpus's route from its start (the red
   // room); after another goal the robot is elsewhere, so the clause is the move, repeated.
   if (!trained_with_paper_corpus())
     GTEST_SKIP() << "needs a model of the paper's corpus (STRATA_CORPUS, normal build): its "

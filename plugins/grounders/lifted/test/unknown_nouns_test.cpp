@@ -77,7 +77,7 @@ TEST(UnknownNouns, KnownWordsPlacesIdiomsAndTyposAreNoThings) {
            "take the basket to the blue room",              // the world's own shape
            "bring the chair to the red room",               // a shape of the shape lexicon
            "push the thing into the green room",            // a word for any object
-           "go through the door into the red room",         // a word the model read
+           "walk through the door into the red room",       // a word the model read
            "go to the kitchen door",                        // a phrase headed by a place
            "walk through the corridor into the blue room",  // a part of the route
            "go to the red room in a hurry",                 // no place follows "in a"
