@@ -68,28 +68,27 @@ void keep_earlier_blocks(std::vector<LiftedReading>* goals) {
   }
 }
 
-// Keeps the readings that move no block, each read given that none moves (divided by the
-// probability they have together); none when that probability is ~0.
-void read_given_no_block_moves(std::vector<LiftedReading>* scored) {
-  const auto moves_a_block = [](const LiftedReading& r) { return r.block >= 0; };
+// Drops the readings `drop` says are not meant and reads the rest given that: each divided by
+// the probability they have together; none left when that probability is ~0.
+template <class Drop>
+void read_given_none_of(std::vector<LiftedReading>* scored, const Drop& drop) {
   double dropped = 0.0;
   for (const LiftedReading& reading : *scored)
-    if (moves_a_block(reading)) dropped += reading.probability;
-  scored->erase(std::remove_if(scored->begin(), scored->end(), moves_a_block), scored->end());
+    if (drop(reading)) dropped += reading.probability;
+  scored->erase(std::remove_if(scored->begin(), scored->end(), drop), scored->end());
   const double allowed = 1.0 - dropped;
   if (allowed <= 1e-6) scored->clear();
   for (LiftedReading& reading : *scored) reading.probability /= allowed;
 }
 
-// Keeps the move readings, each read given that the goal is a move; none when that is ~0.
+// The readings that move no block, given that none moves.
+void read_given_no_block_moves(std::vector<LiftedReading>* scored) {
+  read_given_none_of(scored, [](const LiftedReading& r) { return r.block >= 0; });
+}
+
+// The move readings, given that the goal is a move.
 void read_given_a_move(std::vector<LiftedReading>* scored) {
-  const auto no_move = [](const LiftedReading& r) { return r.move < 0; };
-  double moves = 0.0;
-  for (const LiftedReading& reading : *scored)
-    if (!no_move(reading)) moves += reading.probability;
-  scored->erase(std::remove_if(scored->begin(), scored->end(), no_move), scored->end());
-  if (moves <= 1e-6) scored->clear();
-  for (LiftedReading& reading : *scored) reading.probability /= moves;
+  read_given_none_of(scored, [](const LiftedReading& r) { return r.move < 0; });
 }
 
 // Whether two readings are one goal for two different blocks, equally probable: a command that
