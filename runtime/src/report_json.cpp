@@ -27,6 +27,11 @@ nlohmann::json goal_run_json(const GoalRun& goal) {
   return json;
 }
 
+// A goal as a reading names it: its level and lifted label.
+nlohmann::json reading_goal_json(const Level level, const std::string& label) {
+  return {{"level", to_string(level)}, {"lifted", label}};
+}
+
 double percent(double fraction) {
   return fraction * 100.0;
 }
@@ -36,21 +41,20 @@ double percent(double fraction) {
 nlohmann::json grounding_report_json(const GroundingReport& grounding) {
   nlohmann::json alternatives = nlohmann::json::array();
   for (const GroundingHypothesis& hypothesis : grounding.hypotheses) {
-    nlohmann::json alternative = {{"level", to_string(hypothesis.level)},
-                                  {"lifted", hypothesis.label},
-                                  {"probability", hypothesis.probability}};
+    nlohmann::json alternative = reading_goal_json(hypothesis.level, hypothesis.label);
+    alternative["probability"] = hypothesis.probability;
     // A sequence's later goals, so a reader sees the whole reading, not its first goal alone.
     if (!hypothesis.then.empty()) {
       nlohmann::json then = nlohmann::json::array();
       for (const GroundedGoal& goal : hypothesis.then)
-        then.push_back({{"level", to_string(goal.level)}, {"lifted", goal.label}});
+        then.push_back(reading_goal_json(goal.level, goal.label));
       alternative["then"] = then;
     }
     alternatives.push_back(alternative);
   }
   nlohmann::json goals = nlohmann::json::array();
   for (const Goal& goal : grounding.goals)
-    goals.push_back({{"level", to_string(goal.level)}, {"lifted", label_of(goal)}});
+    goals.push_back(reading_goal_json(goal.level, label_of(goal)));
   nlohmann::json json = {{"level", to_string(grounding.lifted.level)},
                          {"lifted", label_of(grounding.lifted)},
                          {"grounded", label_of(grounding.grounded)},

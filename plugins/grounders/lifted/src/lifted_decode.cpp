@@ -169,12 +169,8 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
 }  // namespace
 
 std::string LiftedGrounder::refusal(const LiftedText& lifted, const WorldMap& map) const {
-  if (!lifted.absent.empty()) {
-    std::string named;
-    for (std::size_t i = 0; i < lifted.absent.size(); ++i)
-      named += (i == 0 ? "" : i + 1 == lifted.absent.size() ? " or " : ", ") + lifted.absent[i];
-    return "no " + named + " room here; rooms: " + describe_rooms(map);
-  }
+  if (!lifted.absent.empty())
+    return "no " + joined_with_or(lifted.absent) + " room here; rooms: " + describe_rooms(map);
   for (const BlockMention& mention : lifted.blocks) {
     if (!blocks_fitting(mention, map).empty()) continue;
     std::string named = mention.colour;

@@ -323,20 +323,34 @@ bool colour_fits(const std::string& word, const std::string& colour) {
 
 }  // namespace
 
+bool names_a_place(const std::string& word) {
+  // Beyond the place words the lexicon learns with.
+  static const WordSet more_places = {"hall",   "zone",    "square", "region",  "space",
+                                      "spaces", "part",    "corner", "section", "entrance",
+                                      "exit",   "opening", "floor"};
+  return is_place_word(word) || more_places.count(word) != 0;
+}
+
 bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldMap& map) {
-  // Beyond the place words the lexicon learns with: more places, directions and frame words.
-  static const WordSet not_things = {
-      "hall",     "zone", "square",  "region", "space", "spaces",  "part",    "corner", "section",
-      "entrance", "exit", "opening", "floor",  "and",   "then",    "the",     "into",   "through",
-      "from",     "with", "until",   "till",   "via",   "once",    "twice",   "again",  "north",
-      "south",    "east", "west",    "left",   "right", "up",      "down",    "there",  "here",
-      "too",      "also", "first",   "next",   "other", "colored", "coloured"};
+  // Directions and words of the sentence's frame.
+  static const WordSet frame_words = {"and",   "then",  "the",   "into",  "through", "from",
+                                      "with",  "until", "till",  "via",   "once",    "twice",
+                                      "again", "north", "south", "east",  "west",    "left",
+                                      "right", "up",    "down",  "there", "here",    "too",
+                                      "also",  "first", "next",  "other", "colored", "coloured"};
   if (word.size() < 3 || !std::all_of(word.begin(), word.end(), [](char c) {
         return std::isalpha(static_cast<unsigned char>(c)) != 0;
       }))
     return false;
-  return !is_place_word(word) && not_things.count(word) == 0 && agent_nouns().count(word) == 0 &&
+  return !names_a_place(word) && frame_words.count(word) == 0 && agent_nouns().count(word) == 0 &&
          !lexicon.is_colour(word, map);
+}
+
+std::string joined_with_or(const std::vector<std::string>& words) {
+  std::string text;
+  for (std::size_t i = 0; i < words.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  return text;
 }
 
 namespace {

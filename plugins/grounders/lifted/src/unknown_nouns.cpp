@@ -53,12 +53,8 @@ bool names_a_route(const std::string& word) {
 
 // Nouns of places: a phrase ending before one is headed by it ("the kitchen door", "the organe
 // room"), so its words describe the place, not a thing.
-bool names_a_place(const std::string& word) {
-  static const WordSet words = {"room",    "rooms",    "door",   "doors",   "doorway", "doorways",
-                                "side",    "wall",     "walls",  "area",    "hallway", "hall",
-                                "zone",    "square",   "region", "space",   "part",    "corner",
-                                "section", "entrance", "exit",   "opening", "floor",   "one"};
-  return words.count(word) != 0 || names_a_route(word);
+bool heads_a_place(const std::string& word) {
+  return names_a_place(word) || names_a_route(word) || word == "walls" || word == "doorways";
 }
 
 // Words after which "the ..." is a place or thing the robot goes to or by: "go to the kitchen",
@@ -103,7 +99,7 @@ std::vector<UnknownNoun> unknown_nouns(const std::vector<std::string>& tokens, c
     // No phrase, or one running on past three words (not a noun phrase).
     if (end == i + 1 || (end - i > kMaxPhraseWords && end < tokens.size() && inside(tokens[end])))
       continue;
-    if (end < tokens.size() && names_a_place(tokens[end])) continue;
+    if (end < tokens.size() && heads_a_place(tokens[end])) continue;
     const std::string& head = tokens[end - 1];
     if (!names_a_thing(head, lexicon, map) || names_a_route(head) ||
         lexicon.is_object_noun(head, map) || known(head) || near_known(head) ||
@@ -126,9 +122,9 @@ std::string refuse_unknown_nouns(const std::vector<UnknownNoun>& found, const Wo
   if (nouns.empty()) return {};
   bool all_carried = true;
   for (const UnknownNoun& noun : nouns) all_carried = all_carried && noun.carried;
-  std::string named;
-  for (std::size_t i = 0; i < nouns.size(); ++i)
-    named += (i == 0 ? "" : i + 1 == nouns.size() ? " or " : ", ") + nouns[i].phrase;
+  std::vector<std::string> phrases;
+  for (const UnknownNoun& noun : nouns) phrases.push_back(noun.phrase);
+  const std::string named = joined_with_or(phrases);
   const std::string objects = "objects: " + describe_blocks(map);
   return "no " + named + " here; " +
          (all_carried ? objects : "rooms: " + describe_rooms(map) + "; " + objects);

@@ -103,6 +103,12 @@ std::vector<int> blocks_fitting(const BlockMention& mention, const WorldMap& map
 /// neighbours); false for equal words.
 bool one_edit_apart(const std::string& a, const std::string& b);
 
+/// Whether a word is a noun of places: "room", "door", "side", "corner", "hall", "entrance", ...
+bool names_a_place(const std::string& word);
+
+/// "a", "a or b", "a, b or c".
+std::string joined_with_or(const std::vector<std::string>& words);
+
 /// Whether a word may name a thing: alphabetic, three letters or more, and no place ("room",
 /// "side"), direction, word of the sentence's frame ("and", "then"), word for the robot or
 /// colour. "dog", "duck", "cone", "lamp".
