@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang clang-format libclang-rt-14-dev
-  libeigen3-dev libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev
+  libeigen3-dev libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev
   libopencv-dev cyclonedds-dev cyclonedds-tools libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev openssl iproute2 python3 util-linux
   libwebsockets-dev python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib

@@ -67,16 +67,21 @@ endif()
 # Robot descriptions: the URDF reader and drive geometry with urdfdom (needs urdfdom; the
 # simulator itself is not built).
 find_package(urdfdom QUIET)
-if(urdfdom_FOUND)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(TINYXML QUIET IMPORTED_TARGET tinyxml)
+endif()
+if(urdfdom_FOUND AND TINYXML_FOUND)
   set(strata_turtlebot_dir "${PROJECT_SOURCE_DIR}/plugins/bodies/turtlebot")
   add_executable(fuzz_urdf fuzz_urdf.cpp ${strata_turtlebot_dir}/src/robot_description.cpp
+                 ${strata_turtlebot_dir}/src/urdf_shape_checks.cpp
                  ${strata_turtlebot_dir}/src/drive_geometry.cpp)
   target_include_directories(fuzz_urdf PRIVATE ${strata_turtlebot_dir}/include)
   target_compile_options(fuzz_urdf PRIVATE ${strata_fuzz_flags})
   target_link_options(fuzz_urdf PRIVATE ${strata_fuzz_flags})
-  target_link_libraries(fuzz_urdf PRIVATE strata_sdk urdfdom::urdfdom_model Eigen3::Eigen)
+  target_link_libraries(fuzz_urdf PRIVATE strata_sdk urdfdom::urdfdom_model PkgConfig::TINYXML Eigen3::Eigen)
 else()
-  message(WARNING "urdfdom not found: fuzz_urdf skipped")
+  message(WARNING "urdfdom or tinyxml not found: fuzz_urdf skipped")
 endif()
 
 # Model files: each grounder's real class with its loader, on an instrumented copy of the
@@ -138,7 +143,7 @@ if(STRATA_WITH_TESTS)
   if(TARGET fuzz_urdf)
     set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_urdf")
     add_test(NAME fuzz_urdf_smoke
-             COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && cp '${PROJECT_SOURCE_DIR}'/robots/turtlebot/*.urdf '${work}' && exec '$<TARGET_FILE:fuzz_urdf>' -runs=20000 '${work}'")
+             COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && cp '${PROJECT_SOURCE_DIR}'/robots/turtlebot/*.urdf '${CMAKE_CURRENT_SOURCE_DIR}'/seeds/urdf/*.urdf '${work}' && exec '$<TARGET_FILE:fuzz_urdf>' -runs=20000 '${work}'")
     set_tests_properties(fuzz_urdf_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
 endif()

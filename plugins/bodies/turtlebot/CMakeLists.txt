@@ -16,6 +16,8 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(urdfdom REQUIRED)
+# The joint-tree check before urdfdom reads the XML with the same parser urdfdom uses.
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
 # The body's parts as one static library, shared by the plugin and its unit tests.
 add_library(turtlebot_body_core STATIC
@@ -25,12 +27,13 @@ add_library(turtlebot_body_core STATIC
   src/odometry.cpp
   src/physics_world.cpp
   src/robot_description.cpp
+  src/urdf_shape_checks.cpp
   src/state_discretiser.cpp
   src/top_down_renderer.cpp
   src/urdf_to_bullet.cpp)
 target_include_directories(turtlebot_body_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(turtlebot_body_core PUBLIC strata::sdk PkgConfig::BULLET urdfdom::urdfdom_model Eigen3::Eigen
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE yaml-cpp)
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE yaml-cpp PkgConfig::TINYXML)
 set_target_properties(turtlebot_body_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 strata_add_plugin(turtlebot SOURCES src/turtlebot_body.cpp src/turtlebot_body_params.cpp LINK turtlebot_body_core ${CMAKE_DL_LIBS})

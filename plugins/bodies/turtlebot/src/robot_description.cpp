@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "strata/input_file.hpp"
+#include "urdf_shape_checks.hpp"
 
 namespace strata::turtlebot {
 
@@ -36,77 +37,6 @@ class CollectingOutputHandler : public console_bridge::OutputHandler {
 std::mutex& console_bridge_mutex() {
   static std::mutex mutex;
   return mutex;
-}
-
-// Limits checked by a linear scan before urdfdom sees the text: its XML parser recurses once
-// per nesting level (50,000 levels overflow the stack) and the builder below recurses once per
-// link. Real robot descriptions nest fewer than 10 levels and have tens of links.
-constexpr std::size_t kMaxXmlDepth = 64;
-constexpr std::size_t kMaxXmlElements = 100000;
-constexpr std::size_t kMaxLinks = 1000;
-
-std::size_t line_at(const std::string& text, std::size_t offset) {
-  return 1 + static_cast<std::size_t>(std::count(
-                 text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
-
-// Refuses XML that nests too deeply or has too many elements or links, naming the line.
-void check_xml_shape(const std::string& xml, const std::string& name) {
-  std::size_t depth = 0;
-  std::size_t elements = 0;
-  std::size_t links = 0;
-  const auto fail_at = [&](std::size_t offset, const std::string& what) {
-    throw UrdfError(name + ":" + std::to_string(line_at(xml, offset)) + ": " + what);
-  };
-  const auto skip_past = [&](std::size_t from, const char* end) {
-    const std::size_t found = xml.find(end, from);
-    return found == std::string::npos ? xml.size() : found + std::strlen(end);
-  };
-  std::size_t at = 0;
-  while ((at = xml.find('<', at)) != std::string::npos) {
-    if (xml.compare(at, 4, "<!--") == 0) {
-      at = skip_past(at + 4, "-->");
-    } else if (xml.compare(at, 9, "<![CDATA[") == 0) {
-      at = skip_past(at + 9, "]]>");
-    } else if (xml.compare(at, 2, "<?") == 0) {
-      at = skip_past(at + 2, "?>");
-    } else if (xml.compare(at, 2, "<!") == 0) {  // DOCTYPE, maybe with an internal [subset]
-      const std::size_t bracket = xml.find_first_of("[>", at);
-      at = bracket != std::string::npos && xml[bracket] == '['
-               ? skip_past(skip_past(bracket, "]"), ">")
-               : skip_past(at, ">");
-    } else if (xml.compare(at, 2, "</") == 0) {
-      if (depth > 0) --depth;
-      at = skip_past(at, ">");
-    } else {
-      const std::size_t start = at;
-      const std::size_t name_end = xml.find_first_of(" \t\r\n/>", at + 1);
-      if (xml.compare(at + 1, name_end == std::string::npos ? 0 : name_end - at - 1, "link") == 0 &&
-          ++links > kMaxLinks) {
-        fail_at(start, "more than " + std::to_string(kMaxLinks) + " links (a robot has tens)");
-      }
-      if (++elements > kMaxXmlElements) {
-        fail_at(start, "more than " + std::to_string(kMaxXmlElements) + " XML elements");
-      }
-      // Find the tag's end, stepping over quoted attribute values (they may hold '>').
-      char quote = 0;
-      for (++at; at < xml.size(); ++at) {
-        const char c = xml[at];
-        if (quote != 0) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '>') {
-          break;
-        }
-      }
-      const bool self_closing = at < xml.size() && xml[at - 1] == '/';
-      if (!self_closing && ++depth > kMaxXmlDepth) {
-        fail_at(start, "XML elements nest more than " + std::to_string(kMaxXmlDepth) +
-                           " levels deep (a URDF needs fewer than 10)");
-      }
-    }
-  }
 }
 
 urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& xml, std::string* messages) {
@@ -403,6 +333,7 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     throw UrdfError(name + ": the URDF is empty (expected a <robot> description)");
   }
   check_xml_shape(urdf_xml, name);
+  check_joint_tree(urdf_xml, name);
   std::string messages;
   const urdf::ModelInterfaceSharedPtr model = parse_urdf_text(urdf_xml, &messages);
   if (!model) {

@@ -225,6 +225,34 @@ TEST(RobotDescription, BrokenJointTreesAreRefusedWithUrdfdomsReason) {
   EXPECT_NE(message.find("not a valid URDF"), std::string::npos) << message;
 }
 
+TEST(RobotDescription, JointsThatAreNotATreeAreRefusedNamingTheJointAndLine) {
+  // urdfdom takes these: a loop leaked its links and overflowed the stack in the body builder.
+  const std::string links = std::string("<robot name='r'>\n<link name='r0'>") + kInertial +
+                            "</link><link name='a'/><link name='b'/><link name='c'/>\n";
+  const auto joint = [](const std::string& name, const std::string& parent,
+                        const std::string& child) {
+    return "<joint name='" + name + "' type='fixed'><parent link='" + parent + "'/><child link='" +
+           child + "'/></joint>\n";
+  };
+  std::string message = error_of(links + joint("twist", "a", "a") + "</robot>");
+  EXPECT_EQ(message.rfind("bad.urdf:3: joint 'twist' joins link 'a' to itself", 0), 0u) << message;
+  message = error_of(links + joint("j0", "r0", "a") + joint("j1", "r0", "b") +
+                     joint("j2", "b", "a") + "</robot>");
+  EXPECT_EQ(message.rfind("bad.urdf:5: joint 'j2' makes link 'a' a child a second time (joint "
+                          "'j0' on line 3 did first)",
+                          0),
+            0u)
+      << message;
+  message = error_of(links + joint("j0", "r0", "a") + joint("j1", "b", "c") +
+                     joint("j2", "c", "b") + "</robot>");
+  EXPECT_NE(message.find("closes a loop of links (b -> c -> b)"), std::string::npos) << message;
+  EXPECT_NE(message.find("each link has at most one parent"), std::string::npos) << message;
+  // A tree with the same joints in another order is taken.
+  EXPECT_EQ(error_of(links + joint("j2", "b", "c") + joint("j0", "r0", "a") +
+                     joint("j1", "a", "b") + "</robot>"),
+            "no error");
+}
+
 TEST(RobotDescription, FloatingJointIsRefused) {
   const std::string message = error_of(R"(<robot name='r'>
     <link name="a"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
