@@ -117,7 +117,63 @@ void read_staying_with_the_block(const LiftedText& lifted, std::vector<LiftedRea
   *scored = std::move(read);
 }
 
+// Words before a room phrase that make the room a place to pass.
+bool is_passing_word(const std::string& word) {
+  static const WordSet words = {"through", "via", "across", "past", "thru", "throught", "thorough"};
+  return words.count(word) != 0;
+}
+
+bool is_room_destination_word(const std::string& word) {
+  static const WordSet words = {"to",    "into",  "towards",  "toward", "inside",
+                                "enter", "reach", "entering", "in"};
+  return words.count(word) != 0;
+}
+
+// What a room slot at `at` is introduced by: the word before its determiners ("via the",
+// "to the nearest"), "by way of" as one word.
+enum class RoomRole { kOther, kPassed, kDestination };
+
+RoomRole role_of_room_at(const std::vector<std::string>& tokens, std::size_t at) {
+  static const WordSet determiners = {"the", "a", "an", "that", "this", "one", "other"};
+  while (at > 0 && determiners.count(tokens[at - 1]) != 0) --at;
+  if (at == 0) return RoomRole::kOther;
+  const std::string& before = tokens[at - 1];
+  if (is_passing_word(before)) return RoomRole::kPassed;
+  if (before == "of" && at >= 3 && tokens[at - 2] == "way" && tokens[at - 3] == "by")
+    return RoomRole::kPassed;
+  return is_room_destination_word(before) ? RoomRole::kDestination : RoomRole::kOther;
+}
+
 }  // namespace
+
+std::vector<int> rooms_passed_through(const LiftedText& lifted) {
+  const std::vector<std::string>& tokens = lifted.tokens;
+  // Per room, whether some mention passes it and whether some mention does not.
+  std::vector<int> passed, not_passed;
+  bool destination = false;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const int room = slot_room_of(tokens[i], lifted);
+    if (room < 0) continue;
+    // "the red room door" is a door: the phrase is not about the room.
+    if (i + 2 < tokens.size() && tokens[i + 1] == "room" && is_door_word(tokens[i + 2])) continue;
+    if (i + 1 < tokens.size() && is_door_word(tokens[i + 1])) continue;
+    const RoomRole role = role_of_room_at(tokens, i);
+    if (role == RoomRole::kPassed) {
+      passed.push_back(room);
+    } else {
+      not_passed.push_back(room);
+      destination = destination || role == RoomRole::kDestination;
+    }
+  }
+  std::vector<int> only_passed;
+  if (!destination) return only_passed;
+  for (const int room : passed) {
+    if (std::find(not_passed.begin(), not_passed.end(), room) == not_passed.end() &&
+        std::find(only_passed.begin(), only_passed.end(), room) == only_passed.end())
+      only_passed.push_back(room);
+  }
+  return only_passed;
+}
 
 int door_destination(const LiftedText& lifted, const WorldContext& context,
                      const GroundingWorld& world) {

@@ -91,6 +91,22 @@ void read_given_a_move(std::vector<LiftedReading>* scored) {
   read_given_none_of(scored, [](const LiftedReading& r) { return r.move < 0; });
 }
 
+// The readings whose robot or block ends in a room the text only passes through, given that
+// none does; unchanged when every reading does.
+void read_given_not_left_where_passed(const LiftedText& lifted,
+                                      std::vector<LiftedReading>* scored) {
+  const std::vector<int> passed = rooms_passed_through(lifted);
+  if (passed.empty()) return;
+  const auto ends_passed = [&](const LiftedReading& r) {
+    const auto in = [&](int region) {
+      return region >= 0 && std::find(passed.begin(), passed.end(), region) != passed.end();
+    };
+    return in(r.agent_region) || in(r.block_region);
+  };
+  if (std::all_of(scored->begin(), scored->end(), ends_passed)) return;
+  read_given_none_of(scored, ends_passed);
+}
+
 // Whether two readings are one goal for two different blocks, equally probable: a command that
 // says "it" or "the object" in a world of several blocks, with nothing to tell them apart.
 bool ties_between_blocks(const LiftedReading& a, const LiftedReading& b) {
@@ -208,6 +224,7 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     if (!context.literals)
       read_destinations(clauses[c], words[c], door_destination(clauses[c], context, world),
                         world.map, &scored);
+    read_given_not_left_where_passed(clauses[c], &scored);
     const auto best = std::max_element(scored.begin(), scored.end(),
                                        [](const LiftedReading& x, const LiftedReading& y) {
                                          return x.probability < y.probability;
@@ -358,6 +375,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // network has learned those routes.) What is left is read given that no block moves.
     if (!literals && names_no_object(lifted, tokens)) read_given_no_block_moves(&scored);
     if (!literals) read_destinations(lifted, tokens, door, world.map, &scored);
+    read_given_not_left_where_passed(lifted, &scored);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     // Two at least, to see whether the best reading ties with the same goal for another block.
     const std::size_t sorted = std::min(scored.size(), std::max<std::size_t>(count, 2));

@@ -173,6 +173,26 @@ TEST(LiftedGrounder, StayingWithADeliveredBlockPutsTheRobotThereToo) {
             "blockInRegion block0 roomIsBlue");
 }
 
+TEST(LiftedGrounder, ARoomOnlyPassedThroughIsNotWhereTheCommandEnds) {
+  // The corpus tells routes in the order they are driven, so the network read the last room
+  // named as the goal: "go to the red room via the green room" drove to the green room.
+  const GroundingWorld four_rooms = world("four_rooms");
+  EXPECT_EQ(best("go to the red room via the green room", four_rooms).label,
+            "agentInRegion agent0 roomIsRed");
+  EXPECT_EQ(best("go to the red room past the green room", four_rooms).label,
+            "agentInRegion agent0 roomIsRed");
+  // (A model of the project's corpus alone also sends the robot along: the check is the rooms.)
+  const std::string basket =
+      best("take the basket to the green room by way of the blue room", four_rooms).label;
+  EXPECT_NE(basket.find("blockInRegion block1 roomIsGreen"), std::string::npos) << basket;
+  EXPECT_EQ(basket.find("roomIsBlue"), std::string::npos) << basket;
+  // Told in the order driven, and a room passed with nowhere else to go, as before.
+  EXPECT_EQ(best("go through the green room into the red room", four_rooms).label,
+            "agentInRegion agent0 roomIsRed");
+  EXPECT_EQ(best("go through the green room", four_rooms).label,
+            "agentInRegion agent0 roomIsGreen");
+}
+
 TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
   const GroundingWorld four_rooms = world("four_rooms");
   const GroundingResult purple = grounder().ground("go to the purple room", four_rooms, 3);

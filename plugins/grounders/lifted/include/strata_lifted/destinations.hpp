@@ -31,6 +31,13 @@ int door_destination(const LiftedText& lifted, const WorldContext& context,
 std::string describe_missing_door(const LiftedText& lifted, const WorldContext& context,
                                   const WorldMap& map);
 
+/// The rooms a text names only as places to pass ("via the green room", "through the red room",
+/// "by way of ...") while it names another room as where to go ("to", "into", "towards" ...):
+/// "go to the red room via the green room" is not about being in the green room. Empty when the
+/// text names no such pair. The corpus tells most routes in the order they are driven ("through
+/// the red room into the blue room"), so the network reads the last room named as the goal.
+std::vector<int> rooms_passed_through(const LiftedText& lifted);
+
 /// Outside the corpus's layout, the destinations the network cannot read, applied to a text's
 /// readings: a door destination (`door` = door_destination() of the text, used when >= 0) at
 /// L1, the mass of readings that move a block going to that block in the door and the rest to
