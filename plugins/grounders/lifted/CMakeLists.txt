@@ -3,7 +3,7 @@ strata_add_plugin(lifted
   SOURCES src/lifted_grounder.cpp src/lifted_decode.cpp src/lifted_scoring.cpp
           src/lifted_network.cpp src/lifted_structure.cpp src/mentions.cpp src/discourse.cpp
           src/reading_index.cpp src/world_context.cpp src/word_table.cpp
-          src/destinations.cpp src/unknown_nouns.cpp
+          src/destinations.cpp src/unknown_nouns.cpp src/room_positions.cpp
   LINK strata::grounder_nn)
 target_include_directories(lifted PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
@@ -23,7 +23,7 @@ if(STRATA_WITH_TESTS)
     SOURCES test/lifted_grounder_test.cpp src/lifted_grounder.cpp src/lifted_decode.cpp
             src/lifted_scoring.cpp src/lifted_network.cpp src/lifted_structure.cpp
             src/mentions.cpp src/discourse.cpp src/reading_index.cpp src/world_context.cpp src/word_table.cpp
-            src/destinations.cpp src/unknown_nouns.cpp
+            src/destinations.cpp src/unknown_nouns.cpp src/room_positions.cpp
     LINK strata::grounder_nn
     TIMEOUT 600
     LABELS grounding
@@ -49,7 +49,7 @@ endif()
 
 if(STRATA_WITH_TESTS)
   strata_add_test(lifted_mentions_test
-    SOURCES test/mentions_test.cpp src/mentions.cpp src/word_table.cpp
+    SOURCES test/mentions_test.cpp src/mentions.cpp src/room_positions.cpp src/word_table.cpp
     LINK strata::grounder_nn
     LABELS grounding)
   target_include_directories(lifted_mentions_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -57,7 +57,8 @@ endif()
 
 if(STRATA_WITH_TESTS)
   strata_add_test(lifted_unknown_nouns_test
-    SOURCES test/unknown_nouns_test.cpp src/unknown_nouns.cpp src/mentions.cpp src/word_table.cpp
+    SOURCES test/unknown_nouns_test.cpp src/unknown_nouns.cpp src/mentions.cpp src/room_positions.cpp
+            src/word_table.cpp
     LINK strata::grounder_nn
     LABELS grounding)
   target_include_directories(lifted_unknown_nouns_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -75,4 +76,12 @@ if(STRATA_WITH_TESTS)
     SOURCES test/word_table_test.cpp src/word_table.cpp
     LABELS grounding)
   target_include_directories(lifted_word_table_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endif()
+
+if(STRATA_WITH_TESTS)
+  strata_add_test(lifted_room_positions_test
+    SOURCES test/room_positions_test.cpp src/room_positions.cpp src/mentions.cpp src/word_table.cpp
+    LINK strata::grounder_nn
+    LABELS grounding)
+  target_include_directories(lifted_room_positions_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endif()

@@ -129,13 +129,17 @@ bool is_room_destination_word(const std::string& word) {
   return words.count(word) != 0;
 }
 
+bool is_determiner_word(const std::string& word) {
+  static const WordSet words = {"the", "a", "an", "that", "this", "one", "other"};
+  return words.count(word) != 0;
+}
+
 // What a room slot at `at` is introduced by: the word before its determiners ("via the",
 // "to the nearest"), "by way of" as one word.
 enum class RoomRole { kOther, kPassed, kDestination };
 
 RoomRole role_of_room_at(const std::vector<std::string>& tokens, std::size_t at) {
-  static const WordSet determiners = {"the", "a", "an", "that", "this", "one", "other"};
-  while (at > 0 && determiners.count(tokens[at - 1]) != 0) --at;
+  while (at > 0 && is_determiner_word(tokens[at - 1])) --at;
   if (at == 0) return RoomRole::kOther;
   const std::string& before = tokens[at - 1];
   if (is_passing_word(before)) return RoomRole::kPassed;
@@ -144,7 +148,123 @@ RoomRole role_of_room_at(const std::vector<std::string>& tokens, std::size_t at)
   return is_room_destination_word(before) ? RoomRole::kDestination : RoomRole::kOther;
 }
 
+// Verbs that carry an object somewhere; a text with one is not the robot going to the object.
+bool is_carrying_word(const std::string& word) {
+  static const WordSet words = {"bring", "take",  "push", "carry", "put",   "drag",
+                                "pull",  "fetch", "grab", "pick",  "place", "deliver",
+                                "shove", "leave", "drop", "it",    "them"};
+  return words.count(word) != 0;
+}
+
+// Words that put the robot at an object: "to the basket", "near the chair", "approach it".
+bool is_toward_word(const std::string& word) {
+  static const WordSet words = {"to", "towards", "toward", "near", "beside", "approach", "reach"};
+  return words.count(word) != 0;
+}
+
+bool is_room_or_door_token(const std::string& token) {
+  return token.rfind("<r", 0) == 0 || is_door_word(token) || token == "room" || token == "rooms";
+}
+
+// The one block `mention` fits, or -1.
+int the_block(const BlockMention& mention, const WorldMap& map) {
+  const std::vector<int> fitting = blocks_fitting(mention, map);
+  return fitting.size() == 1 ? fitting.front() : -1;
+}
+
+// Words a command may end with after its goal: "go to the basket please".
+bool is_closing_word(const std::string& word) {
+  static const WordSet words = {"please", "now", "thanks", "quickly", "slowly", "again"};
+  return words.count(word) != 0;
+}
+
+// Whether the text carries something: a verb of carrying, or "move" before what it moves.
+bool carries(const std::vector<std::string>& words) {
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (is_carrying_word(words[i])) return true;
+    if (words[i] == "move" && i + 1 < words.size() && is_determiner_word(words[i + 1])) return true;
+  }
+  return false;
+}
+
+// The tokens without the closing words at their end.
+std::size_t end_before_closing_words(const std::vector<std::string>& tokens) {
+  std::size_t end = tokens.size();
+  while (end > 0 && is_closing_word(tokens[end - 1])) --end;
+  return end;
+}
+
+// The block of the last object phrase when it ends the text after a word of going toward it
+// ("to the basket", "next to the red chair"); -1 otherwise.
+int block_ending_toward(const LiftedText& lifted, const WorldMap& map) {
+  const std::vector<std::string>& tokens = lifted.tokens;
+  const std::size_t end = end_before_closing_words(tokens);
+  if (lifted.blocks.empty() || end == 0 || tokens[end - 1] != "<obj>") return -1;
+  std::size_t before = end - 1;
+  while (before > 0 && (tokens[before - 1] == "<objc>" || is_determiner_word(tokens[before - 1])))
+    --before;
+  if (before == 0 || !is_toward_word(tokens[before - 1])) return -1;
+  return the_block(lifted.blocks.back(), map);
+}
+
+bool names_a_room_or_door(const LiftedText& lifted) {
+  return std::any_of(lifted.tokens.begin(), lifted.tokens.end(), is_room_or_door_token);
+}
+
 }  // namespace
+
+std::string speaker_destination_refusal(const std::vector<std::string>& words,
+                                        const WorldMap& map) {
+  static const WordSet before_speaker = {"to",     "towards", "toward", "near", "beside",
+                                         "follow", "with",    "find",   "by"};
+  const auto unknown_place = [&](const std::string& said) {
+    return "where '" + said + "' is the robot does not know: name a room (" + describe_rooms(map) +
+           ") or an object (" + describe_blocks(map) + ")";
+  };
+  // "come here", "come over here": where the speaker is.
+  const std::size_t end = end_before_closing_words(words);
+  if (!words.empty() && words.front() == "come" && end > 1 && words[end - 1] == "here" &&
+      std::all_of(words.begin() + 1, words.begin() + static_cast<std::ptrdiff_t>(end - 1),
+                  [](const std::string& w) { return w == "over" || w == "back" || w == "right"; }))
+    return unknown_place("here");
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if ((words[i] == "me" || words[i] == "us") && before_speaker.count(words[i - 1]) != 0)
+      return unknown_place(words[i - 1] + " " + words[i]);
+  }
+  return "";
+}
+
+void read_object_and_here_destinations(const LiftedText& lifted,
+                                       const std::vector<std::string>& words,
+                                       const std::vector<int>& block_rooms, const int agent_room,
+                                       const WorldMap& map, std::vector<LiftedReading>* scored) {
+  if (scored->empty()) return;
+  double total = 0.0;
+  for (const LiftedReading& reading : *scored) total += reading.probability;
+  if (names_a_room_or_door(lifted) || lifted.blocks.empty() || lifted.blocks.size() > 2) return;
+  const auto room_of = [&](int block) {
+    return block >= 0 && static_cast<std::size_t>(block) < block_rooms.size()
+               ? block_rooms[static_cast<std::size_t>(block)]
+               : -1;
+  };
+  const bool carrying = carries(words);
+  const int toward = block_ending_toward(lifted, map);
+  if (!carrying && lifted.blocks.size() == 1 && room_of(toward) >= 0) {
+    // "go to the basket": the robot in the basket's room.
+    *scored = {LiftedReading{total, 2, -1, room_of(toward)}};
+    return;
+  }
+  const int carried = the_block(lifted.blocks.front(), map);
+  if (!carrying || carried < 0) return;
+  if (lifted.blocks.size() == 2 && toward >= 0 && toward != carried && room_of(toward) >= 0) {
+    // "bring the chair next to the basket": the chair in the basket's room.
+    *scored = {LiftedReading{total, 2, -1, -1, carried, room_of(toward)}};
+    return;
+  }
+  const std::size_t end = end_before_closing_words(lifted.tokens);
+  if (lifted.blocks.size() == 1 && agent_room >= 0 && end > 0 && lifted.tokens[end - 1] == "here")
+    *scored = {LiftedReading{total, 2, -1, -1, carried, agent_room}};  // "bring the basket here"
+}
 
 std::vector<int> rooms_passed_through(const LiftedText& lifted) {
   const std::vector<std::string>& tokens = lifted.tokens;

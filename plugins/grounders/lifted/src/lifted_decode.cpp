@@ -187,6 +187,13 @@ GroundingHypothesis hypothesis_of(const std::vector<LiftedReading>& goals, doubl
 std::string LiftedGrounder::refusal(const LiftedText& lifted, const WorldMap& map) const {
   if (!lifted.absent.empty())
     return "no " + joined_with_or(lifted.absent) + " room here; rooms: " + describe_rooms(map);
+  if (!lifted.unclear_place.empty()) {
+    std::vector<std::string> colours;
+    for (const int room : lifted.unclear_place_rooms)
+      colours.push_back(map.rooms[static_cast<std::size_t>(room)].colour);
+    return "which room? '" + lifted.unclear_place + "' fits " + std::to_string(colours.size()) +
+           " rooms: the " + joined_with_or(colours) + " room";
+  }
   for (const BlockMention& mention : lifted.blocks) {
     if (!blocks_fitting(mention, map).empty()) continue;
     std::string named = mention.colour;
@@ -300,7 +307,8 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
       return literals ? words : without_repetitions(words);
     };
     const std::vector<int> block_rooms = rooms_of_blocks(world.map, world.state.blocks);
-    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms);
+    // Outside the corpus's layout a room may be told by where it is ("the top right room").
+    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms, !literals);
     result.refusal = refusal(lifted, world.map);
     if (!result.refused()) {
       const auto near_known = [this](const std::string& word) {
@@ -313,6 +321,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
           unknown_nouns(tokens, world.map, lexicon_, known, near_known);
       if (!unknown.empty()) result.refusal = refuse_unknown_nouns(unknown, world.map);
     }
+    if (!result.refused()) result.refusal = speaker_destination_refusal(tokens, world.map);
     const int door = literals ? -1 : door_destination(lifted, *context, world);
     if (!result.refused() && door == kNoSuchDoor)
       result.refusal = describe_missing_door(lifted, *context, world.map);
@@ -355,7 +364,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
       // started: its repetitions are the grounder's to repeat, as outside that layout.
       const bool later = !clause_lifted.empty();
       clause_lifted.push_back(lift(later ? without_repetitions(clause) : readable(clause),
-                                   world.map, lexicon_, block_rooms));
+                                   world.map, lexicon_, block_rooms, !literals));
       ids.push_back(ids_of(clause_lifted.back()));
       // Nothing left to read ("the red robot"), or a coordinated part that names no room ("put
       // the box and the bin in the red room"): no sequence.
@@ -374,7 +383,11 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // a block. (In that layout its narrated routes push the chair without naming it, and the
     // network has learned those routes.) What is left is read given that no block moves.
     if (!literals && names_no_object(lifted, tokens)) read_given_no_block_moves(&scored);
-    if (!literals) read_destinations(lifted, tokens, door, world.map, &scored);
+    if (!literals) {
+      read_destinations(lifted, tokens, door, world.map, &scored);
+      read_object_and_here_destinations(lifted, tokens, block_rooms, context->agent_room, world.map,
+                                        &scored);
+    }
     read_given_not_left_where_passed(lifted, &scored);
     const std::size_t count = std::min(scored.size(), static_cast<std::size_t>(k));
     // Two at least, to see whether the best reading ties with the same goal for another block.

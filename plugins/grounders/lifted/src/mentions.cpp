@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "strata_lifted/room_positions.hpp"
+
 namespace strata::lifted {
 namespace {
 
@@ -238,9 +240,10 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
                                    const Lexicon& lexicon,
                                    const std::function<bool(const std::string&)>& known) {
   const auto needs_look = [&](const std::string& word) {
+    // A word of place ("lower", "upper") is not a typo of an object ("flower").
     return word == "gray" || word == "grey" ||
            (word.size() > 3 && !known(word) && !lexicon.is_colour(word, map) &&
-            !lexicon.is_object_noun(word, map));
+            !lexicon.is_object_noun(word, map) && !is_position_word(word));
   };
   if (std::none_of(tokens.begin(), tokens.end(), needs_look)) return tokens;
   std::vector<std::string> world_words;
@@ -269,7 +272,7 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
       continue;
     }
     if (word.size() <= 3 || known(word) || lexicon.is_colour(word, map) ||
-        lexicon.is_object_noun(word, map))
+        lexicon.is_object_noun(word, map) || is_position_word(word))
       continue;
     for (const std::vector<std::string>* words : {&world_words, &general}) {
       std::set<std::string> near;
@@ -343,7 +346,7 @@ bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldM
       }))
     return false;
   return !names_a_place(word) && frame_words.count(word) == 0 && agent_nouns().count(word) == 0 &&
-         !lexicon.is_colour(word, map);
+         !lexicon.is_colour(word, map) && !is_position_word(word);
 }
 
 std::string joined_with_or(const std::vector<std::string>& words) {
@@ -409,6 +412,71 @@ std::pair<int, std::size_t> room_holding(const std::vector<std::string>& tokens,
   return {room, i};
 }
 
+std::string joined_words(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words) text += (text.empty() ? "" : " ") + word;
+  return text;
+}
+
+// A room told by where it is, at the room word tokens[at]: "the top right room" (position words
+// just before, already in `lifted_so_far` after a determiner) or "the room in the top right
+// (corner)" / "the room on the left" (after). The room, how many lifted tokens before it are
+// the phrase's, and the first token after it.
+struct RoomByPosition {
+  std::vector<int> rooms;  // the rooms the place fits
+  std::string place;       // the place said ("top left")
+  std::size_t words_before = 0;
+  std::size_t after = 0;
+};
+
+// A word of a place phrase on the map ("the far top left").
+bool is_map_place_word(const std::string& word) {
+  return is_position_word(word) || word == "far" || word == "very";
+}
+
+// A place phrase from tokens[i]: "(in|on|at|of) (the) <place words> (corner|row|...)". Appends
+// its place words to `words` and returns the first token after it; `i` when there is none.
+std::size_t place_phrase_at(const std::vector<std::string>& tokens, std::size_t i,
+                            std::vector<std::string>* words) {
+  static const WordSet relations = {"in", "on", "at", "of"};
+  static const WordSet place_nouns = {"corner", "side", "end", "part", "area", "row", "column"};
+  if (i >= tokens.size() || relations.count(tokens[i]) == 0) return i;
+  std::size_t at = i + 1;
+  if (at < tokens.size() && is_determiner(tokens[at])) ++at;
+  const std::size_t first = at;
+  while (at < tokens.size() && is_map_place_word(tokens[at])) ++at;
+  if (at == first) return i;
+  words->insert(words->end(), tokens.begin() + static_cast<std::ptrdiff_t>(first),
+                tokens.begin() + static_cast<std::ptrdiff_t>(at));
+  if (at < tokens.size() && place_nouns.count(tokens[at]) != 0) ++at;
+  return at;
+}
+
+RoomByPosition room_by_position(const std::vector<std::string>& tokens, std::size_t at,
+                                const std::vector<std::string>& lifted_so_far,
+                                const WorldMap& map) {
+  RoomByPosition found;
+  std::vector<std::string> words;
+  std::size_t before = lifted_so_far.size();
+  while (before > 0 && is_map_place_word(lifted_so_far[before - 1])) --before;
+  std::size_t after = at + 1;
+  if (before < lifted_so_far.size() && before > 0 && is_determiner(lifted_so_far[before - 1])) {
+    // "the top right room", "the middle room on the bottom row".
+    words.assign(lifted_so_far.begin() + static_cast<std::ptrdiff_t>(before), lifted_so_far.end());
+    found.words_before = words.size();
+    after = place_phrase_at(tokens, after, &words);
+  } else if (at > 0 && is_determiner(tokens[at - 1])) {
+    // "the room in the top right corner", "the room in the middle of the top row".
+    after = place_phrase_at(tokens, after, &words);
+    after = place_phrase_at(tokens, after, &words);
+  }
+  if (words.empty()) return found;
+  found.rooms = rooms_at_position(words, map);
+  found.place = joined_words(words);
+  found.after = after;
+  return found;
+}
+
 }  // namespace
 
 int room_at(const WorldMap& map, int x, int y) {
@@ -440,7 +508,7 @@ std::vector<int> rooms_named(const std::string& colour, const WorldMap& map) {
 }
 
 LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, const Lexicon& lexicon,
-                const std::vector<int>& block_rooms) {
+                const std::vector<int>& block_rooms, const bool rooms_by_position) {
   static const std::array<std::string, kMaxSlots> kSlotTokens = [] {
     std::array<std::string, kMaxSlots> names;
     for (int slot = 0; slot < kMaxSlots; ++slot)
@@ -451,8 +519,13 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, con
   lifted.tokens.reserve(tokens.size());
   // Each token's word class, looked up once.
   std::vector<char> noun(tokens.size());
+  // A word of place is no object where rooms may be told by place ("the bottom left room"; the
+  // corpus's "the bottom of the room" made "bottom" an object noun).
   for (std::size_t i = 0; i < tokens.size(); ++i)
-    noun[i] = lexicon.is_object_noun(tokens[i], map) ? 1 : 0;
+    noun[i] = lexicon.is_object_noun(tokens[i], map) &&
+                      !(rooms_by_position && is_position_word(tokens[i]))
+                  ? 1
+                  : 0;
   const auto noun_at = [&](std::size_t i) { return i < tokens.size() && noun[i] != 0; };
   // The slot token of a room: its slot when named before, else the next one.
   const auto slot_token = [&](const int room) -> const std::string& {
@@ -476,6 +549,20 @@ LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, con
         lifted.tokens.push_back(slot_token(room));
         lifted.tokens.push_back(word);
         i = after - 1;
+        continue;
+      }
+    }
+    if (rooms_by_position && word == "room" && !room_named()) {
+      const RoomByPosition found = room_by_position(tokens, i, lifted.tokens, map);
+      if (found.rooms.size() > 1 && lifted.unclear_place.empty()) {
+        lifted.unclear_place = found.place;
+        lifted.unclear_place_rooms = found.rooms;
+      }
+      if (found.rooms.size() == 1) {
+        lifted.tokens.resize(lifted.tokens.size() - found.words_before);
+        lifted.tokens.push_back(slot_token(found.rooms.front()));
+        lifted.tokens.push_back(word);
+        i = found.after - 1;
         continue;
       }
     }

@@ -193,6 +193,50 @@ TEST(LiftedGrounder, ARoomOnlyPassedThroughIsNotWhereTheCommandEnds) {
             "agentInRegion agent0 roomIsGreen");
 }
 
+TEST(LiftedGrounder, AnObjectOrHereAsTheDestinationIsTheNearestGoalTheGrammarHas) {
+  // These drove south (p 0.78-0.95): the grammar has no goal "next to the basket".
+  // The basket is in the blue room, the robot in the yellow one.
+  GroundingWorld four_rooms = world("four_rooms");
+  EXPECT_EQ(best("go to the basket", four_rooms).label, "agentInRegion agent0 roomIsBlue");
+  EXPECT_EQ(best("head towards the red chair please", four_rooms).label,
+            "agentInRegion agent0 roomIsRed");
+  EXPECT_EQ(best("bring the chair next to the basket", four_rooms).label,
+            "blockInRegion block0 roomIsBlue");
+  EXPECT_EQ(best("bring the basket back here", four_rooms).label,
+            "blockInRegion block1 roomIsYellow");
+  // The object's room now, wherever it is.
+  four_rooms.state.blocks[1] = {2, 8};  // the basket into the green room
+  EXPECT_EQ(best("go to the basket", four_rooms).label, "agentInRegion agent0 roomIsGreen");
+  // Not when the text carries the object or names a room.
+  EXPECT_EQ(best("go to the chair and push it into the blue room", four_rooms).label,
+            "blockInRegion block0 roomIsBlue");
+}
+
+TEST(LiftedGrounder, WhereTheSpeakerIsIsRefusedAsNotKnown) {
+  const GroundingWorld four_rooms = world("four_rooms");
+  for (const std::string text : {"bring the yellow basket to me", "come here", "follow me"}) {
+    const GroundingResult result = grounder().ground(text, four_rooms, 3);
+    EXPECT_TRUE(result.refused()) << text;
+    EXPECT_NE(result.refusal.find("the robot does not know: name a room (red, green, blue, "
+                                  "yellow) or an object (red chair, yellow basket)"),
+              std::string::npos)
+        << text << ": " << result.refusal;
+  }
+}
+
+TEST(LiftedGrounder, ARoomToldByWhereItIsOnTheMapIsThatRoom) {
+  const GroundingWorld four_rooms = world("four_rooms");  // red and yellow below green and blue
+  EXPECT_EQ(best("go to the top right room", four_rooms).label, "agentInRegion agent0 roomIsBlue");
+  EXPECT_EQ(best("take the basket to the room in the lower left corner", four_rooms).label,
+            "blockInRegion block1 roomIsRed");
+  EXPECT_EQ(best("Drive into the north-west room.", four_rooms).label,
+            "agentInRegion agent0 roomIsGreen");
+  // A place two rooms fit is asked about, naming them.
+  const GroundingResult top = grounder().ground("go to the top room", four_rooms, 3);
+  EXPECT_TRUE(top.refused());
+  EXPECT_EQ(top.refusal, "which room? 'top' fits 2 rooms: the green or blue room");
+}
+
 TEST(LiftedGrounder, RefusesWhatTheWorldLacksAndSaysWhatExists) {
   const GroundingWorld four_rooms = world("four_rooms");
   const GroundingResult purple = grounder().ground("go to the purple room", four_rooms, 3);

@@ -38,6 +38,23 @@ std::string describe_missing_door(const LiftedText& lifted, const WorldContext& 
 /// the red room into the blue room"), so the network reads the last room named as the goal.
 std::vector<int> rooms_passed_through(const LiftedText& lifted);
 
+/// "bring the basket to me", "come with me", "come here": a destination only the speaker
+/// knows. The refusal says so and what the robot can be sent to; empty when the text names no
+/// such place.
+std::string speaker_destination_refusal(const std::vector<std::string>& words, const WorldMap& map);
+
+/// Outside the corpus's layout, goals the grammar has no words for, read as the nearest goal it
+/// has, in a text that names no room or door: "go to the basket" / "go near the chair" (the robot
+/// in the room that object is in: the grammar's robot goals are rooms and doors), "bring the
+/// chair next to the basket" (the chair in the basket's room) and "bring the basket here" /
+/// "... back here" (the object in `agent_room`, the robot's room, as the corpus means "here";
+/// -1 = not known). `block_rooms` = rooms_of_blocks(). The readings' mass goes to that goal at
+/// L2; unchanged when the text is not of one of these forms.
+void read_object_and_here_destinations(const LiftedText& lifted,
+                                       const std::vector<std::string>& words,
+                                       const std::vector<int>& block_rooms, int agent_room,
+                                       const WorldMap& map, std::vector<LiftedReading>* scored);
+
 /// Outside the corpus's layout, the destinations the network cannot read, applied to a text's
 /// readings: a door destination (`door` = door_destination() of the text, used when >= 0) at
 /// L1, the mass of readings that move a block going to that block in the door and the rest to

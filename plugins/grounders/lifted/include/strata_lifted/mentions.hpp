@@ -29,6 +29,10 @@ struct LiftedText {
   std::vector<int> slot_rooms;       ///< slot s -> index into WorldMap::rooms
   std::vector<std::string> absent;   ///< room colour words no room of the world has
   std::vector<BlockMention> blocks;  ///< block mentions in text order
+  /// A room told by a place that fits several rooms ("the top room"): the place said and the
+  /// rooms it fits (the first such phrase).
+  std::string unclear_place;
+  std::vector<int> unclear_place_rooms;
 };
 
 /// Which words are object nouns and colours. Object nouns are learned from a corpus (words
@@ -71,9 +75,11 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
 /// Finds the mentions of `tokens` in `map` and lifts them. `block_rooms` (per block of `map`,
 /// the room it is in now, -1 for none; empty = unknown) resolves a room told by what it holds:
 /// "the room with the basket", "the room where the red chair is" becomes that room's slot
-/// ("the <r1> room") when every block the mention fits is in one room.
+/// ("the <r1> room") when every block the mention fits is in one room. With
+/// `rooms_by_position`, a room told by where it is on the map ("the top right room", "the room
+/// on the left", see room_positions.hpp) becomes its slot too when it names one room.
 LiftedText lift(const std::vector<std::string>& tokens, const WorldMap& map, const Lexicon& lexicon,
-                const std::vector<int>& block_rooms = {});
+                const std::vector<int>& block_rooms = {}, bool rooms_by_position = false);
 
 /// The room the cell is inside (a door cell counts for the first room holding it), or -1.
 int room_at(const WorldMap& map, int x, int y);
