@@ -9,19 +9,13 @@
 
 #include "strata/grounder.hpp"
 #include "strata/text.hpp"
+#include "text_helpers.hpp"
 
 namespace strata::lifted {
 namespace {
 
-std::vector<std::string> words(const std::string& text) {
-  return tokenize(text, TokenizerMode::kNormalized, 1000);
-}
-
-std::string joined(const std::vector<std::string>& tokens) {
-  std::string text;
-  for (const std::string& token : tokens) text += (text.empty() ? "" : " ") + token;
-  return text;
-}
+using testing::joined;
+using testing::words;
 
 // The paper's map with its rooms recoloured (and no other names for them).
 WorldMap recoloured(const std::vector<std::string>& colours) {

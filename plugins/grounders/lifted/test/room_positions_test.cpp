@@ -9,19 +9,13 @@
 
 #include "strata/text.hpp"
 #include "strata_lifted/mentions.hpp"
+#include "text_helpers.hpp"
 
 namespace strata::lifted {
 namespace {
 
-std::vector<std::string> words(const std::string& text) {
-  return tokenize(text, TokenizerMode::kNormalized, 1000);
-}
-
-std::string joined(const std::vector<std::string>& tokens) {
-  std::string text;
-  for (const std::string& token : tokens) text += (text.empty() ? "" : " ") + token;
-  return text;
-}
+using testing::joined;
+using testing::words;
 
 // Rooms of 5x5 cells: `columns` x `rows`, named "c<column>r<row>" with row 0 at the bottom.
 WorldMap grid_of_rooms(int columns, int rows) {

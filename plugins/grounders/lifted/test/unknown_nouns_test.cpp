@@ -9,13 +9,12 @@
 
 #include "strata/grounder.hpp"
 #include "strata/text.hpp"
+#include "text_helpers.hpp"
 
 namespace strata::lifted {
 namespace {
 
-std::vector<std::string> words(const std::string& text) {
-  return tokenize(text, TokenizerMode::kNormalized, 1000);
-}
+using testing::words;
 
 // The words a model of the paper's corpus reads (a few of them), and one edit from them.
 const std::set<std::string>& read_words() {
