@@ -7,12 +7,17 @@
 #include <string>
 #include <unordered_set>
 
+#include "strata/level.hpp"
 #include "strata_lifted/discourse.hpp"
 
 namespace strata::lifted {
 namespace {
 
 using WordSet = std::unordered_set<std::string>;
+
+// A reading's level (LiftedReading::level is the level's number).
+constexpr int kL1 = static_cast<int>(Level::kL1);
+constexpr int kL2 = static_cast<int>(Level::kL2);
 
 bool is_door_word(const std::string& word) {
   return word == "door" || word == "doors" || word == "doorway" || word == "doorways";
@@ -93,9 +98,9 @@ void read_door_destination(const LiftedText& lifted, const std::vector<std::stri
   for (std::size_t b = 0; b < block_mass.size(); ++b) {
     if (block_mass[b] <= 0.0) continue;
     agent_mass -= block_mass[b];
-    scored->push_back({block_mass[b], 1, -1, -1, static_cast<int>(b), region});
+    scored->push_back({block_mass[b], kL1, -1, -1, static_cast<int>(b), region});
   }
-  if (agent_mass > 0.0) scored->push_back({agent_mass, 1, -1, region});
+  if (agent_mass > 0.0) scored->push_back({agent_mass, kL1, -1, region});
 }
 
 // Outside the corpus's layout, "take the box to the white room and wait there": the robot ends
@@ -129,31 +134,18 @@ bool is_room_destination_word(const std::string& word) {
   return words.count(word) != 0;
 }
 
-bool is_determiner_word(const std::string& word) {
-  static const WordSet words = {"the", "a", "an", "that", "this", "one", "other"};
-  return words.count(word) != 0;
-}
-
 // What a room slot at `at` is introduced by: the word before its determiners ("via the",
 // "to the nearest"), "by way of" as one word.
 enum class RoomRole { kOther, kPassed, kDestination };
 
 RoomRole role_of_room_at(const std::vector<std::string>& tokens, std::size_t at) {
-  while (at > 0 && is_determiner_word(tokens[at - 1])) --at;
+  while (at > 0 && is_determiner(tokens[at - 1])) --at;
   if (at == 0) return RoomRole::kOther;
   const std::string& before = tokens[at - 1];
   if (is_passing_word(before)) return RoomRole::kPassed;
   if (before == "of" && at >= 3 && tokens[at - 2] == "way" && tokens[at - 3] == "by")
     return RoomRole::kPassed;
   return is_room_destination_word(before) ? RoomRole::kDestination : RoomRole::kOther;
-}
-
-// Verbs that carry an object somewhere; a text with one is not the robot going to the object.
-bool is_carrying_word(const std::string& word) {
-  static const WordSet words = {"bring", "take",  "push", "carry", "put",   "drag",
-                                "pull",  "fetch", "grab", "pick",  "place", "deliver",
-                                "shove", "leave", "drop", "it",    "them"};
-  return words.count(word) != 0;
 }
 
 // Words that put the robot at an object: "to the basket", "near the chair", "approach it".
@@ -178,11 +170,14 @@ bool is_closing_word(const std::string& word) {
   return words.count(word) != 0;
 }
 
-// Whether the text carries something: a verb of carrying, or "move" before what it moves.
+// Whether the text carries something: a verb of carrying before what it carries ("bring the",
+// "take it", "pick up"); "get to the chair" carries nothing.
 bool carries(const std::vector<std::string>& words) {
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    if (is_carrying_word(words[i])) return true;
-    if (words[i] == "move" && i + 1 < words.size() && is_determiner_word(words[i + 1])) return true;
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {
+    const std::string& next = words[i + 1];
+    if (is_carrying_verb(words[i]) &&
+        (is_determiner(next) || next == "it" || next == "them" || next == "up"))
+      return true;
   }
   return false;
 }
@@ -201,7 +196,7 @@ int block_ending_toward(const LiftedText& lifted, const WorldMap& map) {
   const std::size_t end = end_before_closing_words(tokens);
   if (lifted.blocks.empty() || end == 0 || tokens[end - 1] != "<obj>") return -1;
   std::size_t before = end - 1;
-  while (before > 0 && (tokens[before - 1] == "<objc>" || is_determiner_word(tokens[before - 1])))
+  while (before > 0 && (tokens[before - 1] == "<objc>" || is_determiner(tokens[before - 1])))
     --before;
   if (before == 0 || !is_toward_word(tokens[before - 1])) return -1;
   return the_block(lifted.blocks.back(), map);
@@ -251,19 +246,19 @@ void read_object_and_here_destinations(const LiftedText& lifted,
   const int toward = block_ending_toward(lifted, map);
   if (!carrying && lifted.blocks.size() == 1 && room_of(toward) >= 0) {
     // "go to the basket": the robot in the basket's room.
-    *scored = {LiftedReading{total, 2, -1, room_of(toward)}};
+    *scored = {LiftedReading{total, kL2, -1, room_of(toward)}};
     return;
   }
   const int carried = the_block(lifted.blocks.front(), map);
   if (!carrying || carried < 0) return;
   if (lifted.blocks.size() == 2 && toward >= 0 && toward != carried && room_of(toward) >= 0) {
     // "bring the chair next to the basket": the chair in the basket's room.
-    *scored = {LiftedReading{total, 2, -1, -1, carried, room_of(toward)}};
+    *scored = {LiftedReading{total, kL2, -1, -1, carried, room_of(toward)}};
     return;
   }
   const std::size_t end = end_before_closing_words(lifted.tokens);
   if (lifted.blocks.size() == 1 && agent_room >= 0 && end > 0 && lifted.tokens[end - 1] == "here")
-    *scored = {LiftedReading{total, 2, -1, -1, carried, agent_room}};  // "bring the basket here"
+    *scored = {LiftedReading{total, kL2, -1, -1, carried, agent_room}};  // "bring the basket here"
 }
 
 std::vector<int> rooms_passed_through(const LiftedText& lifted) {

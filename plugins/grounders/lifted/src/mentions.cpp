@@ -74,10 +74,6 @@ bool shape_matches(const std::string& word, const std::string& shape) {
   return of_word != synonyms.end() && of_word->second.count(shape) != 0;
 }
 
-bool is_determiner(const std::string& word) {
-  return word == "the" || word == "a" || word == "an" || word == "that" || word == "this";
-}
-
 // Whether `text` equals the lower-case `word` ignoring case, without allocating (this runs for
 // every token against every room and block).
 bool same_word(const std::string& text, const std::string& word) {
@@ -347,6 +343,19 @@ bool names_a_thing(const std::string& word, const Lexicon& lexicon, const WorldM
     return false;
   return !names_a_place(word) && frame_words.count(word) == 0 && agent_nouns().count(word) == 0 &&
          !lexicon.is_colour(word, map) && !is_position_word(word);
+}
+
+bool is_determiner(const std::string& word) {
+  return word == "the" || word == "a" || word == "an" || word == "that" || word == "this";
+}
+
+bool is_carrying_verb(const std::string& word) {
+  static const WordSet verbs = {"take",     "bring",   "push",  "move",      "carry", "put",
+                                "drag",     "deliver", "pull",  "fetch",     "place", "grab",
+                                "get",      "shove",   "haul",  "transport", "slide", "roll",
+                                "return",   "set",     "drop",  "kick",      "lift",  "collect",
+                                "retrieve", "pick",    "nudge", "send",      "leave"};
+  return verbs.count(word) != 0;
 }
 
 std::string joined_with_or(const std::vector<std::string>& words) {

@@ -31,15 +31,10 @@ bool ends_phrase(const std::string& word) {
 
 // Verbs whose object is carried along: "bring the lamp", "push the table", "pick up the vase".
 bool carries(const std::vector<std::string>& tokens, std::size_t determiner) {
-  static const WordSet verbs = {"take",     "bring",   "push",  "move",      "carry", "put",
-                                "drag",     "deliver", "pull",  "fetch",     "place", "grab",
-                                "get",      "shove",   "haul",  "transport", "slide", "roll",
-                                "return",   "set",     "drop",  "kick",      "lift",  "collect",
-                                "retrieve", "pick",    "nudge", "send"};
   if (determiner == 0) return false;
   const std::string& before = tokens[determiner - 1];
-  if (verbs.count(before) != 0) return true;
-  return before == "up" && determiner >= 2 && verbs.count(tokens[determiner - 2]) != 0;
+  if (is_carrying_verb(before)) return true;
+  return before == "up" && determiner >= 2 && is_carrying_verb(tokens[determiner - 2]);
 }
 
 // Parts of a route or a room, not things in it, that the corpus may not use: "go through the

@@ -112,6 +112,12 @@ bool one_edit_apart(const std::string& a, const std::string& b);
 /// Whether a word is a noun of places: "room", "door", "side", "corner", "hall", "entrance", ...
 bool names_a_place(const std::string& word);
 
+/// "the", "a", "an", "that", "this".
+bool is_determiner(const std::string& word);
+
+/// Whether a word is a verb whose object is carried along: "bring", "push", "pick" (up), ...
+bool is_carrying_verb(const std::string& word);
+
 /// "a", "a or b", "a, b or c".
 std::string joined_with_or(const std::vector<std::string>& words);
 
