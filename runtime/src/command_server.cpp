@@ -219,8 +219,11 @@ bool CommandServer::Impl::ground(const CommandRequest& request, CommandResult* a
     }
     for (std::size_t i = 1; i < report.hypotheses.size(); ++i) {
       const GroundingHypothesis& hypothesis = report.hypotheses[i];
-      answer->alternatives.push_back(
-          {to_string(hypothesis.level), hypothesis.label, hypothesis.probability});
+      CommandAlternative alternative{
+          to_string(hypothesis.level), hypothesis.label, hypothesis.probability, {}};
+      for (const GroundedGoal& later : hypothesis.then)
+        alternative.then.push_back({to_string(later.level), later.label});
+      answer->alternatives.push_back(std::move(alternative));
     }
     if (!report.accepted) {
       answer->message = report.message.empty() ? "not understood" : report.message;

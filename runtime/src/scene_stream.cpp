@@ -482,10 +482,17 @@ void SceneStream::result(const CommandResult& result) {
   if (!result.lifted.empty())
     hypotheses.push_back(
         {{"level", result.level}, {"lifted", result.lifted}, {"probability", result.probability}});
-  for (const CommandAlternative& alternative : result.alternatives)
-    hypotheses.push_back({{"level", alternative.level},
-                          {"lifted", alternative.lifted},
-                          {"probability", alternative.probability}});
+  for (const CommandAlternative& alternative : result.alternatives) {
+    json entry = {{"level", alternative.level},
+                  {"lifted", alternative.lifted},
+                  {"probability", alternative.probability}};
+    if (!alternative.then.empty()) {
+      entry["then"] = json::array();
+      for (const CommandAlternativeGoal& goal : alternative.then)
+        entry["then"].push_back({{"level", goal.level}, {"lifted", goal.lifted}});
+    }
+    hypotheses.push_back(std::move(entry));
+  }
   json goals = json::array();
   std::string failure_kind = "none";
   for (const CommandGoalResult& goal : result.goals) {

@@ -134,7 +134,7 @@ void write_seeds(const std::string& directory) {
   result.status = strata::CommandStatus::kSucceeded;
   result.level = "L2";
   result.lifted = "blockInRegion block0 roomIsBlue";
-  result.alternatives = {{"L1", "blockInRegion block0 door0", 0.1}};
+  result.alternatives = {{"L1", "blockInRegion block0 door0", 0.1, {{"L0", "goNorth"}}}};
   result.goals = {{"L2", "blockInRegion block0 roomIsBlue", "blockInRegion block0 room2", true, "",
                    "", 13, 0.2}};
   const std::vector<strata::dds::SentStatus> statuses{

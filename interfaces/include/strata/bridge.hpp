@@ -24,10 +24,19 @@ struct CommandRequest {
   std::string refusal;
 };
 
+/// A goal after the first of a sequence reading ("..., then go north twice").
+struct CommandAlternativeGoal {
+  std::string level;
+  std::string lifted;
+  bool operator==(const CommandAlternativeGoal&) const = default;
+};
+
+/// Another reading of a command: its first goal, its probability and its later goals in order.
 struct CommandAlternative {
   std::string level;
   std::string lifted;
   double probability = 0.0;
+  std::vector<CommandAlternativeGoal> then;  ///< empty for a reading of one goal
 };
 
 /// The outcome of one goal of a command; a command is an ordered list of goals (often one).

@@ -22,7 +22,7 @@
 namespace strata {
 
 /// Bumped whenever an interface, value type or the descriptor changes layout.
-inline constexpr std::uint32_t kAbiVersion = 4;
+inline constexpr std::uint32_t kAbiVersion = 5;
 
 enum class PluginKind : std::int32_t { kGrounder = 0, kPlanner = 1, kBody = 2, kBridge = 3 };
 

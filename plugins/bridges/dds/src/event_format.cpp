@@ -88,9 +88,15 @@ std::string event_json(const ClientEvent& event) {
       json["probability"] = result.probability;
       nlohmann::json alternatives = nlohmann::json::array();
       for (const CommandAlternative& alternative : result.alternatives) {
-        alternatives.push_back({{"level", alternative.level},
+        nlohmann::json entry = {{"level", alternative.level},
                                 {"lifted", alternative.lifted},
-                                {"probability", alternative.probability}});
+                                {"probability", alternative.probability}};
+        if (!alternative.then.empty()) {
+          entry["then"] = nlohmann::json::array();
+          for (const CommandAlternativeGoal& goal : alternative.then)
+            entry["then"].push_back({{"level", goal.level}, {"lifted", goal.lifted}});
+        }
+        alternatives.push_back(std::move(entry));
       }
       json["alternatives"] = alternatives;
       json["ground_ms"] = result.ground_ms;

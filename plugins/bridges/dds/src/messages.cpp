@@ -118,8 +118,13 @@ CommandResult result_from_sample(const strata_msgs_msg_dds__CommandResult_& samp
   result.probability = sample.probability;
   for (std::uint32_t i = 0; i < sample.alternatives._length; ++i) {
     const strata_msgs_msg_dds__CommandAlternative_& alternative = sample.alternatives._buffer[i];
-    result.alternatives.push_back(
-        {text_of(alternative.level), text_of(alternative.lifted), alternative.probability});
+    CommandAlternative read{
+        text_of(alternative.level), text_of(alternative.lifted), alternative.probability, {}};
+    for (std::uint32_t g = 0; g < alternative.then_goals._length; ++g) {
+      const strata_msgs_msg_dds__CommandAlternativeGoal_& later = alternative.then_goals._buffer[g];
+      read.then.push_back({text_of(later.level), text_of(later.lifted)});
+    }
+    result.alternatives.push_back(std::move(read));
   }
   result.ground_ms = sample.ground_ms;
   result.plan_ms = sample.plan_ms;
@@ -153,11 +158,20 @@ ResultSample::ResultSample(const CommandResult& result, const std::vector<SentSt
     status_names_.push_back(status_name(status.status));
     statuses_.push_back(status_sample(result.id, status, status_names_.back()));
   }
-  for (const CommandAlternative& alternative : result.alternatives) {
+  alternative_goals_.resize(result.alternatives.size());
+  for (std::size_t i = 0; i < result.alternatives.size(); ++i) {
+    const CommandAlternative& alternative = result.alternatives[i];
+    std::vector<strata_msgs_msg_dds__CommandAlternativeGoal_>& later = alternative_goals_[i];
+    for (const CommandAlternativeGoal& goal : alternative.then)
+      later.push_back({mutable_text(goal.level), mutable_text(goal.lifted)});
     strata_msgs_msg_dds__CommandAlternative_ entry{};
     entry.level = mutable_text(alternative.level);
     entry.lifted = mutable_text(alternative.lifted);
     entry.probability = alternative.probability;
+    entry.then_goals._buffer = later.empty() ? nullptr : later.data();
+    entry.then_goals._length = static_cast<std::uint32_t>(later.size());
+    entry.then_goals._maximum = static_cast<std::uint32_t>(later.size());
+    entry.then_goals._release = false;
     alternatives_.push_back(entry);
   }
   for (const CommandGoalResult& goal : result.goals) {

@@ -2,7 +2,10 @@
 // follows it, also when the status reader missed some (the DDS first-status race).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "strata_dds/client_events.hpp"
+#include "strata_dds/event_format.hpp"
 #include "strata_dds/messages.hpp"
 
 namespace strata::dds {
@@ -174,6 +177,29 @@ TEST(ClientEvents, AResultSampleCarriesTheCommandsStatusesInOrder) {
   EXPECT_EQ(decoded.sequence, 2u);
   EXPECT_EQ(decoded.status, CommandStatus::kPlanning);
   EXPECT_EQ(decoded.id, "cmd-1");
+}
+
+TEST(ClientEvents, AResultSampleCarriesEachAlternativesLaterGoals) {
+  // A sequence reading's later goals ("then go north twice") reach the client with it; before,
+  // only each alternative's first goal did.
+  CommandResult answer;
+  answer.id = "cmd-2";
+  answer.status = CommandStatus::kSucceeded;
+  answer.alternatives = {
+      {"L2", "agentInRegion agent0 roomIsRed", 0.3, {{"L0", "goNorth"}, {"L0", "goNorth"}}},
+      {"L1", "agentInRegion agent0 roomIsGreen", 0.1, {}}};
+  const ResultSample sample(answer);
+  const ClientEvent event = result_event(*sample.get());
+  ASSERT_EQ(event.result.alternatives.size(), 2u);
+  EXPECT_EQ(event.result.alternatives[0].lifted, "agentInRegion agent0 roomIsRed");
+  const std::vector<CommandAlternativeGoal> twice_north = {{"L0", "goNorth"}, {"L0", "goNorth"}};
+  EXPECT_EQ(event.result.alternatives[0].then, twice_north);
+  EXPECT_TRUE(event.result.alternatives[1].then.empty());
+  const nlohmann::json json = nlohmann::json::parse(event_json(event));
+  EXPECT_EQ(json["alternatives"][0]["then"],
+            nlohmann::json::parse(
+                R"([{"level":"L0","lifted":"goNorth"},{"level":"L0","lifted":"goNorth"}])"));
+  EXPECT_FALSE(json["alternatives"][1].contains("then"));
 }
 
 }  // namespace

@@ -57,6 +57,8 @@ class ResultSample {
 
  private:
   std::vector<strata_msgs_msg_dds__CommandAlternative_> alternatives_;
+  /// Per alternative, its later goals (alternatives_[i].then_goals points into entry i).
+  std::vector<std::vector<strata_msgs_msg_dds__CommandAlternativeGoal_>> alternative_goals_;
   std::vector<strata_msgs_msg_dds__CommandGoalResult_> goals_;
   std::vector<std::string> status_names_;  ///< of statuses_ (reserved: never reallocated)
   std::vector<strata_msgs_msg_dds__CommandStatus_> statuses_;
