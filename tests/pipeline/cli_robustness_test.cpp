@@ -163,7 +163,8 @@ TEST(CliRobustness, Item19BenchAloneListsTheBenchmarks) {
 
 // Item 19: the command's wall time is the command's, not the grounder's training.
 TEST(CliRobustness, Item19WallTimeExcludesTrainingTheGrounder) {
-  // 1000 EM iterations: training takes a few tenths of a second, the command a millisecond.
+  // 1000 EM iterations (the most the plugin takes): training takes 0.09 s on a fast host and a
+  // few tenths on a slow one, the command a millisecond.
   const fs::path world = ibm2_world("wall", 1000);
   const std::string arguments = "run " + world.string() + " --json --corpus " +
                                 (source_dir() / "corpus").string() +
@@ -177,8 +178,8 @@ TEST(CliRobustness, Item19WallTimeExcludesTrainingTheGrounder) {
   ASSERT_EQ(cached_lines.size(), 1u) << cached.out;
   const double trained_wall_s = trained_lines[0]["wall_s"].get<double>();
   const double cached_wall_s = cached_lines[0]["wall_s"].get<double>();
-  EXPECT_GT(trained.elapsed_s - cached.elapsed_s, 0.1) << "training took no time to speak of";
-  EXPECT_LT(trained_wall_s, cached_wall_s + 0.05)
+  EXPECT_GT(trained.elapsed_s - cached.elapsed_s, 0.06) << "training took no time to speak of";
+  EXPECT_LT(trained_wall_s, cached_wall_s + 0.03)
       << "the command's wall time with training " << trained_wall_s << " s, without "
       << cached_wall_s << " s";
   fs::remove_all(world.parent_path());
