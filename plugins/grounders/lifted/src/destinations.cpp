@@ -208,6 +208,24 @@ bool names_a_room_or_door(const LiftedText& lifted) {
 
 }  // namespace
 
+bool names_objects_only_as_landmarks(const LiftedText& lifted,
+                                     const std::vector<std::string>& words) {
+  static const WordSet landmark_words = {"past",   "around",   "avoid",   "avoiding",  "behind",
+                                         "beside", "by",       "near",    "passing",   "skirting",
+                                         "circle", "circling", "besides", "alongside", "over"};
+  const std::vector<std::string>& tokens = lifted.tokens;
+  if (lifted.blocks.empty() || carries(words)) return false;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i] != "<obj>" && tokens[i] != "<objc>") continue;
+    if (tokens[i] == "<objc>" && i + 1 < tokens.size() && tokens[i + 1] == "<obj>") continue;
+    std::size_t before = i;
+    while (before > 0 && (tokens[before - 1] == "<objc>" || is_determiner(tokens[before - 1])))
+      --before;
+    if (before == 0 || landmark_words.count(tokens[before - 1]) == 0) return false;
+  }
+  return true;
+}
+
 std::string speaker_destination_refusal(const std::vector<std::string>& words,
                                         const WorldMap& map) {
   static const WordSet before_speaker = {"to",     "towards", "toward", "near", "beside",

@@ -222,6 +222,8 @@ std::vector<LiftedReading> LiftedGrounder::sequence(
     // clause's reading is then the most probable one given that it moves no block.
     if ((delivered || !context.literals) && names_no_object(clauses[c], words[c]))
       read_given_no_block_moves(&scored);
+    else if (!context.literals && names_objects_only_as_landmarks(clauses[c], words[c]))
+      read_given_no_block_moves(&scored);
     // In the corpus's layout a clause naming no room or object reads as where the corpus's
     // routes led from its start (south alone: the red room); a later clause starts elsewhere, so
     // it is the move it says.
@@ -382,7 +384,9 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     // Outside the layout the corpus was told in, a command that refers to no object is not about
     // a block. (In that layout its narrated routes push the chair without naming it, and the
     // network has learned those routes.) What is left is read given that no block moves.
-    if (!literals && names_no_object(lifted, tokens)) read_given_no_block_moves(&scored);
+    if (!literals &&
+        (names_no_object(lifted, tokens) || names_objects_only_as_landmarks(lifted, tokens)))
+      read_given_no_block_moves(&scored);
     if (!literals) {
       read_destinations(lifted, tokens, door, world.map, &scored);
       read_object_and_here_destinations(lifted, tokens, block_rooms, context->agent_room, world.map,

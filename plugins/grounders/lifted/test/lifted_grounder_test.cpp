@@ -212,6 +212,23 @@ TEST(LiftedGrounder, AnObjectOrHereAsTheDestinationIsTheNearestGoalTheGrammarHas
             "blockInRegion block0 roomIsBlue");
 }
 
+TEST(LiftedGrounder, AnObjectNamedOnlyAsALandmarkIsNotMoved) {
+  // These moved the object into the room (p 0.95-0.98): the corpus names objects to move them.
+  if (!trained_with_paper_corpus())
+    GTEST_SKIP() << "needs a model of the paper's corpus (STRATA_CORPUS, normal build): one of "
+                    "the project's corpus alone has no reading of these that moves no block";
+  const GroundingWorld four_rooms = world("four_rooms");
+  EXPECT_EQ(best("go past the chair into the green room", four_rooms).label,
+            "agentInRegion agent0 roomIsGreen");
+  EXPECT_EQ(best("avoid the chair and go to the green room", four_rooms).label,
+            "agentInRegion agent0 roomIsGreen");
+  EXPECT_EQ(best("walk around the yellow basket to the blue room", four_rooms).label,
+            "agentInRegion agent0 roomIsBlue");
+  // A verb that carries it still moves it.
+  EXPECT_EQ(best("push the chair past the basket into the green room", four_rooms).label,
+            "blockInRegion block0 roomIsGreen");
+}
+
 TEST(LiftedGrounder, WhereTheSpeakerIsIsRefusedAsNotKnown) {
   const GroundingWorld four_rooms = world("four_rooms");
   for (const std::string text : {"bring the yellow basket to me", "come here", "follow me"}) {

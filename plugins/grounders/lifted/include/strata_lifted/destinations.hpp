@@ -55,6 +55,12 @@ void read_object_and_here_destinations(const LiftedText& lifted,
                                        const std::vector<int>& block_rooms, int agent_room,
                                        const WorldMap& map, std::vector<LiftedReading>* scored);
 
+/// Whether every object the text names is only a landmark on the way ("go past the chair into
+/// the green room", "walk around the basket", "avoid the chair") and the text carries nothing:
+/// then no block moves. The network, which saw objects named almost only to be moved, moved them.
+bool names_objects_only_as_landmarks(const LiftedText& lifted,
+                                     const std::vector<std::string>& words);
+
 /// Outside the corpus's layout, the destinations the network cannot read, applied to a text's
 /// readings: a door destination (`door` = door_destination() of the text, used when >= 0) at
 /// L1, the mass of readings that move a block going to that block in the door and the rest to
