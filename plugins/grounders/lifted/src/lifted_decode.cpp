@@ -309,8 +309,9 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
       return literals ? words : without_repetitions(words);
     };
     const std::vector<int> block_rooms = rooms_of_blocks(world.map, world.state.blocks);
-    // Outside the corpus's layout a room may be told by where it is ("the top right room").
-    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms, !literals);
+    // A room may be told by where it is ("the top right room"), in the corpus's layout too: its
+    // commands hardly do, and "the bottom of the room" is then no object.
+    const LiftedText lifted = lift(readable(tokens), world.map, lexicon_, block_rooms, true);
     result.refusal = refusal(lifted, world.map);
     if (!result.refused()) {
       const auto near_known = [this](const std::string& word) {
@@ -366,7 +367,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
       // started: its repetitions are the grounder's to repeat, as outside that layout.
       const bool later = !clause_lifted.empty();
       clause_lifted.push_back(lift(later ? without_repetitions(clause) : readable(clause),
-                                   world.map, lexicon_, block_rooms, !literals));
+                                   world.map, lexicon_, block_rooms, true));
       ids.push_back(ids_of(clause_lifted.back()));
       // Nothing left to read ("the red robot"), or a coordinated part that names no room ("put
       // the box and the bin in the red room"): no sequence.

@@ -248,6 +248,9 @@ TEST(LiftedGrounder, ARoomToldByWhereItIsOnTheMapIsThatRoom) {
             "blockInRegion block1 roomIsRed");
   EXPECT_EQ(best("Drive into the north-west room.", four_rooms).label,
             "agentInRegion agent0 roomIsGreen");
+  // In the corpus's own layout too (the paper's world: red below, green and blue above).
+  EXPECT_EQ(best("go to the top right room", world("cleanup")).label,
+            "agentInRegion agent0 roomIsBlue");
   // A place two rooms fit is asked about, naming them.
   const GroundingResult top = grounder().ground("go to the top room", four_rooms, 3);
   EXPECT_TRUE(top.refused());

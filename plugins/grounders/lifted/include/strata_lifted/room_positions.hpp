@@ -1,8 +1,8 @@
 #pragma once
 // Rooms told by where they are on the map: "the top right room", "the room on the left", "the
 // middle room". The grammar's rooms are named by colour; a user who does not know the colours
-// says where the room is. Read outside the corpus's layout (its commands say "the room to the
-// north" of where the robot is, which the network has learned).
+// says where the room is. Read in every layout at grounding (the corpus has two commands that
+// tell a room so); training lifts without it.
 
 #include <string>
 #include <vector>
