@@ -189,16 +189,21 @@ std::size_t end_before_closing_words(const std::vector<std::string>& tokens) {
   return end;
 }
 
+// The word before the object phrase whose last token is tokens[at] (its colour and determiners
+// stepped over: "past the yellow <obj>"), or nullptr when the phrase starts the text.
+const std::string* word_before_object(const std::vector<std::string>& tokens, std::size_t at) {
+  while (at > 0 && (tokens[at - 1] == "<objc>" || is_determiner(tokens[at - 1]))) --at;
+  return at == 0 ? nullptr : &tokens[at - 1];
+}
+
 // The block of the last object phrase when it ends the text after a word of going toward it
 // ("to the basket", "next to the red chair"); -1 otherwise.
 int block_ending_toward(const LiftedText& lifted, const WorldMap& map) {
   const std::vector<std::string>& tokens = lifted.tokens;
   const std::size_t end = end_before_closing_words(tokens);
   if (lifted.blocks.empty() || end == 0 || tokens[end - 1] != "<obj>") return -1;
-  std::size_t before = end - 1;
-  while (before > 0 && (tokens[before - 1] == "<objc>" || is_determiner(tokens[before - 1])))
-    --before;
-  if (before == 0 || !is_toward_word(tokens[before - 1])) return -1;
+  const std::string* const before = word_before_object(tokens, end - 1);
+  if (before == nullptr || !is_toward_word(*before)) return -1;
   return the_block(lifted.blocks.back(), map);
 }
 
@@ -218,10 +223,8 @@ bool names_objects_only_as_landmarks(const LiftedText& lifted,
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     if (tokens[i] != "<obj>" && tokens[i] != "<objc>") continue;
     if (tokens[i] == "<objc>" && i + 1 < tokens.size() && tokens[i + 1] == "<obj>") continue;
-    std::size_t before = i;
-    while (before > 0 && (tokens[before - 1] == "<objc>" || is_determiner(tokens[before - 1])))
-      --before;
-    if (before == 0 || landmark_words.count(tokens[before - 1]) == 0) return false;
+    const std::string* const before = word_before_object(tokens, i);
+    if (before == nullptr || landmark_words.count(*before) == 0) return false;
   }
   return true;
 }

@@ -235,11 +235,14 @@ bool one_edit_apart(const std::string& a, const std::string& b) {
 std::vector<std::string> corrected(const std::vector<std::string>& tokens, const WorldMap& map,
                                    const Lexicon& lexicon,
                                    const std::function<bool(const std::string&)>& known) {
+  // A word the grounder reads as it is, is no typo; nor is a word of place ("lower", "upper":
+  // not "flower").
+  const auto may_be_typo = [&](const std::string& word) {
+    return word.size() > 3 && !known(word) && !lexicon.is_colour(word, map) &&
+           !lexicon.is_object_noun(word, map) && !is_position_word(word);
+  };
   const auto needs_look = [&](const std::string& word) {
-    // A word of place ("lower", "upper") is not a typo of an object ("flower").
-    return word == "gray" || word == "grey" ||
-           (word.size() > 3 && !known(word) && !lexicon.is_colour(word, map) &&
-            !lexicon.is_object_noun(word, map) && !is_position_word(word));
+    return word == "gray" || word == "grey" || may_be_typo(word);
   };
   if (std::none_of(tokens.begin(), tokens.end(), needs_look)) return tokens;
   std::vector<std::string> world_words;
@@ -267,9 +270,7 @@ std::vector<std::string> corrected(const std::vector<std::string>& tokens, const
       word = variant->second;
       continue;
     }
-    if (word.size() <= 3 || known(word) || lexicon.is_colour(word, map) ||
-        lexicon.is_object_noun(word, map) || is_position_word(word))
-      continue;
+    if (!may_be_typo(word)) continue;
     for (const std::vector<std::string>* words : {&world_words, &general}) {
       std::set<std::string> near;
       for (const std::string& candidate : *words)

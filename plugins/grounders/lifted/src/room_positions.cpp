@@ -115,9 +115,4 @@ std::vector<int> rooms_at_position(const std::vector<std::string>& words, const 
   return rooms;
 }
 
-int room_at_position(const std::vector<std::string>& words, const WorldMap& map) {
-  const std::vector<int> rooms = rooms_at_position(words, map);
-  return rooms.size() == 1 ? rooms.front() : -1;
-}
-
 }  // namespace strata::lifted

@@ -33,8 +33,8 @@ WorldMap grid_of_rooms(int columns, int rows) {
 }
 
 std::string room_called(const std::string& place, const WorldMap& map) {
-  const int room = room_at_position(words(place), map);
-  return room < 0 ? "none" : map.rooms[static_cast<std::size_t>(room)].name;
+  const std::vector<int> rooms = rooms_at_position(words(place), map);
+  return rooms.size() != 1 ? "none" : map.rooms[static_cast<std::size_t>(rooms.front())].name;
 }
 
 TEST(RoomPositions, ThePlaceSaidPicksOneRoomOrNone) {

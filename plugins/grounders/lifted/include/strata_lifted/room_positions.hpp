@@ -20,7 +20,4 @@ bool is_position_word(const std::string& word);
 /// left is west, the smaller x.
 std::vector<int> rooms_at_position(const std::vector<std::string>& words, const WorldMap& map);
 
-/// rooms_at_position() when it is one room, else -1.
-int room_at_position(const std::vector<std::string>& words, const WorldMap& map);
-
 }  // namespace strata::lifted
