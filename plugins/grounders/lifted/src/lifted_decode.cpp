@@ -380,7 +380,7 @@ GroundingResult LiftedGrounder::ground(std::string_view text, const GroundingWor
     }
     std::vector<const std::vector<int>*> batch;
     for (const std::vector<int>& sentence : ids) batch.push_back(&sentence);
-    const std::array<nn::Matrix<float>, kHeads> p = inference_.predict(batch, max_length_);
+    const std::array<nn::Matrix<float>, kHeads> p = predict(batch);
     std::vector<LiftedReading> scored = score(lifted, p, 0, world, *context, -1, k);
     // Outside the layout the corpus was told in, a command that refers to no object is not about
     // a block. (In that layout its narrated routes push the chair without naming it, and the

@@ -2,8 +2,11 @@
 #include "strata_lifted/lifted_grounder.hpp"
 
 #include <algorithm>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <numeric>
+#include <thread>
 
 #include "strata/goal.hpp"
 #include "strata/model_file.hpp"
@@ -77,6 +80,66 @@ std::vector<TrainingExample> synthetic_sequences(const std::vector<TrainingExamp
   return made;
 }
 
+// The lifted training commands as word ids, with and without place tokens, and their targets.
+struct TrainingSet {
+  const std::vector<std::vector<int>>& sentences;
+  const std::vector<std::vector<int>>& placed_sentences;
+  const std::vector<std::array<int, kHeads>>& targets;
+  int max_length;
+  bool place_tokens;
+};
+
+// One network trained on `set` with Adam, minibatches drawn afresh each epoch from `random`, and
+// the moving average of its weights at the end.
+std::unique_ptr<LiftedNetwork<float>> train_network(
+    const LiftedSizes& sizes, const TrainingSet& set, const LiftedOptions& options,
+    nn::Random* random, const std::function<void(std::int64_t, std::int64_t)>& progress) {
+  auto network = std::make_unique<LiftedNetwork<float>>(sizes);
+  network->initialize(options.init_stddev, options.init_stddev, random);
+  nn::AdamOptions adam_options;
+  adam_options.learning_rate = options.learning_rate;
+  const nn::ParameterList<float> parameters = network->parameters();
+  nn::Adam<float> adam(parameters, adam_options);
+
+  std::vector<int> order(set.sentences.size());
+  std::iota(order.begin(), order.end(), 0);
+  const int batch = std::max(1, options.batch_size);
+  const std::int64_t batches_per_epoch =
+      (static_cast<std::int64_t>(order.size()) + batch - 1) / batch;
+  std::vector<const std::vector<int>*> batch_sentences;
+  std::array<std::vector<int>, kHeads> batch_targets;
+  nn::ParameterAverage<float> average(parameters, options.average_decay);
+  const std::int64_t epochs =
+      options.epochs == 0
+          ? 0
+          : std::max<std::int64_t>(options.epochs,
+                                   (options.min_steps + batches_per_epoch - 1) / batches_per_epoch);
+  for (std::int64_t epoch = 0; epoch < epochs; ++epoch) {
+    for (std::size_t i = order.size(); i > 1; --i) {  // seeded Fisher-Yates per epoch
+      std::swap(order[i - 1], order[static_cast<std::size_t>(random->uniform() * i) % i]);
+    }
+    for (std::size_t begin = 0; begin < order.size(); begin += static_cast<std::size_t>(batch)) {
+      const std::size_t end = std::min(order.size(), begin + static_cast<std::size_t>(batch));
+      batch_sentences.clear();
+      for (auto& head : batch_targets) head.clear();
+      for (std::size_t i = begin; i < end; ++i) {
+        const bool placed = set.place_tokens && random->uniform() < options.place_token_rate;
+        batch_sentences.push_back(placed ? &set.placed_sentences[order[i]]
+                                         : &set.sentences[order[i]]);
+        for (int head = 0; head < kHeads; ++head)
+          batch_targets[head].push_back(set.targets[order[i]][head]);
+      }
+      nn::zero_gradients(parameters);
+      network->train_step(batch_sentences, batch_targets, set.max_length, random);
+      adam.step();
+      average.update();
+    }
+    if (progress) progress((epoch + 1) * batches_per_epoch, epochs * batches_per_epoch);
+  }
+  average.apply();
+  return network;
+}
+
 }  // namespace
 
 ParameterSchema LiftedGrounder::parameter_schema() {
@@ -110,7 +173,10 @@ ParameterSchema LiftedGrounder::parameter_schema() {
           number_spec("place_token_rate", T::kDouble,
                       "share of training commands read with place tokens (which room of the "
                       "training layout each room slot is); 0 = never",
-                      d.place_token_rate, 0.0, 1.0)};
+                      d.place_token_rate, 0.0, 1.0),
+          number_spec("ensemble", T::kInt,
+                      "networks trained on seeds of their own whose probabilities are averaged",
+                      d.ensemble, 1, kMaxEnsemble)};
 }
 
 void LiftedGrounder::configure(const PluginContext& /*context*/,
@@ -129,6 +195,7 @@ void LiftedGrounder::configure(const PluginContext& /*context*/,
   options_.joint_weight = parameters.get_double("joint_weight");
   options_.average_decay = parameters.get_double("average_decay");
   options_.place_token_rate = parameters.get_double("place_token_rate");
+  options_.ensemble = static_cast<int>(parameters.get_int("ensemble"));
 }
 
 void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_options) {
@@ -195,56 +262,41 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   sizes.hidden = options_.hidden_size;
   sizes.classes = {kNumLevels, kTemplates, regions.size(), regions.size(), joint.size()};
   sizes.keep_probability = options_.keep_probability;
-  auto network = std::make_unique<LiftedNetwork<float>>(sizes);
-  network->initialize(options_.init_stddev, options_.init_stddev, &random);
-  nn::AdamOptions adam_options;
-  adam_options.learning_rate = options_.learning_rate;
-  const nn::ParameterList<float> parameters = network->parameters();
-  nn::Adam<float> adam(parameters, adam_options);
-
-  std::vector<int> order(sentences.size());
-  std::iota(order.begin(), order.end(), 0);
-  const int batch = std::max(1, options_.batch_size);
-  const std::int64_t batches_per_epoch =
-      (static_cast<std::int64_t>(order.size()) + batch - 1) / batch;
-  std::vector<const std::vector<int>*> batch_sentences;
-  std::array<std::vector<int>, kHeads> batch_targets;
-  nn::ParameterAverage<float> average(parameters, options_.average_decay);
-  const std::int64_t epochs =
-      options_.epochs == 0
-          ? 0
-          : std::max<std::int64_t>(
-                options_.epochs, (options_.min_steps + batches_per_epoch - 1) / batches_per_epoch);
-  for (std::int64_t epoch = 0; epoch < epochs; ++epoch) {
-    for (std::size_t i = order.size(); i > 1; --i) {  // seeded Fisher-Yates per epoch
-      std::swap(order[i - 1], order[static_cast<std::size_t>(random.uniform() * i) % i]);
-    }
-    for (std::size_t begin = 0; begin < order.size(); begin += static_cast<std::size_t>(batch)) {
-      const std::size_t end = std::min(order.size(), begin + static_cast<std::size_t>(batch));
-      batch_sentences.clear();
-      for (auto& head : batch_targets) head.clear();
-      for (std::size_t i = begin; i < end; ++i) {
-        const bool placed = place_tokens && random.uniform() < options_.place_token_rate;
-        batch_sentences.push_back(placed ? &placed_sentences[order[i]] : &sentences[order[i]]);
-        for (int head = 0; head < kHeads; ++head)
-          batch_targets[head].push_back(targets[order[i]][head]);
+  const TrainingSet set{sentences, placed_sentences, targets, max_length, place_tokens};
+  // Member 0 goes on with the generator that drew the synthetic commands (one member is the
+  // single network as it always was); the others train on seeds of their own, each on a thread
+  // of its own unless the caller asked for one thread (cross-validation trains folds in parallel).
+  const int members = std::max(1, options_.ensemble);
+  std::vector<std::unique_ptr<LiftedNetwork<float>>> networks(static_cast<std::size_t>(members));
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(members));
+  const auto train_member = [&](int member) {
+    try {
+      if (member == 0) {
+        networks[0] = train_network(sizes, set, options_, &random, train_options.progress);
+        return;
       }
-      nn::zero_gradients(parameters);
-      network->train_step(batch_sentences, batch_targets, max_length, &random);
-      adam.step();
-      average.update();
+      nn::Random member_random(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(member));
+      networks[member] = train_network(sizes, set, options_, &member_random, nullptr);
+    } catch (...) {
+      failures[member] = std::current_exception();
     }
-    if (train_options.progress)
-      train_options.progress((epoch + 1) * batches_per_epoch, epochs * batches_per_epoch);
-  }
-  average.apply();
+  };
+  std::vector<std::thread> threads;
+  for (int member = 1; member < members && train_options.threads != 1; ++member)
+    threads.emplace_back(train_member, member);
+  train_member(0);
+  for (int member = 1; member < members && train_options.threads == 1; ++member)
+    train_member(member);
+  for (std::thread& thread : threads) thread.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   lexicon_ = std::move(lexicon);
   regions_ = std::move(regions);
   joint_ = std::move(joint);
   vocabulary_ = std::move(vocabulary);
   max_length_ = max_length;
   training_layout_ = training_layout;
-  network_ = std::move(network);
+  networks_ = std::move(networks);
   prepare_inference();
 }
 
@@ -252,10 +304,25 @@ void LiftedGrounder::prepare_inference() {
   place_tokens_ = false;
   for (int id = 0; id < vocabulary_.size(); ++id)
     place_tokens_ = place_tokens_ || vocabulary_.word(id).rfind("<@", 0) == 0;
-  inference_ = network_->inference();
+  inferences_.clear();
+  for (const auto& network : networks_) inferences_.push_back(network->inference());
   prepare_word_ids();
   const std::lock_guard<std::mutex> lock(world_context_mutex_);
   world_context_.reset();
+}
+
+std::array<nn::Matrix<float>, kHeads> LiftedGrounder::predict(
+    const std::vector<const std::vector<int>*>& sentences) const {
+  std::array<nn::Matrix<float>, kHeads> mean = inferences_.front().predict(sentences, max_length_);
+  if (inferences_.size() == 1) return mean;
+  for (std::size_t member = 1; member < inferences_.size(); ++member) {
+    const std::array<nn::Matrix<float>, kHeads> p =
+        inferences_[member].predict(sentences, max_length_);
+    for (int head = 0; head < kHeads; ++head) mean[head] += p[head];
+  }
+  const float share = 1.0f / static_cast<float>(inferences_.size());
+  for (nn::Matrix<float>& head : mean) head *= share;
+  return mean;
 }
 
 std::shared_ptr<const WorldContext> LiftedGrounder::world_context(
@@ -276,7 +343,7 @@ std::shared_ptr<const WorldContext> LiftedGrounder::world_context(
 void LiftedGrounder::save(const std::filesystem::path& file) const {
   if (!trained()) throw std::logic_error("lifted: save() before train() or load()");
   BinaryWriter writer;
-  const LiftedSizes& sizes = network_->sizes();
+  const LiftedSizes& sizes = networks_.front()->sizes();
   writer.u32(static_cast<std::uint32_t>(max_length_));
   for (const int size : {sizes.vocabulary, sizes.embedding, sizes.gru, sizes.hidden})
     writer.u32(static_cast<std::uint32_t>(size));
@@ -290,7 +357,8 @@ void LiftedGrounder::save(const std::filesystem::path& file) const {
   writer.u64(joint_.structures().size());
   for (const JointClasses::Structure& structure : joint_.structures())
     for (const int target : structure) writer.u32(static_cast<std::uint32_t>(target + 1));
-  nn::write_parameters(&writer, network_->parameters());
+  writer.u32(static_cast<std::uint32_t>(networks_.size()));
+  for (const auto& network : networks_) nn::write_parameters(&writer, network->parameters());
   write_model_file(file, kPluginName, kModelFormatVersion, writer.bytes());
 }
 
@@ -356,17 +424,26 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
         sizes.classes[2] != regions.size() || sizes.classes[3] != regions.size()) {
       fail("head sizes disagree with the levels, templates or regions");
     }
-    // The file must hold at least these weights before anything that size is allocated.
+    // The file must hold at least these weights, for every member, before anything that size
+    // is allocated.
     const auto u = [](int size) { return static_cast<std::uint64_t>(size); };
-    nn::check_layer_sizes_fit(
-        reader, 1,
-        {{"vocabulary", u(sizes.vocabulary), "embedding", u(sizes.embedding)},
-         {"embedding", u(sizes.embedding), "gru", u(sizes.gru)},
-         {"gru", u(sizes.gru), "gru", u(sizes.gru)},
-         {"gru", u(sizes.gru), "hidden", u(sizes.hidden)},
-         {"hidden", u(sizes.hidden), "classes", u(sizes.classes[1] + sizes.classes[2])}});
-    auto network = std::make_unique<LiftedNetwork<float>>(sizes);
-    nn::read_parameters(&reader, network->parameters());
+    const std::vector<nn::LayerPair> layer_pairs = {
+        nn::LayerPair{"vocabulary", u(sizes.vocabulary), "embedding", u(sizes.embedding)},
+        nn::LayerPair{"embedding", u(sizes.embedding), "gru", u(sizes.gru)},
+        nn::LayerPair{"gru", u(sizes.gru), "gru", u(sizes.gru)},
+        nn::LayerPair{"gru", u(sizes.gru), "hidden", u(sizes.hidden)},
+        nn::LayerPair{"hidden", u(sizes.hidden), "classes",
+                      u(sizes.classes[1] + sizes.classes[2])}};
+    const std::uint32_t members = reader.u32();
+    if (members == 0 || members > kMaxEnsemble)
+      fail("ensemble of " + std::to_string(members) + " networks (expected 1 to " +
+           std::to_string(kMaxEnsemble) + ")");
+    std::vector<std::unique_ptr<LiftedNetwork<float>>> networks;
+    nn::check_layer_sizes_fit(reader, members, layer_pairs);
+    for (std::uint32_t member = 0; member < members; ++member) {
+      networks.push_back(std::make_unique<LiftedNetwork<float>>(sizes));
+      nn::read_parameters(&reader, networks.back()->parameters());
+    }
     if (!reader.at_end()) fail("unexpected bytes after the parameters");
     lexicon_ = std::move(lexicon);
     regions_ = std::move(regions);
@@ -374,7 +451,7 @@ void LiftedGrounder::load(const std::filesystem::path& file) {
     vocabulary_ = std::move(vocabulary);
     max_length_ = max_length;
     training_layout_ = std::move(training_layout);
-    network_ = std::move(network);
+    networks_ = std::move(networks);
     prepare_inference();
   } catch (const ModelFileError& error) {
     const std::string message = error.what();

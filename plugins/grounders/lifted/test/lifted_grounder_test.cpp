@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -550,22 +552,32 @@ TEST(LiftedGrounder, AChangedWorldDoesNotReuseTheLastWorldsContext) {
   fs::remove(file);
 }
 
-// A grounder that loads another model grounds with that model's weights and worlds, not with
-// the inference table or world context it made for the one before.
-TEST(LiftedGrounder, LoadingAnotherModelReplacesItsInferenceTableAndWorldContext) {
-  const fs::path big = saved_model("big");
-  LiftedGrounder small;
-  small.configure(PluginContext{}, ParameterValues::validate(LiftedGrounder::parameter_schema(),
-                                                             {{"epochs", std::int64_t{3}},
-                                                              {"min_steps", std::int64_t{0}},
-                                                              {"gru_size", std::int64_t{9}},
-                                                              {"embedding_size", std::int64_t{5}},
-                                                              {"hidden_size", std::int64_t{11}}}));
+// A few epochs of a small network on the project's corpus, with `extra` parameters.
+std::unique_ptr<LiftedGrounder> small_grounder(const std::map<std::string, ParameterValue>& extra,
+                                               const TrainOptions& options) {
+  std::map<std::string, ParameterValue> values = {{"epochs", std::int64_t{3}},
+                                                  {"min_steps", std::int64_t{0}},
+                                                  {"gru_size", std::int64_t{9}},
+                                                  {"embedding_size", std::int64_t{5}},
+                                                  {"hidden_size", std::int64_t{11}}};
+  for (const auto& [name, value] : extra) values[name] = value;
+  auto small = std::make_unique<LiftedGrounder>();
+  small->configure(PluginContext{},
+                   ParameterValues::validate(LiftedGrounder::parameter_schema(), values));
   TrainingData data;
   const Corpus corpus = read_corpus(source_dir() / "corpus");
   data.examples = corpus.all_examples();
   data.inventory = corpus.inventory();
-  small.train(data, TrainOptions{});
+  small->train(data, options);
+  return small;
+}
+
+// A grounder that loads another model grounds with that model's weights and worlds, not with
+// the inference table or world context it made for the one before.
+TEST(LiftedGrounder, LoadingAnotherModelReplacesItsInferenceTableAndWorldContext) {
+  const fs::path big = saved_model("big");
+  const std::unique_ptr<LiftedGrounder> trained_small = small_grounder({}, TrainOptions{});
+  const LiftedGrounder& small = *trained_small;
   const fs::path small_file = big.string() + ".small";
   small.save(small_file);
 
@@ -584,6 +596,61 @@ TEST(LiftedGrounder, LoadingAnotherModelReplacesItsInferenceTableAndWorldContext
     EXPECT_EQ(readings(used, text, base), readings(small, text, base)) << text;
   fs::remove(big);
   fs::remove(small_file);
+}
+
+// An ensemble reads with its members' mean, the same whether its members trained one after the
+// other or each on a thread; its model file keeps every member, and a member count the file
+// cannot hold is refused.
+TEST(LiftedGrounder, AnEnsembleIsItsMembersMeanAndItsModelFileKeepsEveryMember) {
+  TrainOptions one_thread;
+  one_thread.threads = 1;
+  const auto single = small_grounder({{"ensemble", std::int64_t{1}}}, one_thread);
+  const auto in_turn = small_grounder({{"ensemble", std::int64_t{2}}}, one_thread);
+  const auto in_parallel = small_grounder({{"ensemble", std::int64_t{2}}}, TrainOptions{});
+  const GroundingWorld base = world("cleanup");
+  bool any_differs = false;
+  for (const std::string& text : layout_sensitive_commands()) {
+    EXPECT_EQ(readings(*in_turn, text, base), readings(*in_parallel, text, base)) << text;
+    any_differs = any_differs || readings(*in_turn, text, base) != readings(*single, text, base);
+  }
+  EXPECT_TRUE(any_differs) << "the second member changes no reading";
+
+  const fs::path file =
+      fs::temp_directory_path() / ("lifted_test_ensemble_" + std::to_string(::getpid()) + ".model");
+  in_turn->save(file);
+  LiftedGrounder loaded;
+  loaded.load(file);
+  for (const std::string& text : layout_sensitive_commands())
+    EXPECT_EQ(readings(loaded, text, base), readings(*in_turn, text, base)) << text;
+
+  // The one-member file is the two-member file's first member: where they first differ is the
+  // member count.
+  single->save(file);
+  const std::string one = read_model_file(file, kPluginName, kModelFormatVersion);
+  in_turn->save(file);
+  const std::string two = read_model_file(file, kPluginName, kModelFormatVersion);
+  const std::size_t count_at = static_cast<std::size_t>(
+      std::mismatch(one.begin(), one.end(), two.begin()).first - one.begin());
+  ASSERT_LT(count_at, one.size());
+  ASSERT_EQ(two[count_at], 2);
+  for (const auto& [count, expected] :
+       {std::pair<char, std::string>{0, "ensemble of 0 networks (expected 1 to 16)"},
+        {3, "bytes"}}) {
+    std::string bad = two;
+    bad[count_at] = count;
+    write_model_file(file, kPluginName, kModelFormatVersion, bad);
+    LiftedGrounder broken;
+    try {
+      broken.load(file);
+      ADD_FAILURE() << "a model file claiming " << int{count} << " members loaded";
+    } catch (const ModelFileError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+      EXPECT_NE(message.find(expected), std::string::npos) << message;
+    }
+    EXPECT_FALSE(broken.trained());
+  }
+  fs::remove(file);
 }
 
 // Room and Region predicates name the same task at different levels.

@@ -21,11 +21,13 @@
 namespace strata::lifted {
 
 inline constexpr const char* kPluginName = "lifted";
-inline constexpr std::uint32_t kModelFormatVersion = 3;  // 2: the training layout; 3: joint head
+// 2: the training layout; 3: joint head; 4: an ensemble of networks
+inline constexpr std::uint32_t kModelFormatVersion = 4;
+inline constexpr int kMaxEnsemble = 16;
 
 struct LiftedOptions {
   int embedding_size = 30;
-  int gru_size = 50;
+  int gru_size = 40;
   int hidden_size = 60;
   double keep_probability = 0.6;
   int batch_size = 32;
@@ -48,6 +50,8 @@ struct LiftedOptions {
   /// training world's room it names), drawn afresh each epoch; the model then reads commands
   /// that way in worlds of the training layout. 0 = never.
   double place_token_rate = 0.5;
+  /// Networks trained on their own seeds whose probabilities are averaged (1 = one network).
+  int ensemble = 3;
 };
 
 /// One single-goal reading in a world: a level and either a move or an agent region and/or one
@@ -89,7 +93,7 @@ class LiftedGrounder : public Grounder {
 
   void configure(const PluginContext& context, const ParameterValues& parameters) override;
   void train(const TrainingData& data, const TrainOptions& options) override;
-  bool trained() const override { return network_ != nullptr; }
+  bool trained() const override { return !networks_.empty(); }
   void save(const std::filesystem::path& file) const override;
   void load(const std::filesystem::path& file) override;
   /// The readings of `text` in `world`. A command whose clauses are joined by connectives of
@@ -131,6 +135,9 @@ class LiftedGrounder : public Grounder {
   /// Why the command cannot be said in this world (an absent room or object), or empty.
   std::string refusal(const LiftedText& lifted, const WorldMap& map) const;
 
+  /// Per head, the ensemble's mean class probabilities [classes x sentences].
+  std::array<nn::Matrix<float>, kHeads> predict(
+      const std::vector<const std::vector<int>*>& sentences) const;
   /// After train() or load() set the model: the inference snapshot of its weights, the word ids'
   /// table and no world context of an older model.
   void prepare_inference();
@@ -152,9 +159,9 @@ class LiftedGrounder : public Grounder {
   int max_length_ = 1;
   std::string training_layout_;  ///< layout_signature() of the training world
   bool place_tokens_ = false;    ///< the vocabulary has place tokens (see place_token_rate)
-  std::unique_ptr<LiftedNetwork<float>> network_;
-  LiftedInference<float> inference_;  ///< network_'s weights for ground(), by prepare_inference
-  mutable std::mutex world_context_mutex_;  ///< guards world_context_
+  std::vector<std::unique_ptr<LiftedNetwork<float>>> networks_;  ///< the ensemble's members
+  std::vector<LiftedInference<float>> inferences_;  ///< networks_' weights for ground()
+  mutable std::mutex world_context_mutex_;          ///< guards world_context_
   mutable std::shared_ptr<const WorldContext> world_context_;
 };
 
