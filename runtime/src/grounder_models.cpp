@@ -1,6 +1,8 @@
 // A grounder's model: load it, or train it and cache it (a failed cache write only warns).
 #include "strata/runtime/grounder_models.hpp"
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "strata/evaluation/corpus.hpp"
@@ -21,6 +23,100 @@ fs::path training_corpus_dir(const GrounderModelRequest& request) {
   return project_corpus_dir();
 }
 
+// The record of the parameters a cached model was trained with, beside it. It names the model's
+// checksum (the container's last 8 bytes), so a model written later by other means (`strata
+// train`, a copy) is not judged by an older record.
+fs::path parameters_record(const fs::path& model) {
+  return model.string() + ".params";
+}
+
+std::string model_checksum(const fs::path& model) {
+  std::ifstream in(model, std::ios::binary | std::ios::ate);
+  if (!in || in.tellg() < 8) return {};
+  in.seekg(-8, std::ios::end);
+  unsigned char bytes[8] = {};
+  in.read(reinterpret_cast<char*>(bytes), 8);
+  if (!in) return {};
+  std::ostringstream hex;
+  for (const unsigned char byte : bytes)
+    hex << "0123456789abcdef"[byte >> 4] << "0123456789abcdef"[byte & 15];
+  return hex.str();
+}
+
+constexpr const char* kChecksumKey = "model_checksum";
+
+// The parameters the record lists for `model`, or none when there is no record of this model.
+std::optional<std::map<std::string, std::string>> recorded_parameters(const fs::path& model) {
+  std::ifstream in(parameters_record(model));
+  if (!in) return std::nullopt;
+  std::map<std::string, std::string> recorded;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t colon = line.find(": ");
+    if (colon == std::string::npos) return std::nullopt;  // not a record this build wrote
+    recorded[line.substr(0, colon)] = line.substr(colon + 2);
+  }
+  const auto checksum = recorded.find(kChecksumKey);
+  if (checksum == recorded.end() || checksum->second != model_checksum(model)) return std::nullopt;
+  recorded.erase(checksum);
+  return recorded;
+}
+
+std::map<std::string, std::string> as_text(const std::map<std::string, ParameterValue>& values) {
+  std::map<std::string, std::string> text;
+  for (const auto& [name, value] : values) text[name] = to_string(value);
+  return text;
+}
+
+// "ensemble=1 (now 3), gru_size=50 (now 40)": each parameter whose value differs.
+std::string parameter_differences(const std::map<std::string, std::string>& trained,
+                                  const std::map<std::string, std::string>& wanted) {
+  std::string out;
+  const auto add = [&out](const std::string& name, const std::string& was, const std::string& is) {
+    out += (out.empty() ? "" : ", ") + name + "=" + was + " (now " + is + ")";
+  };
+  for (const auto& [name, value] : trained) {
+    const auto now = wanted.find(name);
+    if (now == wanted.end())
+      add(name, value, "not set");
+    else if (now->second != value)
+      add(name, value, now->second);
+  }
+  for (const auto& [name, value] : wanted)
+    if (trained.count(name) == 0) add(name, "not set", value);
+  return out;
+}
+
+// Written whole beside the model, then renamed into place; a failure only warns.
+void write_parameters_record(const fs::path& model,
+                             const std::map<std::string, ParameterValue>& values,
+                             std::ostream& log) {
+  const fs::path record = parameters_record(model);
+  const fs::path partial = record.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::trunc);
+    out << "# The parameters " << model.filename().string()
+        << " was trained with (strata trains it again when they change).\n";
+    out << kChecksumKey << ": " << model_checksum(model) << "\n";
+    for (const auto& [name, value] : as_text(values)) out << name << ": " << value << "\n";
+    out.flush();
+    if (!out) {
+      log << "strata: warning: could not write " << record.string()
+          << "; a change of the grounder's parameters will not retrain this model\n";
+      std::error_code ignored;
+      fs::remove(partial, ignored);
+      return;
+    }
+  }
+  std::error_code renamed;
+  fs::rename(partial, record, renamed);
+  if (renamed) {
+    log << "strata: warning: could not write " << record.string() << " (" << renamed.message()
+        << ")\n";
+    fs::remove(partial, renamed);
+  }
+}
+
 }  // namespace
 
 fs::path project_corpus_dir() {
@@ -35,7 +131,33 @@ fs::path project_corpus_dir() {
 void load_or_train_grounder_model(Grounder& grounder, const GrounderModelRequest& request,
                                   std::ostream& log) {
   const fs::path& model = request.model_file;
-  if (!model.empty() && fs::exists(model)) {
+  bool cache = !model.empty();
+  bool outdated_format = false;
+  std::string differences;
+  if (!model.empty() && fs::exists(model) && request.parameters) {
+    const auto trained_with = recorded_parameters(model);
+    if (trained_with)
+      differences = parameter_differences(*trained_with, as_text(*request.parameters));
+  }
+  if (!differences.empty()) {
+    if (!request.train_missing_model) {
+      throw std::runtime_error("grounder '" + request.instance_id + "': model file " +
+                               model.string() + " was trained with other parameters: " +
+                               differences + " (train it again, or set them back)");
+    }
+    const fs::path kept = model.string() + ".previous";
+    std::error_code moved;
+    fs::rename(model, kept, moved);
+    if (moved) {
+      // A read-only folder: the model is trained for this run and the cache left as it is.
+      log << "strata: " << model.string() << " was trained with other parameters: " << differences
+          << ": training one in memory (it cannot be set aside: " << moved.message() << ")\n";
+      cache = false;
+    } else {
+      log << "strata: " << model.string() << " was trained with other parameters: " << differences
+          << ": retraining it (the old file is now " << kept.string() << ")\n";
+    }
+  } else if (!model.empty() && fs::exists(model)) {
     try {
       grounder.load(model);
       return;
@@ -47,6 +169,7 @@ void load_or_train_grounder_model(Grounder& grounder, const GrounderModelRequest
       std::error_code moved;
       fs::rename(model, kept, moved);
       if (moved) throw;
+      outdated_format = true;
       log << "strata: " << model.string() << " is a format " << error.found()
           << " model and this build reads format " << error.expected()
           << ": retraining it (the old file is now " << kept.string() << ")\n";
@@ -63,19 +186,24 @@ void load_or_train_grounder_model(Grounder& grounder, const GrounderModelRequest
                              "(set STRATA_CORPUS or pass --corpus)");
   }
   const Corpus corpus = read_corpus(corpus_dir);
-  log << "strata: no model file for grounder '" << request.instance_id << "'; training "
-      << request.plugin << " on " << corpus.size() << " commands from " << corpus_dir.string()
-      << "\n";
+  // After a message saying why the model is trained again, "no model file" would mislead.
+  if (differences.empty() && !outdated_format)
+    log << "strata: no model file for grounder '" << request.instance_id << "'; ";
+  else
+    log << "strata: grounder '" << request.instance_id << "': ";
+  log << "training " << request.plugin << " on " << corpus.size() << " commands from "
+      << corpus_dir.string() << "\n";
   TrainingData data;
   data.examples = corpus.all_examples();
   data.inventory = corpus.inventory();
   TrainOptions train_options;
   train_options.progress = request.training_progress;
   grounder.train(data, train_options);
-  if (model.empty()) return;
+  if (!cache) return;
   try {
     grounder.save(model);
     log << "strata: cached the model in " << model.string() << "\n";
+    if (request.parameters) write_parameters_record(model, *request.parameters, log);
   } catch (const std::exception& error) {
     // The model is trained and in memory; only the cache is lost.
     log << "strata: warning: could not cache the model (" << error.what()

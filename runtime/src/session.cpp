@@ -84,6 +84,7 @@ struct Session::Impl {
     model.corpus_override = options.corpus_dir;
     model.train_missing_model = options.train_missing_model;
     model.training_progress = options.training_progress;
+    model.parameters = parameters;
     load_or_train_grounder_model(*made, model, std::cerr);
     grounder = std::move(made);
   }

@@ -286,5 +286,74 @@ TEST(ModelFileErrors, AnOlderFormatCacheIsRetrainedAndKeptAsideANewerOneIsRefuse
   EXPECT_EQ(read_bytes(file), newer_bytes);
 }
 
+// A cache the runtime trained records its parameters; a world that sets others gets a model
+// trained with them (the old one kept aside), not the old model silently.
+TEST(ModelFileErrors, ACacheTrainedWithOtherParametersIsRetrainedOrRefusedNamingThem) {
+  PluginLoader loader;
+  const TempDir dir;
+  const fs::path file = dir.path() / "ibm2.model";
+  const auto validated = [&loader](std::int64_t iterations) {
+    return ParameterValues::validate(loader.find(PluginKind::kGrounder, "ibm2").schema,
+                                     {{"ibm2_iterations", iterations}})
+        .all();
+  };
+  GrounderModelRequest request;
+  request.instance_id = "g";
+  request.plugin = "ibm2";
+  request.model_file = file;
+  request.train_corpus = testing::source_dir() / "corpus";
+  request.parameters = validated(3);
+  const auto load = [&](std::ostringstream* log) {
+    PluginPtr<Grounder> grounder = make_grounder(&loader, "ibm2", *request.parameters);
+    load_or_train_grounder_model(*grounder, request, *log);
+    return grounder->trained();
+  };
+  std::ostringstream first;
+  ASSERT_TRUE(load(&first));
+  ASSERT_TRUE(fs::exists(dir.path() / "ibm2.model.params")) << first.str();
+  const std::string trained_with_3 = read_bytes(file);
+
+  std::ostringstream same;
+  ASSERT_TRUE(load(&same));
+  EXPECT_EQ(same.str(), "") << "the same parameters retrained the model";
+
+  request.parameters = validated(5);
+  request.train_missing_model = false;
+  std::ostringstream refused;
+  try {
+    load(&refused);
+    ADD_FAILURE() << "a model trained with other parameters loaded";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("ibm2_iterations=3 (now 5)"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(read_bytes(file), trained_with_3);
+
+  request.train_missing_model = true;
+  std::ostringstream retrained;
+  ASSERT_TRUE(load(&retrained));
+  EXPECT_NE(retrained.str().find("ibm2_iterations=3 (now 5): retraining"), std::string::npos)
+      << retrained.str();
+  EXPECT_EQ(read_bytes(dir.path() / "ibm2.model.previous"), trained_with_3);
+  std::ostringstream again;
+  ASSERT_TRUE(load(&again));
+  EXPECT_EQ(again.str(), "") << "the retrained model's record was not written";
+
+  // A model written by other means than this cache (strata train, a copy) is not judged by the
+  // record of the one before it.
+  PluginPtr<Grounder> other = make_grounder(&loader, "ibm2", validated(3));
+  std::ostringstream quiet;
+  GrounderModelRequest untracked = request;
+  untracked.parameters.reset();
+  untracked.model_file = dir.path() / "other.model";
+  load_or_train_grounder_model(*other, untracked, quiet);
+  EXPECT_FALSE(fs::exists(dir.path() / "other.model.params"));
+  fs::copy_file(untracked.model_file, file, fs::copy_options::overwrite_existing);
+  request.parameters = validated(7);
+  std::ostringstream copied;
+  ASSERT_TRUE(load(&copied));
+  EXPECT_EQ(copied.str(), "") << "a copied-in model was judged by the old record";
+}
+
 }  // namespace
 }  // namespace strata

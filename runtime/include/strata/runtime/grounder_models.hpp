@@ -6,11 +6,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 
 #include "strata/export.hpp"
 #include "strata/grounder.hpp"
+#include "strata/parameters.hpp"
 
 namespace strata {
 
@@ -21,6 +24,11 @@ struct GrounderModelRequest {
   std::filesystem::path train_corpus;  ///< the world's corpus for training; may be empty
   std::filesystem::path corpus_override;  ///< --corpus; wins over train_corpus when set
   bool train_missing_model = true;
+  /// The instance's parameters (validated, defaults filled in). When set, a model the runtime
+  /// trains is cached with a record of them (`<model_file>.params`), and a cached model whose
+  /// record differs is trained again (kept aside as `<model_file>.previous`) or, where training
+  /// is not allowed, refused naming the parameters that differ.
+  std::optional<std::map<std::string, ParameterValue>> parameters;
   std::function<void(std::int64_t, std::int64_t)> training_progress;
 };
 
