@@ -313,16 +313,13 @@ void LiftedGrounder::prepare_inference() {
 
 std::array<nn::Matrix<float>, kHeads> LiftedGrounder::predict(
     const std::vector<const std::vector<int>*>& sentences) const {
-  std::array<nn::Matrix<float>, kHeads> mean = inferences_.front().predict(sentences, max_length_);
-  if (inferences_.size() == 1) return mean;
-  for (std::size_t member = 1; member < inferences_.size(); ++member) {
-    const std::array<nn::Matrix<float>, kHeads> p =
-        inferences_[member].predict(sentences, max_length_);
-    for (int head = 0; head < kHeads; ++head) mean[head] += p[head];
-  }
-  const float share = 1.0f / static_cast<float>(inferences_.size());
-  for (nn::Matrix<float>& head : mean) head *= share;
-  return mean;
+  if (inferences_.size() == 1) return inferences_.front().predict(sentences, max_length_);
+  // The members' logits averaged (a geometric mean of their probabilities), then one softmax.
+  nn::Matrix<float> mean = inferences_.front().logits(sentences, max_length_);
+  for (std::size_t member = 1; member < inferences_.size(); ++member)
+    mean += inferences_[member].logits(sentences, max_length_);
+  mean *= 1.0f / static_cast<float>(inferences_.size());
+  return inferences_.front().probabilities(mean);
 }
 
 std::shared_ptr<const WorldContext> LiftedGrounder::world_context(

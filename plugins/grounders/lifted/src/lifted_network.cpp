@@ -117,7 +117,7 @@ LiftedInference<Scalar>::LiftedInference(nn::GruInference<Scalar> encoder,
 }
 
 template <class Scalar>
-std::array<nn::Matrix<Scalar>, kHeads> LiftedInference<Scalar>::predict(
+nn::Matrix<Scalar> LiftedInference<Scalar>::logits(
     const std::vector<const std::vector<int>*>& sentences, int max_length) const {
   const nn::Matrix<Scalar> hidden =
       hidden_.forward(encoder_.encode(sentences, max_length), nullptr);
@@ -125,12 +125,24 @@ std::array<nn::Matrix<Scalar>, kHeads> LiftedInference<Scalar>::predict(
   nn::Matrix<Scalar> logits(head_weights_.rows(), hidden.cols());
   nn::multiply<Scalar>(head_weights_, hidden, logits);
   logits.colwise() += head_bias_.col(0);
+  return logits;
+}
+
+template <class Scalar>
+std::array<nn::Matrix<Scalar>, kHeads> LiftedInference<Scalar>::probabilities(
+    const nn::Matrix<Scalar>& logits) const {
   std::array<nn::Matrix<Scalar>, kHeads> probabilities;
   for (int head = 0; head < kHeads; ++head) {
     probabilities[head] = nn::softmax_columns<Scalar>(
         logits.middleRows(offsets_[head], offsets_[head + 1] - offsets_[head]));
   }
   return probabilities;
+}
+
+template <class Scalar>
+std::array<nn::Matrix<Scalar>, kHeads> LiftedInference<Scalar>::predict(
+    const std::vector<const std::vector<int>*>& sentences, int max_length) const {
+  return probabilities(logits(sentences, max_length));
 }
 
 template <class Scalar>

@@ -86,6 +86,11 @@ class LiftedInference {
   /// Per head, class probabilities [classes x sentences]; thread-safe.
   std::array<nn::Matrix<Scalar>, kHeads> predict(
       const std::vector<const std::vector<int>*>& sentences, int max_length) const;
+  /// The heads' logits, one above the other [all classes x sentences].
+  nn::Matrix<Scalar> logits(const std::vector<const std::vector<int>*>& sentences,
+                            int max_length) const;
+  /// Per head, the softmax of its rows of `logits` (as logits() stacks them).
+  std::array<nn::Matrix<Scalar>, kHeads> probabilities(const nn::Matrix<Scalar>& logits) const;
 
  private:
   nn::GruInference<Scalar> encoder_;
