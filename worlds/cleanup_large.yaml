@@ -27,6 +27,6 @@ bodies:
 bridges:
   dds: {plugin: dds}
 defaults: {planner: amdp, grounder: lifted, body: grid, bridge: dds}
-# min_confidence 0.2: the lifted grounder then refuses 0.25 % of the paper's test-fold commands
+# min_confidence 0.2: the lifted grounder then refuses 0.18 % of the paper's test-fold commands
 # (strata eval --grounder lifted --protocol paper --trials 3: its calibration curve).
 run: {max_steps: 255, max_replans: 20, min_confidence: 0.2}

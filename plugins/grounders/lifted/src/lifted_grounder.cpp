@@ -175,7 +175,7 @@ ParameterSchema LiftedGrounder::parameter_schema() {
                       "training layout each room slot is); 0 = never",
                       d.place_token_rate, 0.0, 1.0),
           number_spec("ensemble", T::kInt,
-                      "networks trained on seeds of their own whose probabilities are averaged",
+                      "networks trained on seeds of their own whose logits are averaged",
                       d.ensemble, 1, kMaxEnsemble)};
 }
 
@@ -269,24 +269,34 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   const int members = std::max(1, options_.ensemble);
   std::vector<std::unique_ptr<LiftedNetwork<float>>> networks(static_cast<std::size_t>(members));
   std::vector<std::exception_ptr> failures(static_cast<std::size_t>(members));
+  const bool in_turn = train_options.threads == 1;
   const auto train_member = [&](int member) {
+    // Progress over the whole ensemble: members in turn add up; in parallel they keep pace
+    // with member 0, which alone reports.
+    std::function<void(std::int64_t, std::int64_t)> progress;
+    if (train_options.progress && (in_turn || member == 0)) {
+      progress = [&, member](std::int64_t done, std::int64_t total) {
+        const std::int64_t before = in_turn ? member : 0;
+        const std::int64_t scale = in_turn ? 1 : members;
+        train_options.progress((before * total + done) * scale, total * members);
+      };
+    }
     try {
       if (member == 0) {
-        networks[0] = train_network(sizes, set, options_, &random, train_options.progress);
+        networks[0] = train_network(sizes, set, options_, &random, progress);
         return;
       }
       nn::Random member_random(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(member));
-      networks[member] = train_network(sizes, set, options_, &member_random, nullptr);
+      networks[member] = train_network(sizes, set, options_, &member_random, progress);
     } catch (...) {
       failures[member] = std::current_exception();
     }
   };
   std::vector<std::thread> threads;
-  for (int member = 1; member < members && train_options.threads != 1; ++member)
+  for (int member = 1; member < members && !in_turn; ++member)
     threads.emplace_back(train_member, member);
   train_member(0);
-  for (int member = 1; member < members && train_options.threads == 1; ++member)
-    train_member(member);
+  for (int member = 1; member < members && in_turn; ++member) train_member(member);
   for (std::thread& thread : threads) thread.join();
   for (const std::exception_ptr& failure : failures)
     if (failure) std::rethrow_exception(failure);

@@ -598,15 +598,33 @@ TEST(LiftedGrounder, LoadingAnotherModelReplacesItsInferenceTableAndWorldContext
   fs::remove(small_file);
 }
 
-// An ensemble reads with its members' mean, the same whether its members trained one after the
-// other or each on a thread; its model file keeps every member, and a member count the file
+// An ensemble reads with its members' mean logits, the same whether its members trained one after
+// the other or each on a thread; its model file keeps every member, and a member count the file
 // cannot hold is refused.
 TEST(LiftedGrounder, AnEnsembleIsItsMembersMeanAndItsModelFileKeepsEveryMember) {
+  // Progress runs over the whole ensemble, however its members train.
+  std::vector<std::pair<std::int64_t, std::int64_t>> in_turn_progress, parallel_progress;
   TrainOptions one_thread;
   one_thread.threads = 1;
   const auto single = small_grounder({{"ensemble", std::int64_t{1}}}, one_thread);
+  one_thread.progress = [&](std::int64_t done, std::int64_t total) {
+    in_turn_progress.emplace_back(done, total);
+  };
   const auto in_turn = small_grounder({{"ensemble", std::int64_t{2}}}, one_thread);
-  const auto in_parallel = small_grounder({{"ensemble", std::int64_t{2}}}, TrainOptions{});
+  TrainOptions threads;
+  threads.progress = [&](std::int64_t done, std::int64_t total) {
+    parallel_progress.emplace_back(done, total);
+  };
+  const auto in_parallel = small_grounder({{"ensemble", std::int64_t{2}}}, threads);
+  for (const auto* progress : {&in_turn_progress, &parallel_progress}) {
+    ASSERT_FALSE(progress->empty());
+    EXPECT_EQ(progress->back().first, progress->back().second);
+    for (std::size_t i = 1; i < progress->size(); ++i) {
+      EXPECT_GT((*progress)[i].first, (*progress)[i - 1].first);
+      EXPECT_EQ((*progress)[i].second, progress->front().second);
+    }
+  }
+  EXPECT_EQ(in_turn_progress.size(), 2 * parallel_progress.size()) << "each member's epochs";
   const GroundingWorld base = world("cleanup");
   bool any_differs = false;
   for (const std::string& text : layout_sensitive_commands()) {

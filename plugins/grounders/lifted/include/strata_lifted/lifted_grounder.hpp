@@ -50,7 +50,7 @@ struct LiftedOptions {
   /// training world's room it names), drawn afresh each epoch; the model then reads commands
   /// that way in worlds of the training layout. 0 = never.
   double place_token_rate = 0.5;
-  /// Networks trained on their own seeds whose probabilities are averaged (1 = one network).
+  /// Networks trained on their own seeds whose logits are averaged (1 = one network).
   int ensemble = 3;
 };
 
