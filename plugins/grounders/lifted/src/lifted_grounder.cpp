@@ -323,13 +323,18 @@ void LiftedGrounder::prepare_inference() {
 
 std::array<nn::Matrix<float>, kHeads> LiftedGrounder::predict(
     const std::vector<const std::vector<int>*>& sentences) const {
-  if (inferences_.size() == 1) return inferences_.front().predict(sentences, max_length_);
-  // The members' logits averaged (a geometric mean of their probabilities), then one softmax.
-  nn::Matrix<float> mean = inferences_.front().logits(sentences, max_length_);
+  nn::Matrix<float> logits = inferences_.front().logits(sentences, max_length_);
+  if (inferences_.size() == 1 || sentences.empty())
+    return inferences_.front().probabilities(logits);
+  // The whole command: the members' logits averaged (a geometric mean of their probabilities).
+  // Its clauses, which decide only whether it is a sequence, are the first member's: they are
+  // most of the words of a long command, and reading them with every member cost a third of the
+  // p99 for 0.03 points of the paper's reward.
+  const std::vector<const std::vector<int>*> whole = {sentences.front()};
   for (std::size_t member = 1; member < inferences_.size(); ++member)
-    mean += inferences_[member].logits(sentences, max_length_);
-  mean *= 1.0f / static_cast<float>(inferences_.size());
-  return inferences_.front().probabilities(mean);
+    logits.col(0) += inferences_[member].logits(whole, max_length_).col(0);
+  logits.col(0) *= 1.0f / static_cast<float>(inferences_.size());
+  return inferences_.front().probabilities(logits);
 }
 
 std::shared_ptr<const WorldContext> LiftedGrounder::world_context(

@@ -135,7 +135,8 @@ class LiftedGrounder : public Grounder {
   /// Why the command cannot be said in this world (an absent room or object), or empty.
   std::string refusal(const LiftedText& lifted, const WorldMap& map) const;
 
-  /// Per head, the ensemble's mean class probabilities [classes x sentences].
+  /// Per head, class probabilities [classes x sentences]: column 0 (the whole command) from
+  /// the ensemble's mean logits, the others (its clauses) from the first member's.
   std::array<nn::Matrix<float>, kHeads> predict(
       const std::vector<const std::vector<int>*>& sentences) const;
   /// After train() or load() set the model: the inference snapshot of its weights, the word ids'
