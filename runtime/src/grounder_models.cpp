@@ -1,6 +1,8 @@
 // A grounder's model: load it, or train it and cache it (a failed cache write only warns).
 #include "strata/runtime/grounder_models.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -92,7 +94,8 @@ void write_parameters_record(const fs::path& model,
                              const std::map<std::string, ParameterValue>& values,
                              std::ostream& log) {
   const fs::path record = parameters_record(model);
-  const fs::path partial = record.string() + ".partial";
+  // Named by the process: two runs caching the same model at once write files of their own.
+  const fs::path partial = record.string() + "." + std::to_string(::getpid()) + ".partial";
   {
     std::ofstream out(partial, std::ios::trunc);
     out << "# The parameters " << model.filename().string()
