@@ -2,11 +2,10 @@
 #include "strata_lifted/lifted_grounder.hpp"
 
 #include <algorithm>
-#include <exception>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <numeric>
-#include <thread>
 
 #include "strata/goal.hpp"
 #include "strata/model_file.hpp"
@@ -15,6 +14,7 @@
 #include "strata/nn/parameter_average.hpp"
 #include "strata/nn/parameter_io.hpp"
 #include "strata/nn/random.hpp"
+#include "strata/parallel_for.hpp"
 #include "strata/text.hpp"
 
 namespace strata::lifted {
@@ -264,42 +264,30 @@ void LiftedGrounder::train(const TrainingData& data, const TrainOptions& train_o
   sizes.keep_probability = options_.keep_probability;
   const TrainingSet set{sentences, placed_sentences, targets, max_length, place_tokens};
   // Member 0 goes on with the generator that drew the synthetic commands (one member is the
-  // single network as it always was); the others train on seeds of their own, each on a thread
-  // of its own unless the caller asked for one thread (cross-validation trains folds in parallel).
+  // single network as it always was); the others train on seeds of their own, on up to
+  // train_options.threads threads (cross-validation asks for one: it trains folds in parallel).
   const int members = std::max(1, options_.ensemble);
   std::vector<std::unique_ptr<LiftedNetwork<float>>> networks(static_cast<std::size_t>(members));
-  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(members));
-  const bool in_turn = train_options.threads == 1;
-  const auto train_member = [&](int member) {
-    // Progress over the whole ensemble: members in turn add up; in parallel they keep pace
-    // with member 0, which alone reports.
+  // Progress over the whole ensemble: each member adds the steps it has done since it last told.
+  std::int64_t steps_done = 0;
+  std::mutex progress_mutex;  // guards steps_done and serialises the callback
+  parallel_for(members, train_options.threads, [&](int member) {
     std::function<void(std::int64_t, std::int64_t)> progress;
-    if (train_options.progress && (in_turn || member == 0)) {
-      progress = [&, member](std::int64_t done, std::int64_t total) {
-        const std::int64_t before = in_turn ? member : 0;
-        const std::int64_t scale = in_turn ? 1 : members;
-        train_options.progress((before * total + done) * scale, total * members);
+    if (train_options.progress) {
+      progress = [&, told = std::int64_t{0}](std::int64_t done, std::int64_t total) mutable {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        steps_done += done - told;
+        told = done;
+        train_options.progress(steps_done, total * members);
       };
     }
-    try {
-      if (member == 0) {
-        networks[0] = train_network(sizes, set, options_, &random, progress);
-        return;
-      }
-      nn::Random member_random(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(member));
-      networks[member] = train_network(sizes, set, options_, &member_random, progress);
-    } catch (...) {
-      failures[member] = std::current_exception();
+    if (member == 0) {
+      networks[0] = train_network(sizes, set, options_, &random, progress);
+      return;
     }
-  };
-  std::vector<std::thread> threads;
-  for (int member = 1; member < members && !in_turn; ++member)
-    threads.emplace_back(train_member, member);
-  train_member(0);
-  for (int member = 1; member < members && in_turn; ++member) train_member(member);
-  for (std::thread& thread : threads) thread.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
+    nn::Random member_random(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(member));
+    networks[member] = train_network(sizes, set, options_, &member_random, progress);
+  });
   lexicon_ = std::move(lexicon);
   regions_ = std::move(regions);
   joint_ = std::move(joint);

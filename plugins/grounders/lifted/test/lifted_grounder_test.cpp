@@ -624,7 +624,8 @@ TEST(LiftedGrounder, AnEnsembleIsItsMembersMeanAndItsModelFileKeepsEveryMember) 
       EXPECT_EQ((*progress)[i].second, progress->front().second);
     }
   }
-  EXPECT_EQ(in_turn_progress.size(), 2 * parallel_progress.size()) << "each member's epochs";
+  EXPECT_EQ(in_turn_progress.size(), parallel_progress.size()) << "each member's epochs";
+  EXPECT_EQ(in_turn_progress.size(), 2u * 3u) << "two members of three epochs";
   const GroundingWorld base = world("cleanup");
   bool any_differs = false;
   for (const std::string& text : layout_sensitive_commands()) {
