@@ -1,8 +1,8 @@
 #pragma once
 // The "lifted" grounder: world-aware. It lifts the command's referring expressions (room
-// colours, objects) to placeholders, predicts the goal's lifted structure with a GRU network
-// trained on the corpus, substitutes the world's own rooms and blocks back, and scores every
-// goal of the world's grammar that fits. Commands naming a room or object the world lacks are
+// colours, objects) to placeholders, predicts the goal's lifted structure with an ensemble of GRU
+// networks trained on the corpus, substitutes the world's own rooms and blocks back, and scores
+// every goal of the world's grammar that fits. Commands naming a room or object the world lacks are
 // refused with what exists; "X, then Y" commands become goal sequences (see ground()).
 
 #include <cstdint>
