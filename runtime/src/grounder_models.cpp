@@ -3,7 +3,9 @@
 
 #include <unistd.h>
 
+#include <cstdint>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,12 +38,11 @@ std::string model_checksum(const fs::path& model) {
   std::ifstream in(model, std::ios::binary | std::ios::ate);
   if (!in || in.tellg() < 8) return {};
   in.seekg(-8, std::ios::end);
-  unsigned char bytes[8] = {};
-  in.read(reinterpret_cast<char*>(bytes), 8);
+  std::uint64_t checksum = 0;  // as stored; only compared, never decoded
+  in.read(reinterpret_cast<char*>(&checksum), sizeof checksum);
   if (!in) return {};
   std::ostringstream hex;
-  for (const unsigned char byte : bytes)
-    hex << "0123456789abcdef"[byte >> 4] << "0123456789abcdef"[byte & 15];
+  hex << std::hex << std::setfill('0') << std::setw(16) << checksum;
   return hex.str();
 }
 
@@ -136,8 +137,9 @@ void load_or_train_grounder_model(Grounder& grounder, const GrounderModelRequest
   const fs::path& model = request.model_file;
   bool cache = !model.empty();
   bool outdated_format = false;
+  const bool cached = !model.empty() && fs::exists(model);
   std::string differences;
-  if (!model.empty() && fs::exists(model) && request.parameters) {
+  if (cached && request.parameters) {
     const auto trained_with = recorded_parameters(model);
     if (trained_with)
       differences = parameter_differences(*trained_with, as_text(*request.parameters));
@@ -160,7 +162,7 @@ void load_or_train_grounder_model(Grounder& grounder, const GrounderModelRequest
       log << "strata: " << model.string() << " was trained with other parameters: " << differences
           << ": retraining it (the old file is now " << kept.string() << ")\n";
     }
-  } else if (!model.empty() && fs::exists(model)) {
+  } else if (cached) {
     try {
       grounder.load(model);
       return;
