@@ -254,10 +254,11 @@ void read_object_and_here_destinations(const LiftedText& lifted,
                                        const std::vector<std::string>& words,
                                        const std::vector<int>& block_rooms, const int agent_room,
                                        const WorldMap& map, std::vector<LiftedReading>* scored) {
-  if (scored->empty()) return;
+  if (scored->empty() || lifted.blocks.empty() || lifted.blocks.size() > 2 ||
+      names_a_room_or_door(lifted))
+    return;
   double total = 0.0;
   for (const LiftedReading& reading : *scored) total += reading.probability;
-  if (names_a_room_or_door(lifted) || lifted.blocks.empty() || lifted.blocks.size() > 2) return;
   const auto room_of = [&](int block) {
     return block >= 0 && static_cast<std::size_t>(block) < block_rooms.size()
                ? block_rooms[static_cast<std::size_t>(block)]
